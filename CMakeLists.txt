@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(mtmr VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MTMR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MTMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every dependency comes from a Debian 12 package (see README.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+find_package(CGAL REQUIRED)
+find_package(Ceres REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(geometry)
+add_subdirectory(core)
+# realize/ and render/ land with the numeric stage.
+if(EXISTS ${PROJECT_SOURCE_DIR}/realize/CMakeLists.txt)
+  add_subdirectory(realize)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+add_subdirectory(apps)
+
+if(MTMR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(MTMR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,7 @@
+#include "apps/commands.h"
+
+namespace mtmr {
+
+void AddCommands(CLI::App& app, int* status) {}
+
+}  // namespace mtmr

@@ -1,0 +1,2 @@
+add_executable(geometry_benchmark geometry_benchmark.cc)
+target_link_libraries(geometry_benchmark PRIVATE mtmr_geometry benchmark::benchmark_main)

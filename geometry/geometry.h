@@ -1,0 +1,98 @@
+// Obstacle and occlusion geometry for the numeric stage.  Every CGAL type stays
+// inside geometry/*.cc (see kernel.h); this header speaks only mtmr::Vec2.
+//
+// Example:
+//   mtmr::geometry::ObstacleMap map({{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {}}});
+//   bool blocked = map.SegmentBlocked({-1, 2}, {5, 2});       // true
+//   double d = map.SignedDistance({6, 2}, &grad);              // 2, grad = (1, 0)
+#ifndef MTMR_GEOMETRY_GEOMETRY_H_
+#define MTMR_GEOMETRY_GEOMETRY_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mtmr/vec2.h"
+
+namespace mtmr {
+namespace geometry {
+
+using Ring = std::vector<Vec2>;
+
+// A simple polygon, optionally with holes.  Orientation of the input rings is
+// free; implementations normalise it.
+struct PolygonWithHoles {
+  Ring outer;
+  std::vector<Ring> holes;
+};
+
+// Why a polygon is not usable.  ring == -1 names the outer boundary, k >= 0
+// names holes[k]; vertex is the first offending vertex index or -1.
+struct PolygonProblem {
+  int ring = -1;
+  int vertex = -1;
+  std::string message;  // e.g. "polygon is not simple (edges 1 and 3 cross)"
+};
+
+// Returns true when `polygon` is valid: every ring has at least 3 vertices, all
+// coordinates are finite, every ring is simple and has non-zero area, every hole
+// lies strictly inside the outer ring and holes do not overlap one another.
+// Otherwise returns false and fills *problem (never null).
+bool ValidatePolygon(const PolygonWithHoles& polygon, PolygonProblem* problem);
+
+// A fixed set of obstacles, queried many times per solve.  Build once per
+// solve; queries are const and thread-compatible.  Holes are free space.
+class ObstacleMap {
+ public:
+  // The polygons must have passed ValidatePolygon (asserted in debug builds).
+  explicit ObstacleMap(const std::vector<PolygonWithHoles>& obstacles);
+  ~ObstacleMap();
+  ObstacleMap(ObstacleMap&&) noexcept;
+  ObstacleMap& operator=(ObstacleMap&&) noexcept;
+
+  int size() const;
+  bool empty() const { return size() == 0; }
+
+  // Signed distance from p to the union of obstacle interiors: positive
+  // outside every obstacle (distance to the nearest obstacle boundary), negative
+  // inside one (minus the distance to that obstacle's boundary).  With no
+  // obstacles returns +infinity.  If gradient != nullptr it receives
+  // d(distance)/dp (unit length where defined).  If obstacle != nullptr it
+  // receives the index of the nearest obstacle (-1 when none).
+  double SignedDistance(Vec2 p, Vec2* gradient, int* obstacle) const;
+
+  // True when the closed segment a-b meets the interior of an obstacle (touching
+  // a boundary or running along an edge is not blocking).  Uses exact
+  // predicates.  *obstacle receives the first blocking obstacle index.
+  bool SegmentBlocked(Vec2 a, Vec2 b, int* obstacle) const;
+
+  // A continuous, non-negative measure of how much segment a-b is blocked:
+  // 0 exactly when !SegmentBlocked(a, b); otherwise, summed over blocking
+  // obstacles, the smallest sideways distance by which the line through a-b
+  // would have to move so that the obstacle no longer crosses it (the depth of
+  // the obstacle's vertices past the segment on its shallower side).
+  // Gradients w.r.t. both endpoints, when non-null, are analytic.
+  double SightViolation(Vec2 a, Vec2 b, Vec2* grad_a, Vec2* grad_b) const;
+
+  // The region of points that see q (CGAL 2-D visibility, within `bounds`,
+  // a box given as min/max corners, which must contain q).  Returned as a
+  // simple polygon, counter-clockwise.  Empty if q is inside an obstacle.
+  Ring VisibilityRegion(Vec2 q, Vec2 bounds_min, Vec2 bounds_max) const;
+
+  // Up to `count` points that see q, lie within `range` of q and at least
+  // `clearance` outside every obstacle, chosen deterministically (no RNG state
+  // outside the call: the same inputs give the same points), closest to
+  // `near` first.  Used as multi-start seeds by realize/.
+  std::vector<Vec2> SeedsSeeing(Vec2 q, double range, double clearance,
+                                Vec2 near, int count, Vec2 bounds_min,
+                                Vec2 bounds_max) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace geometry
+}  // namespace mtmr
+
+#endif  // MTMR_GEOMETRY_GEOMETRY_H_

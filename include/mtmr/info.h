@@ -1,0 +1,127 @@
+// The paper's information model: information types with linear semantics,
+// information instances F(E), and inference rules S => F.
+//
+// Example:
+//   mtmr::Domain uav = mtmr::BuiltinUavDomain();
+//   mtmr::Instance g = mtmr::Instance::Parse("G(v1)", nullptr).value();
+//   std::cout << g;                       // G(v1)
+#ifndef MTMR_INFO_H_
+#define MTMR_INFO_H_
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "mtmr/error.h"
+
+namespace mtmr {
+
+// An exact rational num/den with den > 0 and gcd(num, den) == 1.
+struct Fraction {
+  int64_t num = 0;
+  int64_t den = 1;
+
+  // Parses "3", "-1", "1/3", "-2/4" (normalised).  nullopt on anything else.
+  static std::optional<Fraction> Parse(const std::string& text);
+  double ToDouble() const { return static_cast<double>(num) / den; }
+  std::string ToString() const;  // "1/3", "-1", "0"
+};
+bool operator==(const Fraction& a, const Fraction& b);
+std::ostream& operator<<(std::ostream& os, const Fraction& f);
+
+// An information type: a name, its arity, and its linear semantics.  The value
+// of F(e_1, ..., e_k) is sum_i coefficients[i] * position(e_i) (NOTES.md).
+struct InfoType {
+  std::string name;                    // "R"
+  std::vector<Fraction> coefficients;  // one per referent: R = [1, -1]
+  std::string description;             // "relative position of x to y"
+
+  int arity() const { return static_cast<int>(coefficients.size()); }
+};
+bool operator==(const InfoType& a, const InfoType& b);
+std::ostream& operator<<(std::ostream& os, const InfoType& type);
+
+// An information instance F(E): a type name and an ordered list of referents
+// (entity ids, or variables inside a rule).  Referents are distinct.
+struct Instance {
+  std::string type;
+  std::vector<std::string> referents;
+
+  // Parses "R(v1, t1)".  On malformed text returns nullopt and, if error is
+  // not null, sets error->message (location left to the caller) and
+  // *error_column to the 1-based column within text where parsing failed.
+  static std::optional<Instance> Parse(const std::string& text,
+                                       std::string* error,
+                                       int* error_column = nullptr);
+  std::string ToString() const;  // "R(v1, t1)"
+};
+bool operator==(const Instance& a, const Instance& b);
+bool operator!=(const Instance& a, const Instance& b);
+bool operator<(const Instance& a, const Instance& b);
+std::ostream& operator<<(std::ostream& os, const Instance& instance);
+
+// An inference rule S => F over variables, as in the paper's table:
+// "G(X) + R(Y, X) => G(Y)".  Distinct variables bind distinct entities.
+struct Rule {
+  std::vector<Instance> premises;
+  Instance conclusion;
+
+  // Parses "G(X) + R(Y, X) => G(Y)".  nullopt and *error on malformed text.
+  static std::optional<Rule> Parse(const std::string& text, std::string* error);
+  std::string ToString() const;
+};
+bool operator==(const Rule& a, const Rule& b);
+std::ostream& operator<<(std::ostream& os, const Rule& rule);
+
+// A domain: the information types and the inference rules over them.
+struct Domain {
+  std::string name;
+  std::vector<InfoType> types;
+  std::vector<Rule> rules;
+
+  // Index of the type called `name`, or -1.
+  int FindType(const std::string& name) const;
+};
+
+// The paper's UAV domain (G, R, C2, C3, M) with its complete rule set: the same
+// content as data/domains/uav.yaml, compiled in.
+const Domain& BuiltinUavDomain();
+
+// Loads a domain file (format: docs/domains.md).  Every rule is checked against
+// the linear semantics: a rule that is not a valid, minimal inference is an
+// error naming the rule.  nullopt and *error (located) on failure.
+std::optional<Domain> LoadDomain(const std::string& path, Error* error);
+std::optional<Domain> ParseDomain(const std::string& yaml_text,
+                                  const std::string& file_name, Error* error);
+
+// Why `rule` is not a valid minimal inference over `types`, or "" when it is.
+std::string ValidateRule(const std::vector<InfoType>& types, const Rule& rule);
+
+// The inference closure C(S) of the paper: S and every instance the domain's
+// rules derive from it, over the entities S mentions, sorted.  Asserts that S
+// is well formed for the domain.
+//   C({G(r1), G(r2)}) = {C2(r1, r2), C2(r2, r1), G(r1), G(r2), R(r1, r2), R(r2, r1)}
+std::vector<Instance> InferenceClosure(const Domain& domain,
+                                       const std::vector<Instance>& instances);
+
+// Options for DeriveRules.
+struct DeriveRulesOptions {
+  // Largest number of premises of a derived rule.  Default 2: with the UAV
+  // types, chains of two-premise rules reach every linear consequence the
+  // checkers need (docs/domains.md).
+  int max_premises = 2;
+  // Largest number of distinct variables in a rule.  Default 4.
+  int max_variables = 4;
+};
+
+// Every valid minimal rule over `types` within the limits, one per class of
+// variable renaming and premise order, sorted deterministically.  This is how
+// the shipped uav rule set is produced (`mtmr rules derive`).
+std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
+                              const DeriveRulesOptions& options);
+
+}  // namespace mtmr
+
+#endif  // MTMR_INFO_H_

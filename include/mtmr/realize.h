@@ -1,0 +1,183 @@
+// The numeric stage: concrete robot positions that satisfy every task of a
+// scenario in its physical environment (ranges, sight lines, obstacles,
+// workspace), found by nonlinear least squares and re-checked exactly
+// (docs/realize.md).
+//
+// Example:
+//   mtmr::RealizeSummary summary;
+//   mtmr::Realization r = mtmr::Realize(scenario, mtmr::RealizeOptions{}, &summary);
+//   if (r) std::cout << r.positions.at("v1") << "\n"; else std::cout << r << "\n";
+#ifndef MTMR_REALIZE_H_
+#define MTMR_REALIZE_H_
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "mtmr/check.h"
+#include "mtmr/error.h"
+#include "mtmr/scenario.h"
+#include "mtmr/vec2.h"
+
+namespace mtmr {
+
+// Every length below that is called "relative" is multiplied by the
+// scenario's extent: the diagonal of the workspace when one is given, else the
+// diagonal of the bounding box of every given position (robot starts, target
+// positions, centroid points, obstacle vertices), and 1 when that is zero.
+struct RealizeOptions {
+  // Weight of the movement term |p - start|^2 of each robot, relative to the
+  // squared constraint violations (metres^2).  Default 1e-3: small, so it only
+  // chooses among feasible positions; the hard constraints are then enforced by
+  // a second phase without it.  Must be >= 0.
+  double movement_weight = 1e-3;
+  // Inequalities hold in the re-check when violated by at most
+  // feasibility_tolerance * extent.  Default 1e-9.  Must be >= 0.
+  double feasibility_tolerance = 1e-9;
+  // Raw constraints with a value hold when |linear value - value| (Euclidean)
+  // is at most value_tolerance * extent.  Default 1e-9.  Must be >= 0.
+  double value_tolerance = 1e-9;
+  // The solver aims at every inequality with this much slack (relative), so
+  // that the exact re-check passes despite rounding.  Default 1e-6.  Must be
+  // >= 0 and much smaller than any range or radius of interest.
+  double solve_margin = 1e-6;
+  // Tolerance of a centroid task that gives none, relative.  Default 1e-3.
+  // Must be > 0.
+  double default_centroid_tolerance = 1e-3;
+  // Number of starts tried before giving up (the first from the robots'
+  // starts or initial_positions, the others from sight seeds of monitored
+  // targets).  Default 4.  Must be >= 1.
+  int max_starts = 4;
+  // Ceres iterations per phase.  Default 100.  Must be >= 1.
+  int max_iterations = 100;
+  // Pairwise separation: a pair of robots enters the problem only when their
+  // centres are closer than the sum of their radii plus this cutoff (metres);
+  // all pairs are re-checked after each solve and violated ones added.
+  // Default -1: automatic, max(4 * largest radius, 0.02 * extent).
+  double separation_cutoff = -1.0;
+  // Rounds of "solve, add newly violated pairs, solve again" per start.
+  // Default 4.  Must be >= 1.
+  int max_pair_rounds = 4;
+  // Problems with more robots than this use the sparse normal Cholesky
+  // solver (SuiteSparse), smaller ones dense QR.  Default 64.
+  int dense_robot_limit = 64;
+  // Ceres threads.  Default 1 (results do not depend on it).  Must be >= 1.
+  int num_threads = 1;
+  // Stop trying further starts after this many seconds.  Default 10.
+  double max_seconds = 10.0;
+  // Run mtmr::Check(scenario, {}) and report the cross-check.  Default true.
+  bool symbolic_cross_check = true;
+  // Warm start: initial guesses by robot id, used instead of the start (the
+  // movement term still measures from the start).  Default empty.  Ids that
+  // name no robot are ignored.
+  std::map<std::string, Vec2> initial_positions;
+
+  // True when every field is within its documented range; otherwise false
+  // and *error (if not null) says which field.
+  bool IsValid(std::string* error) const;
+};
+
+enum class RealizeStatus {
+  kRealized,          // Every constraint holds in the exact re-check.
+  kInfeasible,        // No start led to positions that pass the re-check.
+  kProvenInfeasible,  // A cheap argument shows no positions exist (reason).
+  kInvalidInput,      // Realization::error says what is missing.
+};
+// "realized", "infeasible", "proven_infeasible", "invalid_input".
+const char* RealizeStatusName(RealizeStatus status);
+std::ostream& operator<<(std::ostream& os, RealizeStatus status);
+
+// How the numeric result relates to the symbolic verdict.
+enum class CrossCheck {
+  kNotChecked,              // Not run, invalid input, or the check hit a limit.
+  kCompatibleRealized,      // Both agree: compatible and realized.
+  kEnvironmentBlocks,       // Compatible, not realized: the environment (or
+                            // the ranges) blocks it; see the violated
+                            // constraints.
+  kSlackSynergy,            // Incompatible yet realized: the tasks' slack
+                            // (ranges, tolerances) allows a synergy the
+                            // generic symbolic model cannot see.
+  kIncompatibleNotRealized, // Both agree: incompatible and not realized.
+};
+// "not_checked", "compatible_realized", "environment_blocks",
+// "slack_synergy", "incompatible_not_realized".
+const char* CrossCheckName(CrossCheck cross_check);
+std::ostream& operator<<(std::ostream& os, CrossCheck cross_check);
+
+// One re-checked constraint.  Kinds: "range", "sight" (monitor); "centroid";
+// "relay_range", "relay_sight" (one per end); "value" (raw constraint with a
+// value); "clearance", "separation", "workspace" (one per robot, task "").
+struct ConstraintReport {
+  std::string task;  // Task id; "" for the constraints every robot has.
+  std::string kind;
+  bool satisfied = false;
+  // Positive = slack, in metres.  range: range - distance; sight: distance of
+  // the sight line from the nearest obstacle boundary, or minus the
+  // obstacle-crossing depth when blocked; centroid: tolerance - |mean - at|;
+  // value: -|value error|; clearance: obstacle distance - radius;
+  // separation: distance to the nearest other robot - the sum of radii;
+  // workspace: smallest distance to a side - radius.
+  double margin = 0.0;
+  std::string detail;  // "v1 to t1: distance 4.2 <= range 5"
+};
+bool operator==(const ConstraintReport& a, const ConstraintReport& b);
+std::ostream& operator<<(std::ostream& os, const ConstraintReport& report);
+
+struct Realization {
+  RealizeStatus status = RealizeStatus::kInfeasible;
+  // Final positions by robot id, one per robot (the best attempt when not
+  // realized, the initial guesses when the input is invalid).
+  std::map<std::string, Vec2> positions;
+  // In task order, then clearance, separation and workspace per robot.
+  std::vector<ConstraintReport> constraints;
+  // kProvenInfeasible: the proof; kInfeasible: the violated constraints.
+  std::string reason;
+  // The symbolic verdict (unset when not checked) and how it compares.
+  std::optional<Verdict> symbolic;
+  CrossCheck cross_check = CrossCheck::kNotChecked;
+  std::string cross_check_detail;
+  Error error;  // Set for kInvalidInput.
+
+  bool realized() const { return status == RealizeStatus::kRealized; }
+  explicit operator bool() const { return realized(); }
+  // "m1/range, m1/sight" of the unsatisfied reports, in report order.
+  std::vector<std::string> ViolatedConstraints() const;
+};
+bool operator==(const Realization& a, const Realization& b);
+bool operator!=(const Realization& a, const Realization& b);
+// Status, reason, cross-check, positions and every constraint, one a line.
+std::ostream& operator<<(std::ostream& os, const Realization& realization);
+
+// Statistics of one Realize call (not part of the deterministic result).
+struct RealizeSummary {
+  int starts_tried = 0;
+  int iterations = 0;        // Ceres iterations over all phases and starts.
+  int solves = 0;            // Ceres Solve calls.
+  int residual_blocks = 0;   // Of the last problem.
+  int separation_pairs = 0;  // Pairs in the last problem.
+  double initial_cost = 0.0; // Of the first solve.
+  double final_cost = 0.0;   // Of the last solve.
+  double seconds = 0.0;      // Wall time of the whole call.
+  std::string linear_solver;        // "DENSE_QR" or "SPARSE_NORMAL_CHOLESKY".
+  std::string termination_message;  // Ceres' message of the last solve.
+
+  // One line: status-independent statistics.
+  std::string BriefReport() const;
+};
+
+// Finds positions of the scenario's robots satisfying every task constraint
+// (see docs/realize.md).  `summary` may be null.  Deterministic: the same
+// scenario and options give an equal Realization.
+Realization Realize(const Scenario& scenario, const RealizeOptions& options,
+                    RealizeSummary* summary);
+
+// Warm start for re-solving after small changes (the simulation): the
+// previous positions are the initial guesses.
+Realization Realize(const Scenario& scenario, const RealizeOptions& options,
+                    const Realization& previous, RealizeSummary* summary);
+
+}  // namespace mtmr
+
+#endif  // MTMR_REALIZE_H_

@@ -1,0 +1,9 @@
+# mtmr_realize: the numeric stage (issue 3).  Ceres and the geometry module
+# stay private; the public header speaks only mtmr types.
+add_library(mtmr_realize STATIC realize.cc model.cc)
+target_include_directories(mtmr_realize
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mtmr_realize
+  PUBLIC mtmr_core
+  PRIVATE mtmr_geometry Ceres::ceres Eigen3::Eigen)

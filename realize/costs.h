@@ -1,0 +1,241 @@
+// Internal to realize/: Ceres cost functions with analytic Jacobians.  Every
+// inequality g(p) <= 0 is a hinge residual max(0, g(p) + margin), so that a
+// zero residual leaves `margin` of slack; no loss functions.
+#ifndef MTMR_REALIZE_COSTS_H_
+#define MTMR_REALIZE_COSTS_H_
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "geometry/geometry.h"
+#include "mtmr/vec2.h"
+
+namespace mtmr {
+namespace realize_internal {
+
+inline void SetJacobian(double** jacobians, int block, int rows, Vec2 row0) {
+  if (jacobians != nullptr && jacobians[block] != nullptr) {
+    jacobians[block][0] = row0.x;
+    jacobians[block][1] = row0.y;
+    (void)rows;
+  }
+}
+
+inline Vec2 ToVec2(const double* p) { return {p[0], p[1]}; }
+
+// sqrt(weight) * (p - start); the weight is read through a pointer so that
+// one problem serves both phases (weight > 0, then 0).
+class MovementCost : public ceres::SizedCostFunction<2, 2> {
+ public:
+  MovementCost(Vec2 start, const double* sqrt_weight)
+      : start_(start), sqrt_weight_(sqrt_weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double w = *sqrt_weight_;
+    residuals[0] = w * (parameters[0][0] - start_.x);
+    residuals[1] = w * (parameters[0][1] - start_.y);
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      jacobians[0][0] = w;
+      jacobians[0][1] = 0.0;
+      jacobians[0][2] = 0.0;
+      jacobians[0][3] = w;
+    }
+    return true;
+  }
+
+ private:
+  Vec2 start_;
+  const double* sqrt_weight_;
+};
+
+// Hinge on |p - q| - range: one robot and a fixed point.
+class RangeToPointCost : public ceres::SizedCostFunction<1, 2> {
+ public:
+  RangeToPointCost(Vec2 point, double range, double margin)
+      : point_(point), range_(range), margin_(margin) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Vec2 d = ToVec2(parameters[0]) - point_;
+    const double norm = Norm(d);
+    const double g = norm - range_ + margin_;
+    residuals[0] = g > 0.0 ? g : 0.0;
+    Vec2 grad;
+    if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
+    SetJacobian(jacobians, 0, 1, grad);
+    return true;
+  }
+
+ private:
+  Vec2 point_;
+  double range_;
+  double margin_;
+};
+
+// Hinge on |p - q| - range: two robots.
+class RangeBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
+ public:
+  RangeBetweenCost(double range, double margin)
+      : range_(range), margin_(margin) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Vec2 d = ToVec2(parameters[0]) - ToVec2(parameters[1]);
+    const double norm = Norm(d);
+    const double g = norm - range_ + margin_;
+    residuals[0] = g > 0.0 ? g : 0.0;
+    Vec2 grad;
+    if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
+    SetJacobian(jacobians, 0, 1, grad);
+    SetJacobian(jacobians, 1, 1, -1.0 * grad);
+    return true;
+  }
+
+ private:
+  double range_;
+  double margin_;
+};
+
+// Separation: hinge on need - |p_i - p_j|.
+class SeparationCost : public ceres::SizedCostFunction<1, 2, 2> {
+ public:
+  explicit SeparationCost(double need) : need_(need) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Vec2 d = ToVec2(parameters[0]) - ToVec2(parameters[1]);
+    const double norm = Norm(d);
+    const double g = need_ - norm;
+    residuals[0] = g > 0.0 ? g : 0.0;
+    Vec2 grad;  // d(g)/d(p_i)
+    if (g > 0.0) grad = norm > 0.0 ? (-1.0 / norm) * d : Vec2{-1.0, 0.0};
+    SetJacobian(jacobians, 0, 1, grad);
+    SetJacobian(jacobians, 1, 1, -1.0 * grad);
+    return true;
+  }
+
+ private:
+  double need_;
+};
+
+// Clearance: hinge on radius + margin - SignedDistance(p).
+class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
+ public:
+  ClearanceCost(const geometry::ObstacleMap* map, double need)
+      : map_(map), need_(need) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Vec2 gradient;
+    const double sd = map_->SignedDistance(ToVec2(parameters[0]), &gradient,
+                                           nullptr);
+    const double g = need_ - sd;
+    residuals[0] = g > 0.0 ? g : 0.0;
+    SetJacobian(jacobians, 0, 1, g > 0.0 ? -1.0 * gradient : Vec2{});
+    return true;
+  }
+
+ private:
+  const geometry::ObstacleMap* map_;
+  double need_;
+};
+
+// Sight: SightViolation(a, b) + margin while blocked, 0 once clear.  The
+// jump by `margin` makes a Gauss-Newton step overshoot the grazing position
+// by about margin, so the exact re-check sees a clear line.
+class SightToPointCost : public ceres::SizedCostFunction<1, 2> {
+ public:
+  SightToPointCost(const geometry::ObstacleMap* map, Vec2 point, double margin)
+      : map_(map), point_(point), margin_(margin) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Vec2 grad_a, grad_b;
+    const double v =
+        map_->SightViolation(ToVec2(parameters[0]), point_, &grad_a, &grad_b);
+    residuals[0] = v > 0.0 ? v + margin_ : 0.0;
+    SetJacobian(jacobians, 0, 1, v > 0.0 ? grad_a : Vec2{});
+    return true;
+  }
+
+ private:
+  const geometry::ObstacleMap* map_;
+  Vec2 point_;
+  double margin_;
+};
+
+class SightBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
+ public:
+  SightBetweenCost(const geometry::ObstacleMap* map, double margin)
+      : map_(map), margin_(margin) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Vec2 grad_a, grad_b;
+    const double v = map_->SightViolation(ToVec2(parameters[0]),
+                                          ToVec2(parameters[1]), &grad_a,
+                                          &grad_b);
+    residuals[0] = v > 0.0 ? v + margin_ : 0.0;
+    SetJacobian(jacobians, 0, 1, v > 0.0 ? grad_a : Vec2{});
+    SetJacobian(jacobians, 1, 1, v > 0.0 ? grad_b : Vec2{});
+    return true;
+  }
+
+ private:
+  const geometry::ObstacleMap* map_;
+  double margin_;
+};
+
+// L = sum_i c_i p_i + constant.  tolerance > 0: one hinge residual
+// max(0, |L| - tolerance + margin); tolerance == 0: the two components of L
+// (an equality).
+class LinearCost : public ceres::CostFunction {
+ public:
+  LinearCost(std::vector<double> coefficients, Vec2 constant, double tolerance,
+             double margin)
+      : coefficients_(std::move(coefficients)),
+        constant_(constant),
+        tolerance_(tolerance),
+        margin_(margin) {
+    set_num_residuals(tolerance_ > 0.0 ? 1 : 2);
+    mutable_parameter_block_sizes()->assign(coefficients_.size(), 2);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Vec2 value = constant_;
+    for (size_t i = 0; i < coefficients_.size(); ++i) {
+      value = value + coefficients_[i] * ToVec2(parameters[i]);
+    }
+    if (tolerance_ > 0.0) {
+      const double norm = Norm(value);
+      const double g = norm - tolerance_ + margin_;
+      residuals[0] = g > 0.0 ? g : 0.0;
+      Vec2 unit;
+      if (g > 0.0 && norm > 0.0) unit = (1.0 / norm) * value;
+      for (size_t i = 0; i < coefficients_.size(); ++i) {
+        SetJacobian(jacobians, static_cast<int>(i), 1, coefficients_[i] * unit);
+      }
+    } else {
+      residuals[0] = value.x;
+      residuals[1] = value.y;
+      if (jacobians != nullptr) {
+        for (size_t i = 0; i < coefficients_.size(); ++i) {
+          if (jacobians[i] == nullptr) continue;
+          jacobians[i][0] = coefficients_[i];
+          jacobians[i][1] = 0.0;
+          jacobians[i][2] = 0.0;
+          jacobians[i][3] = coefficients_[i];
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::vector<double> coefficients_;
+  Vec2 constant_;
+  double tolerance_;
+  double margin_;
+};
+
+}  // namespace realize_internal
+}  // namespace mtmr
+
+#endif  // MTMR_REALIZE_COSTS_H_

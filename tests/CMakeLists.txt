@@ -1,0 +1,23 @@
+include(GoogleTest)
+set(MTMR_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+add_executable(core_test
+  check_test.cc
+  domain_test.cc
+  graph_checker_test.cc
+  incremental_test.cc
+  info_test.cc
+  scenario_test.cc
+  symbolic_cases_test.cc)
+target_link_libraries(core_test PRIVATE mtmr_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(core_test PRIVATE
+  MTMR_TEST_DATA="${MTMR_TEST_DATA}" MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
+
+include(geometry_tests.cmake)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realize_tests.cmake AND TARGET mtmr_realize)
+  include(realize_tests.cmake)
+endif()

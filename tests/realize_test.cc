@@ -1,0 +1,498 @@
+// Tests of the numeric stage (include/mtmr/realize.h) and its SVG picture.
+#include "mtmr/realize.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mtmr/check.h"
+#include "mtmr/scenario.h"
+#include "render/svg.h"
+
+namespace mtmr {
+namespace {
+
+// Hand-built scenarios, expanded the way the loader expands typed tasks.
+class Builder {
+ public:
+  Builder() {
+    scenario_.file = "<test>";
+    scenario_.domain = BuiltinUavDomain();
+  }
+  Builder& Robot(const std::string& id, std::optional<Vec2> start,
+                 double radius = 0.5) {
+    mtmr::Robot r;
+    r.id = id;
+    r.start = start;
+    r.radius = radius;
+    scenario_.robots.push_back(r);
+    return *this;
+  }
+  Builder& Target(const std::string& id, Vec2 position) {
+    mtmr::Target t;
+    t.id = id;
+    t.position = position;
+    scenario_.targets.push_back(t);
+    return *this;
+  }
+  Builder& Box(const std::string& id, Vec2 lo, Vec2 hi,
+               std::vector<std::vector<Vec2>> holes = {}) {
+    Obstacle o;
+    o.id = id;
+    o.polygon = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+    o.holes = std::move(holes);
+    scenario_.obstacles.push_back(o);
+    return *this;
+  }
+  Builder& Workspace(Vec2 lo, Vec2 hi) {
+    scenario_.workspace = mtmr::Workspace{lo, hi};
+    return *this;
+  }
+  Builder& Monitor(const std::string& id, const std::string& robot,
+                   const std::string& target, std::optional<double> range,
+                   bool line_of_sight = true) {
+    Task t = Typed(id, TaskType::kMonitor);
+    t.robots = {robot};
+    t.target = target;
+    t.range = range;
+    t.line_of_sight = line_of_sight;
+    t.constraints = {C("G(" + target + ")"), C("R(" + robot + ", " + target + ")")};
+    scenario_.tasks.push_back(t);
+    return *this;
+  }
+  Builder& Centroid(const std::string& id, const std::vector<std::string>& robots,
+                    const std::string& at_entity, std::optional<Vec2> at_point,
+                    std::optional<double> tolerance) {
+    Task t = Typed(id, TaskType::kCentroid);
+    t.robots = robots;
+    t.at_entity = at_entity;
+    t.at_point = at_point;
+    t.tolerance = tolerance;
+    std::string args;
+    for (const std::string& r : robots) args += (args.empty() ? "" : ", ") + r;
+    t.constraints = {C((robots.size() == 2 ? "C2(" : "C3(") + args + ")")};
+    scenario_.tasks.push_back(t);
+    return *this;
+  }
+  Builder& Relay(const std::string& id, const std::string& relay,
+                 const std::string& a, const std::string& b, double range) {
+    Task t = Typed(id, TaskType::kRelay);
+    t.robots = {relay};
+    t.between = {a, b};
+    t.range = range;
+    t.constraints = {C("M(" + a + ", " + b + ", " + relay + ")")};
+    scenario_.tasks.push_back(t);
+    return *this;
+  }
+  Builder& Raw(const std::string& id, const std::string& instance,
+               std::optional<Vec2> value) {
+    Task t = Typed(id, TaskType::kRaw);
+    Constraint c = C(instance);
+    c.value = value;
+    t.constraints = {c};
+    scenario_.tasks.push_back(t);
+    return *this;
+  }
+  const Scenario& scenario() const { return scenario_; }
+  Scenario& mutable_scenario() { return scenario_; }
+
+ private:
+  Task Typed(const std::string& id, TaskType type) {
+    Task t;
+    t.id = id;
+    t.type = type;
+    t.location = {"<test>", static_cast<int>(scenario_.tasks.size()) + 1, 3};
+    return t;
+  }
+  static Constraint C(const std::string& text) {
+    Constraint c;
+    std::string error;
+    std::optional<Instance> instance = Instance::Parse(text, &error);
+    EXPECT_TRUE(instance.has_value()) << text << ": " << error;
+    if (instance) c.instance = *instance;
+    return c;
+  }
+  Scenario scenario_;
+};
+
+const ConstraintReport* Find(const Realization& r, const std::string& task,
+                             const std::string& kind, int nth = 0) {
+  for (const ConstraintReport& c : r.constraints) {
+    if (c.task == task && c.kind == kind && nth-- == 0) return &c;
+  }
+  return nullptr;
+}
+
+bool AllSatisfied(const Realization& r) {
+  return std::all_of(r.constraints.begin(), r.constraints.end(),
+                     [](const ConstraintReport& c) { return c.satisfied; });
+}
+
+TEST(Realize, RealizesFig1CentroidOverBaseWhileOneRobotMonitors) {
+  Builder b;
+  b.Workspace({0, 0}, {200, 200})
+      .Robot("v1", Vec2{10, 20})
+      .Robot("v2", Vec2{20, 10})
+      .Robot("v3", Vec2{15, 30})
+      .Target("base", {50, 50})
+      .Target("t1", {70, 50})
+      .Box("wall", {60, 40}, {64, 60})
+      .Centroid("c1", {"v1", "v2", "v3"}, "base", std::nullopt, 0.1)
+      .Monitor("m1", "v1", "t1", 8.0);
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
+  ASSERT_TRUE(r) << r << summary.BriefReport();
+  EXPECT_TRUE(AllSatisfied(r));
+  EXPECT_EQ(r.symbolic, Verdict::kCompatible);
+  EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleRealized);
+  const Vec2 v1 = r.positions.at("v1");
+  EXPECT_LE(Norm(v1 - Vec2{70, 50}), 8.0 + 1e-6);
+  EXPECT_GT(v1.x, 64.0);  // On the target's side of the wall.
+  const Vec2 mean = (1.0 / 3) * (r.positions.at("v1") + r.positions.at("v2") +
+                                 r.positions.at("v3"));
+  EXPECT_LE(Norm(mean - Vec2{50, 50}), 0.1 + 1e-6);
+  ASSERT_NE(Find(r, "c1", "centroid"), nullptr);
+  EXPECT_GE(Find(r, "c1", "centroid")->margin, 0.0);
+}
+
+TEST(Realize, MovesAroundWallToSeeHiddenTarget) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {10, 0}).Box("wall", {4, -5}, {6, 5});
+  b.Monitor("m1", "v1", "t1", 20.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  const ConstraintReport* sight = Find(r, "m1", "sight");
+  ASSERT_NE(sight, nullptr);
+  EXPECT_TRUE(sight->satisfied);
+  EXPECT_GE(sight->margin, 0.0);
+  EXPECT_NE(r.positions.at("v1"), (Vec2{0, 0}));
+  EXPECT_TRUE(Find(r, "", "clearance")->satisfied);
+}
+
+TEST(Realize, RelayBridgesEndsFurtherApartThanOneRangeButWithinTwo) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 10}).Target("a", {0, 0}).Target("b", {30, 0});
+  b.Relay("r1", "v1", "a", "b", 20.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  const Vec2 p = r.positions.at("v1");
+  EXPECT_LE(Norm(p - Vec2{0, 0}), 20.0);
+  EXPECT_LE(Norm(p - Vec2{30, 0}), 20.0);
+  EXPECT_NE(Find(r, "r1", "relay_range", 1), nullptr);
+  EXPECT_NE(Find(r, "r1", "relay_sight", 1), nullptr);
+}
+
+TEST(Realize, RelayBetweenRobotsMovesAllThree) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Robot("v2", Vec2{50, 0}).Robot("v3", Vec2{25, 30});
+  b.Relay("r1", "v3", "v1", "v2", 15.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  EXPECT_LE(Norm(r.positions.at("v3") - r.positions.at("v1")), 15.0);
+  EXPECT_LE(Norm(r.positions.at("v3") - r.positions.at("v2")), 15.0);
+}
+
+TEST(Realize, TwoTargetsTooFarApartForOneRobotAreProvenInfeasible) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {0, 0}).Target("t2", {100, 0});
+  b.Monitor("m1", "v1", "t1", 5.0).Monitor("m2", "v1", "t2", 5.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_FALSE(r);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible);
+  EXPECT_NE(r.reason.find("m1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("m2"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("100"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.cross_check, CrossCheck::kIncompatibleNotRealized);
+  EXPECT_FALSE(r.ViolatedConstraints().empty());
+}
+
+TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
+  Builder b;
+  b.Robot("v1", Vec2{-10, 0}).Target("t1", {0, 0}).Target("t2", {3, 0});
+  b.Monitor("m1", "v1", "t1", 5.0).Monitor("m2", "v1", "t2", 5.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.symbolic, Verdict::kIncompatible);
+  EXPECT_EQ(r.cross_check, CrossCheck::kSlackSynergy);
+  EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
+}
+
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotRealized) {
+  // The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
+  Builder b;
+  b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
+  b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
+  b.Monitor("m1", "v1", "t1", 30.0);
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
+  EXPECT_FALSE(r) << r;
+  EXPECT_EQ(r.status, RealizeStatus::kInfeasible);
+  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+  const std::vector<std::string> violated = r.ViolatedConstraints();
+  EXPECT_FALSE(violated.empty());
+  EXPECT_NE(r.cross_check_detail.find(violated[0]), std::string::npos);
+  EXPECT_NE(r.reason.find("violated"), std::string::npos);
+}
+
+TEST(Realize, SameRobotNarrowEnoughEntersTheRoom) {
+  Builder b;
+  b.Robot("v1", Vec2{-5, 10}, 0.5).Target("t1", {10, 10});
+  b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
+  b.Monitor("m1", "v1", "t1", 30.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  const Vec2 p = r.positions.at("v1");
+  EXPECT_NEAR(p.x, 10.0, 0.5 + 1e-6);
+  EXPECT_NEAR(p.y, 10.0, 0.5 + 1e-6);
+}
+
+TEST(Realize, MonitorWithoutRangeIsInvalidInputAtTheTask) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {1, 0});
+  b.Monitor("m1", "v1", "t1", std::nullopt);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_FALSE(r);
+  EXPECT_EQ(r.status, RealizeStatus::kInvalidInput);
+  EXPECT_EQ(r.error.location.line, 1);
+  EXPECT_NE(r.error.ToString().find("<test>:1:3"), std::string::npos)
+      << r.error.ToString();
+  EXPECT_NE(r.error.message.find("range"), std::string::npos);
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{0, 0}));
+}
+
+TEST(Realize, InvalidOptionsAreRejected) {
+  RealizeOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error));
+  options.max_starts = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("max_starts"), std::string::npos);
+  Builder b;
+  b.Robot("v1", Vec2{0, 0});
+  EXPECT_EQ(Realize(b.scenario(), options, nullptr).status,
+            RealizeStatus::kInvalidInput);
+}
+
+TEST(Realize, KeepsRobotsApartAndInsideTheWorkspace) {
+  Builder b;
+  b.Workspace({0, 0}, {10, 10});
+  b.Robot("v1", Vec2{5, 5}).Robot("v2", Vec2{5, 5}).Robot("v3", Vec2{5.2, 5});
+  b.Robot("v4", Vec2{-3, 12});
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  const Vec2 p1 = r.positions.at("v1"), p2 = r.positions.at("v2");
+  EXPECT_GE(Norm(p1 - p2), 1.0 - 1e-9);
+  const Vec2 p4 = r.positions.at("v4");
+  EXPECT_GE(p4.x, 0.5 - 1e-9);
+  EXPECT_LE(p4.y, 9.5 + 1e-9);
+  int separations = 0;
+  for (const ConstraintReport& c : r.constraints) separations += c.kind == "separation";
+  EXPECT_EQ(separations, 4);
+}
+
+TEST(Realize, RobotWithoutStartBeginsAtTheWorkspaceCentre) {
+  Builder b;
+  b.Workspace({0, 0}, {20, 10}).Robot("v1", std::nullopt);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{10, 5}));
+}
+
+TEST(Realize, CentroidOfFixedMembersOffItsPointIsProvenInfeasible) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {0, 0}).Target("t2", {4, 0});
+  b.Centroid("c1", {"t1", "t2"}, "", Vec2{0, 5}, 0.1);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_NE(r.reason.find("c1"), std::string::npos);
+}
+
+TEST(Realize, InconsistentValuesAreProvenInfeasible) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}, 0.0).Target("t1", {0, 0});
+  b.Raw("x1", "G(v1)", Vec2{1, 0}).Raw("x2", "R(v1, t1)", Vec2{5, 5});
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_NE(r.reason.find("x1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("x2"), std::string::npos) << r.reason;
+}
+
+TEST(Realize, TargetInsideAnObstacleCannotBeSeen) {
+  Builder b;
+  b.Robot("v1", Vec2{-5, 0}).Target("t1", {2, 2}).Box("rock", {0, 0}, {4, 4});
+  b.Monitor("m1", "v1", "t1", 10.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_NE(r.reason.find("rock"), std::string::npos) << r.reason;
+}
+
+TEST(Realize, PrefersSmallMovement) {
+  // Already within range and in sight: the robot stays (nearly) put.
+  Builder b;
+  b.Robot("v1", Vec2{3, 0}).Target("t1", {0, 0});
+  b.Monitor("m1", "v1", "t1", 5.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r);
+  EXPECT_LE(Norm(r.positions.at("v1") - Vec2{3, 0}), 1e-9);
+  // Out of range: it moves to about the range boundary, not further.
+  Builder far;
+  far.Robot("v1", Vec2{30, 0}).Target("t1", {0, 0});
+  far.Monitor("m1", "v1", "t1", 5.0);
+  const Realization f = Realize(far.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(f.positions.at("v1").x, 5.0, 0.05);
+  EXPECT_NEAR(f.positions.at("v1").y, 0.0, 1e-6);
+}
+
+TEST(Realize, SameInputsGiveSameOutput) {
+  Builder b;
+  b.Workspace({0, 0}, {100, 100});
+  for (int i = 0; i < 8; ++i) {
+    b.Robot("v" + std::to_string(i), Vec2{10.0 + 3 * i, 10.0 + (i % 3)});
+  }
+  b.Target("t1", {60, 60}).Target("t2", {80, 20}).Box("wall", {40, 30}, {45, 70});
+  b.Monitor("m1", "v0", "t1", 6.0).Monitor("m2", "v1", "t2", 6.0);
+  b.Centroid("c1", {"v2", "v3", "v4"}, "t1", std::nullopt, 0.5);
+  b.Relay("r1", "v5", "v0", "v1", 40.0);
+  const Realization first = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  const Realization second = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(first, second);
+  std::ostringstream a, c;
+  a << first;
+  c << second;
+  EXPECT_EQ(a.str(), c.str());
+  EXPECT_EQ(RenderSvg(b.scenario(), first), RenderSvg(b.scenario(), second));
+}
+
+TEST(Realize, WarmStartResolvesAfterTargetsMove) {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Robot("v2", Vec2{5, 0}).Target("t1", {10, 10});
+  b.Box("wall", {4, 4}, {6, 12});
+  b.Monitor("m1", "v1", "t1", 4.0).Monitor("m2", "v2", "t1", 4.0);
+  const Realization first = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(first) << first;
+  b.mutable_scenario().targets[0].position = Vec2{10.5, 10.2};
+  RealizeSummary summary;
+  const Realization second =
+      Realize(b.scenario(), RealizeOptions{}, first, &summary);
+  ASSERT_TRUE(second) << second;
+  EXPECT_EQ(summary.starts_tried, 1);
+  EXPECT_LE(Norm(second.positions.at("v1") - first.positions.at("v1")), 2.0);
+}
+
+TEST(Realize, ReportsEveryConstraintKindWithDetails) {
+  Builder b;
+  b.Workspace({-50, -50}, {50, 50});
+  b.Robot("v1", Vec2{0, 0}).Robot("v2", Vec2{10, 0}).Robot("v3", Vec2{0, 10});
+  b.Target("t1", {20, 20}).Box("rock", {30, 30}, {35, 35});
+  b.Monitor("m1", "v1", "t1", 5.0);
+  b.Centroid("c1", {"v2", "v3"}, "", Vec2{0, 0}, std::nullopt);
+  b.Relay("r1", "v3", "v1", "t1", 30.0);
+  b.Raw("x1", "R(v2, v3)", Vec2{4, 0});
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  for (const char* kind : {"range", "sight", "centroid", "relay_range",
+                           "relay_sight", "value", "clearance", "separation",
+                           "workspace"}) {
+    bool found = false;
+    for (const ConstraintReport& c : r.constraints) {
+      if (c.kind == kind) {
+        found = true;
+        EXPECT_FALSE(c.detail.empty());
+      }
+    }
+    EXPECT_TRUE(found) << kind;
+  }
+  // Default centroid tolerance: 1e-3 of the workspace diagonal.
+  const ConstraintReport* centroid = Find(r, "c1", "centroid");
+  EXPECT_LE(centroid->margin, 1e-3 * std::sqrt(2.0) * 100 + 1e-12);
+  EXPECT_LE(std::abs(Find(r, "x1", "value")->margin), 1e-9);
+}
+
+// Random raw settings: values chosen at random (fixed seed).  Symbolically
+// compatible ones are realized to 1e-9; incompatible ones are not.
+TEST(Realize, RandomRawInstancesAgreeWithTheSymbolicVerdict) {
+  std::mt19937 rng(20240601);
+  std::uniform_real_distribution<double> value(-10.0, 10.0);
+  const std::vector<std::string> robots = {"v1", "v2", "v3", "v4"};
+  const std::vector<std::string> targets = {"t1", "t2"};
+  int compatible = 0, incompatible = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Builder b;
+    for (const std::string& r : robots) b.Robot(r, Vec2{value(rng), value(rng)}, 0.0);
+    for (const std::string& t : targets) b.Target(t, {value(rng), value(rng)});
+    const int tasks = 1 + static_cast<int>(rng() % 6);
+    for (int k = 0; k < tasks; ++k) {
+      std::vector<std::string> pool = robots;
+      std::shuffle(pool.begin(), pool.end(), rng);
+      std::string instance;
+      switch (rng() % 5) {
+        case 0: instance = "G(" + pool[0] + ")"; break;
+        case 1: instance = "R(" + pool[0] + ", " + pool[1] + ")"; break;
+        case 2: instance = "R(" + pool[0] + ", " + targets[rng() % 2] + ")"; break;
+        case 3: instance = "C2(" + pool[0] + ", " + pool[1] + ")"; break;
+        default: instance = "C3(" + pool[0] + ", " + pool[1] + ", " + pool[2] + ")";
+      }
+      b.Raw("x" + std::to_string(k), instance, Vec2{value(rng), value(rng)});
+    }
+    const bool symbolic = static_cast<bool>(Check(b.scenario(), CheckOptions{}));
+    const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+    if (symbolic) {
+      ++compatible;
+      EXPECT_TRUE(r) << "trial " << trial << "\n" << r;
+      for (const ConstraintReport& c : r.constraints) {
+        if (c.kind == "value") EXPECT_LE(-c.margin, 1e-9) << c;
+      }
+      EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleRealized);
+    } else {
+      ++incompatible;
+      EXPECT_FALSE(r) << "trial " << trial << "\n" << r;
+      EXPECT_EQ(r.cross_check, CrossCheck::kIncompatibleNotRealized);
+    }
+  }
+  EXPECT_GT(compatible, 5);
+  EXPECT_GT(incompatible, 5);
+}
+
+TEST(Realize, ManyRobotsUseTheSparseSolverAndOnlyNearPairs) {
+  Builder b;
+  b.Workspace({0, 0}, {400, 400});
+  for (int i = 0; i < 100; ++i) {
+    b.Robot("v" + std::to_string(i), Vec2{20.0 + 36 * (i % 10), 20.0 + 36 * (i / 10)});
+  }
+  for (int i = 0; i < 20; ++i) {
+    const std::string t = "t" + std::to_string(i);
+    b.Target(t, {30.0 + 36 * (i % 10), 30.0 + 72 * (i / 10)});
+    b.Monitor("m" + std::to_string(i), "v" + std::to_string(5 * i), t, 5.0);
+  }
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.linear_solver, "SPARSE_NORMAL_CHOLESKY");
+  EXPECT_LT(summary.separation_pairs, 100 * 99 / 2 / 10);
+}
+
+TEST(RenderSvg, DrawsAStandaloneLegendedPictureWithViolationsInRed) {
+  Builder b;
+  b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
+  b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
+  b.Monitor("m1", "v1", "t1", 30.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  const std::string svg = RenderSvg(b.scenario(), r);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("legend"), std::string::npos);
+  EXPECT_NE(svg.find("scale"), std::string::npos);
+  EXPECT_NE(svg.find("#d62728"), std::string::npos);  // Violated: red.
+  EXPECT_NE(svg.find("house"), std::string::npos);
+  EXPECT_NE(svg.find("fill-rule=\"evenodd\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mtmr

@@ -1,0 +1,83 @@
+// Every setting of tests/data/symbolic.jsonl (copied from
+// ../shared/cases/symbolic.jsonl) by both checkers, with witnesses verified.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "test_util.h"
+
+namespace mtmr {
+namespace {
+
+struct Case {
+  int line;
+  Scenario scenario;
+  bool compatible;
+};
+
+std::vector<Case> LoadCases() {
+  std::ifstream in(std::string(MTMR_TEST_DATA) + "/symbolic.jsonl");
+  std::vector<Case> cases;
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    const nlohmann::json j = nlohmann::json::parse(text);
+    cases.push_back({line,
+                     testing::RawScenario(j["robots"], j["targets"], j["tasks"]),
+                     j["compatible"].get<bool>()});
+  }
+  return cases;
+}
+
+const std::vector<Case>& Cases() {
+  static const std::vector<Case> cases = LoadCases();
+  return cases;
+}
+
+TEST(SymbolicCases, FileHoldsTwoHundredSettings) { EXPECT_EQ(Cases().size(), 200u); }
+
+TEST(SymbolicCases, ExactCheckerMatchesEveryKnownVerdict) {
+  for (const Case& c : Cases()) {
+    const CheckResult r = Check(c.scenario, CheckOptions{});
+    EXPECT_EQ(r.compatible(), c.compatible) << "line " << c.line;
+    if (!r.compatible()) {
+      ASSERT_TRUE(r.exact_witness.has_value()) << "line " << c.line;
+      EXPECT_TRUE(testing::ExactWitnessHolds(c.scenario, *r.exact_witness)) << "line " << c.line;
+    }
+  }
+}
+
+TEST(SymbolicCases, GraphCheckerMatchesEveryKnownVerdict) {
+  CheckOptions options;
+  options.method = CheckMethod::kGraph;
+  for (const Case& c : Cases()) {
+    const CheckResult r = Check(c.scenario, options);
+    EXPECT_EQ(r.verdict, c.compatible ? Verdict::kCompatible : Verdict::kIncompatible)
+        << "line " << c.line;
+    if (r.verdict == Verdict::kIncompatible) {
+      ASSERT_TRUE(r.graph_witness.has_value());
+      EXPECT_TRUE(testing::GraphWitnessHolds(c.scenario, *r.graph_witness)) << "line " << c.line;
+    }
+  }
+}
+
+TEST(SymbolicCases, GraphCheckerWithEnvironmentNodesGivesTheSameVerdicts) {
+  CheckOptions options;
+  options.method = CheckMethod::kGraph;
+  options.graph_environment_nodes = true;
+  for (const Case& c : Cases()) {
+    const CheckResult r = Check(c.scenario, options);
+    EXPECT_EQ(r.compatible(), c.compatible) << "line " << c.line;
+  }
+}
+
+TEST(SymbolicCases, BothMethodsNeverDisagree) {
+  CheckOptions options;
+  options.method = CheckMethod::kBoth;
+  for (const Case& c : Cases()) EXPECT_FALSE(Check(c.scenario, options).disagreement) << c.line;
+}
+
+}  // namespace
+}  // namespace mtmr
