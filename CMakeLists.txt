@@ -26,13 +26,12 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(geometry)
 add_subdirectory(core)
-# realize/ and render/ land with the numeric stage.
-if(EXISTS ${PROJECT_SOURCE_DIR}/realize/CMakeLists.txt)
-  add_subdirectory(realize)
-endif()
-if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+# Optional modules, each a folder with its own CMakeLists.txt, in dependency order.
+foreach(module realize render experiments sim lmcp)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(apps)
 
 if(MTMR_BUILD_TESTS)

@@ -1,4 +1,9 @@
-// Subcommands beyond check and rules, each in its own apps/*_command.cc.
+// Subcommands register themselves: each apps/*_command.cc defines a function
+// that adds its subcommand to the CLI11 app, and registers it with a static
+// CommandRegistration.  mtmr.cc calls AddRegisteredCommands once.
+//
+//   namespace { void AddFoo(CLI::App& app, int* status) { ... } }
+//   static const mtmr::CommandRegistration kFoo("foo", &AddFoo);
 #ifndef MTMR_APPS_COMMANDS_H_
 #define MTMR_APPS_COMMANDS_H_
 
@@ -6,9 +11,16 @@
 
 namespace mtmr {
 
-// Registers the remaining subcommands on `app`; each stores its exit status
-// in *status when it runs.
-void AddCommands(CLI::App& app, int* status);
+// Adds one subcommand; the subcommand's callback stores its exit status in
+// *status (0 success, 1 negative answer, 2 invalid input or usage).
+using AddCommandFunction = void (*)(CLI::App& app, int* status);
+
+struct CommandRegistration {
+  CommandRegistration(const char* name, AddCommandFunction add);
+};
+
+// Adds every registered subcommand, in name order (deterministic help text).
+void AddRegisteredCommands(CLI::App& app, int* status);
 
 }  // namespace mtmr
 

@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   list->add_option("--domain", list_domain, "domain file (default: the builtin uav domain)");
   list->callback([&] { status = mtmr::RunRulesList(list_domain); });
 
-  mtmr::AddCommands(app, &status);
+  mtmr::AddRegisteredCommands(app, &status);
 
   try {
     app.parse(argc, argv);

@@ -5,21 +5,9 @@ configure_file(builtin_domains.cc.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_domains
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/data/domains/uav.yaml)
 
-add_library(mtmr_core STATIC
-  check.cc
-  dense_rational.cc
-  domain.cc
-  error.cc
-  exact_checker.cc
-  graph_checker.cc
-  incremental.cc
-  info.cc
-  row_echelon.cc
-  scenario.cc
-  scenario_writer.cc
-  semantics.cc
-  yaml_input.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_domains.cc)
+# Every core/*.cc belongs to the library (new components just add a file).
+file(GLOB MTMR_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(mtmr_core STATIC ${MTMR_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_domains.cc)
 target_include_directories(mtmr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtmr_core
   PUBLIC PkgConfig::GMPXX

@@ -462,10 +462,23 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
               (c.kind != Kind::kSight && c.kind != Kind::kRelaySight)) {
             continue;
           }
-          seeds[i] = map.SeedsSeeing(c.other.point, c.range,
-                                     model.radius[i] + model.solve_margin,
+          const double clearance = model.radius[i] + model.solve_margin;
+          seeds[i] = map.SeedsSeeing(c.other.point, c.range, clearance,
                                      model.start[i], options.max_starts - 1,
                                      model.bounds_min, model.bounds_max);
+          // The obstacle-free disk of radius sd(q) around q sees q; its point
+          // nearest the start with room for the robot is a valid viewpoint
+          // even where the sampled seeds miss a small room.
+          const double sd = map.SignedDistance(c.other.point, nullptr, nullptr);
+          const double reach = std::min(c.range, sd - clearance);
+          if (reach >= 0.0 &&
+              static_cast<int>(seeds[i].size()) < options.max_starts - 1) {
+            const Vec2 away = model.start[i] - c.other.point;
+            const double norm = Norm(away);
+            seeds[i].push_back(norm > reach
+                                   ? c.other.point + (reach / norm) * away
+                                   : model.start[i]);
+          }
           break;
         }
       }

@@ -17,7 +17,8 @@ gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
 
-include(geometry_tests.cmake)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realize_tests.cmake AND TARGET mtmr_realize)
-  include(realize_tests.cmake)
-endif()
+# Each module registers its tests in tests/<module>_tests.cmake.
+file(GLOB MTMR_MODULE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cmake)
+foreach(module_tests ${MTMR_MODULE_TESTS})
+  include(${module_tests})
+endforeach()

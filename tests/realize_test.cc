@@ -446,7 +446,9 @@ TEST(Realize, RandomRawInstancesAgreeWithTheSymbolicVerdict) {
       ++compatible;
       EXPECT_TRUE(r) << "trial " << trial << "\n" << r;
       for (const ConstraintReport& c : r.constraints) {
-        if (c.kind == "value") EXPECT_LE(-c.margin, 1e-9) << c;
+        if (c.kind == "value") {
+          EXPECT_LE(-c.margin, 1e-9) << c;
+        }
       }
       EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleRealized);
     } else {

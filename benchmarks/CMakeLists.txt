@@ -1,0 +1,8 @@
+add_executable(check_benchmark check_benchmark.cc)
+target_link_libraries(check_benchmark PRIVATE mtmr_core benchmark::benchmark_main)
+
+# Each module registers its benchmarks in benchmarks/<module>_benchmarks.cmake.
+file(GLOB MTMR_MODULE_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmarks.cmake)
+foreach(module_benchmarks ${MTMR_MODULE_BENCHMARKS})
+  include(${module_benchmarks})
+endforeach()
