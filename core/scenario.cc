@@ -53,6 +53,11 @@ namespace {
 
 using internal::YamlReader;
 
+// "task m1" for a named task; a default id already reads "task 3".
+std::string TaskName(const std::string& id) {
+  return id.rfind("task ", 0) == 0 ? id : "task " + id;
+}
+
 class ScenarioReader {
  public:
   ScenarioReader(const std::string& file) : reader_(file) {}
@@ -212,10 +217,11 @@ class ScenarioReader {
       geometry::PolygonWithHoles shape{obstacle.polygon, obstacle.holes};
       geometry::PolygonProblem problem;
       if (!geometry::ValidatePolygon(shape, &problem)) {
-        YAML::Node where = problem.ring < 0 ? polygon : hole_nodes[problem.ring];
-        if (problem.vertex >= 0 && problem.vertex < static_cast<int>(where.size()))
-          where = where[problem.vertex];
-        reader_.Fail(where, "obstacle " + obstacle.id + ": " + problem.message);
+        const YAML::Node ring = problem.ring < 0 ? polygon : hole_nodes[problem.ring];
+        const bool has_vertex =
+            problem.vertex >= 0 && problem.vertex < static_cast<int>(ring.size());
+        reader_.Fail(has_vertex ? ring[problem.vertex] : ring,
+                     "obstacle " + obstacle.id + ": " + problem.message);
       }
       scenario->obstacles.push_back(obstacle);
     }
@@ -237,10 +243,10 @@ class ScenarioReader {
     const Domain& domain = *domain_;
     const int t = domain.FindType(type);
     if (t < 0)
-      reader_.Fail(where, "task " + task_id + " needs information type " + type +
+      reader_.Fail(where, TaskName(task_id) + " needs information type " + type +
                               ", which domain '" + domain.name + "' does not declare");
     if (domain.types[t].arity() != static_cast<int>(referents.size()))
-      reader_.Fail(where, "task " + task_id + " needs type " + type + " with " +
+      reader_.Fail(where, TaskName(task_id) + " needs type " + type + " with " +
                               std::to_string(referents.size()) + " referents, but the domain's " +
                               type + " takes " + std::to_string(domain.types[t].arity()));
     return Instance{type, std::move(referents)};
@@ -255,10 +261,13 @@ class ScenarioReader {
 
   Constraint RawConstraint(const YAML::Node& node, const std::string& task_id) {
     Constraint constraint;
-    YAML::Node text_node = node;
+    // yaml-cpp's Node::operator= writes through to the referenced node: use
+    // reset() to re-point a handle.
+    YAML::Node text_node;
+    text_node.reset(node);
     if (node.IsMap()) {
       reader_.ExpectKeys(node, {"instance", "value"}, "constraint");
-      text_node = reader_.Require(node, "instance", "constraint");
+      text_node.reset(reader_.Require(node, "instance", "constraint"));
       const YAML::Node value = YamlReader::Get(node, "value");
       if (value.IsDefined()) constraint.value = reader_.Point(value, "value");
     }
@@ -267,6 +276,7 @@ class ScenarioReader {
     std::string problem;
     int column = 0;
     std::optional<Instance> instance = Instance::Parse(text, &problem, &column);
+    (void)task_id;
     if (!instance) {
       Location at = constraint.location;
       // A quoted scalar's mark is at its opening quote.
@@ -307,7 +317,7 @@ class ScenarioReader {
         reader_.Fail(id.IsDefined() ? id : node, "task id '" + task.id + "' is used twice");
       const YAML::Node type = YamlReader::Get(node, "type");
       const std::string type_name = type.IsDefined() ? reader_.String(type, "task type") : "raw";
-      const std::string what = "task " + task.id;
+      const std::string what = id.IsDefined() ? "task " + task.id : task.id;
       if (type_name == "monitor") {
         task.type = TaskType::kMonitor;
         reader_.ExpectKeys(node, {"id", "type", "robot", "target", "range", "line_of_sight"}, what);
@@ -399,7 +409,7 @@ class ScenarioReader {
       const Constraint& c = task.constraints[i];
       for (size_t j = 0; j < i; ++j)
         if (task.constraints[j].instance == c.instance)
-          reader_.FailAt(c.location, "task " + task.id + ": constraint '" +
+          reader_.FailAt(c.location, TaskName(task.id) + ": constraint '" +
                                          c.instance.ToString() + "' is listed twice");
       if (rows[i].empty()) continue;  // An environment fact: never conflicts.
       internal::DenseRow dense(columns.size());
@@ -408,7 +418,7 @@ class ScenarioReader {
       if (internal::InSpan(kept, dense)) {
         std::string others;
         for (const std::string& k : kept_text) others += (others.empty() ? "" : ", ") + k;
-        reader_.FailAt(c.location, "task " + task.id + " is over-specified: constraint '" +
+        reader_.FailAt(c.location, TaskName(task.id) + " is over-specified: constraint '" +
                                        c.instance.ToString() + "' is implied by " + others +
                                        " (and the environment)");
       }

@@ -154,6 +154,9 @@ class Solver {
         static_cast<int>(model_.ids.size()) <= options_.dense_robot_limit;
     options.linear_solver_type =
         dense ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+    // Eigen's sparse Cholesky: CHOLMOD's OpenMP BLAS threads cost more than
+    // they gain on these small blocks (docs/realize.md, "Performance").
+    options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
     options.max_num_iterations = options_.max_iterations;
     options.function_tolerance = first_phase ? 1e-8 : 1e-14;
     options.gradient_tolerance = 1e-16;
@@ -163,6 +166,7 @@ class Solver {
     options.minimizer_progress_to_stdout = false;
     ceres::Solver::Summary ceres_summary;
     ceres::Solve(options, &problem_, &ceres_summary);
+    if (getenv("MTMR_REALIZE_DEBUG")) fprintf(stderr, "phase%d: %s\n", first_phase ? 1 : 2, ceres_summary.BriefReport().c_str());
     if (summary->solves == 0) summary->initial_cost = ceres_summary.initial_cost;
     ++summary->solves;
     summary->iterations += static_cast<int>(ceres_summary.iterations.size());
