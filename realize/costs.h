@@ -118,17 +118,28 @@ class SeparationCost : public ceres::SizedCostFunction<1, 2, 2> {
   double need_;
 };
 
-// Clearance: hinge on radius + margin - SignedDistance(p).
+// Clearance: hinge on radius + margin - SignedDistance(p).  SignedDistance
+// is 1-Lipschitz, so while p stays within sd(c) - need of the last queried
+// point c the hinge is exactly zero and the query is skipped.  (The cache is
+// per residual block; Ceres never evaluates one block concurrently.)
 class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
  public:
   ClearanceCost(const geometry::ObstacleMap* map, double need)
       : map_(map), need_(need) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    const Vec2 p = ToVec2(parameters[0]);
+    if (have_cache_ && Norm(p - cached_point_) < cached_slack_) {
+      residuals[0] = 0.0;
+      SetJacobian(jacobians, 0, 1, Vec2{});
+      return true;
+    }
     Vec2 gradient;
-    const double sd = map_->SignedDistance(ToVec2(parameters[0]), &gradient,
-                                           nullptr);
+    const double sd = map_->SignedDistance(p, &gradient, nullptr);
     const double g = need_ - sd;
+    have_cache_ = true;
+    cached_point_ = p;
+    cached_slack_ = -g;
     residuals[0] = g > 0.0 ? g : 0.0;
     SetJacobian(jacobians, 0, 1, g > 0.0 ? -1.0 * gradient : Vec2{});
     return true;
@@ -137,6 +148,9 @@ class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
  private:
   const geometry::ObstacleMap* map_;
   double need_;
+  mutable bool have_cache_ = false;
+  mutable Vec2 cached_point_;
+  mutable double cached_slack_ = 0.0;
 };
 
 // Sight: SightViolation(a, b) + margin while blocked, 0 once clear.  The

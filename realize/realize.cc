@@ -157,8 +157,9 @@ class Solver {
     // Eigen's sparse Cholesky: CHOLMOD's OpenMP BLAS threads cost more than
     // they gain on these small blocks (docs/realize.md, "Performance").
     options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-    options.max_num_iterations = options_.max_iterations;
-    options.function_tolerance = first_phase ? 1e-8 : 1e-14;
+    options.max_num_iterations =
+        first_phase ? options_.movement_iterations : options_.max_iterations;
+    options.function_tolerance = first_phase ? 1e-6 : 1e-14;
     options.gradient_tolerance = 1e-16;
     options.parameter_tolerance = first_phase ? 1e-10 : 1e-14;
     options.num_threads = options_.num_threads;
@@ -166,7 +167,6 @@ class Solver {
     options.minimizer_progress_to_stdout = false;
     ceres::Solver::Summary ceres_summary;
     ceres::Solve(options, &problem_, &ceres_summary);
-    if (getenv("MTMR_REALIZE_DEBUG")) fprintf(stderr, "phase%d: %s\n", first_phase ? 1 : 2, ceres_summary.BriefReport().c_str());
     if (summary->solves == 0) summary->initial_cost = ceres_summary.initial_cost;
     ++summary->solves;
     summary->iterations += static_cast<int>(ceres_summary.iterations.size());
@@ -266,6 +266,7 @@ bool RealizeOptions::IsValid(std::string* error) const {
   }
   if (max_starts < 1) return fail("max_starts must be >= 1");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (movement_iterations < 1) return fail("movement_iterations must be >= 1");
   if (!(separation_cutoff < 0.0 || std::isfinite(separation_cutoff))) {
     return fail("separation_cutoff must be finite (or negative for automatic)");
   }

@@ -1,1 +1,83 @@
+// Domain files: the shipped uav domain and rule validation on load.
 #include <gtest/gtest.h>
+
+#include "mtmr/info.h"
+
+namespace mtmr {
+namespace {
+
+const std::string kUav = std::string(MTMR_SOURCE_DIR) + "/data/domains/uav.yaml";
+
+TEST(Domain, ShippedUavFileDeclaresThePapersTypes) {
+  Error error;
+  std::optional<Domain> uav = LoadDomain(kUav, &error);
+  ASSERT_TRUE(uav) << error;
+  std::vector<std::string> names;
+  for (const InfoType& t : uav->types) names.push_back(t.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"G", "R", "C2", "C3", "M"}));
+  EXPECT_EQ(uav->types[4].coefficients,
+            (std::vector<Fraction>{{1, 2}, {1, 2}, {-1, 1}}));  // M(a, b, c)
+}
+
+TEST(Domain, ShippedRulesAreExactlyTheDerivedRuleSet) {
+  // Reproducibility: `mtmr rules derive --domain data/domains/uav.yaml`
+  // regenerates the file's rule list.
+  Error error;
+  std::optional<Domain> uav = LoadDomain(kUav, &error);
+  ASSERT_TRUE(uav) << error;
+  EXPECT_EQ(uav->rules, DeriveRules(uav->types, DeriveRulesOptions{}));
+}
+
+TEST(Domain, BuiltinDomainIsTheShippedFile) {
+  Error error;
+  std::optional<Domain> uav = LoadDomain(kUav, &error);
+  ASSERT_TRUE(uav) << error;
+  EXPECT_EQ(BuiltinUavDomain().types, uav->types);
+  EXPECT_EQ(BuiltinUavDomain().rules, uav->rules);
+}
+
+TEST(Domain, InvalidRuleIsAnErrorNamingTheRuleAndItsLine) {
+  Error error;
+  std::optional<Domain> d = ParseDomain(
+      "name: d\ntypes:\n  - {name: G, coefficients: [1]}\n  - {name: R, coefficients: [1, -1]}\n"
+      "rules:\n  - \"G(X) + R(Y, X) => G(Y)\"\n  - \"G(X) + R(X, Y) + G(Y) => G(Y)\"\n",
+      "d.yaml", &error);
+  ASSERT_FALSE(d);
+  EXPECT_EQ(error.location.line, 7);
+  EXPECT_NE(error.message.find("rule 'G(X) + R(X, Y) + G(Y) => G(Y)'"), std::string::npos) << error;
+}
+
+TEST(Domain, NonMinimalRuleIsRejected) {
+  Error error;
+  EXPECT_FALSE(ParseDomain(
+      "types:\n  - {name: G, coefficients: [1]}\n  - {name: R, coefficients: [1, -1]}\n"
+      "rules: [\"G(X) + G(Y) + G(Z) => R(X, Y)\"]\n",
+      "d.yaml", &error));
+  EXPECT_NE(error.message.find("not minimal"), std::string::npos) << error;
+}
+
+TEST(Domain, BadTypesAreLocated) {
+  Error error;
+  EXPECT_FALSE(ParseDomain("types:\n  - {name: G, coefficients: [0]}\n", "d.yaml", &error));
+  EXPECT_EQ(error.location.line, 2);
+  EXPECT_FALSE(ParseDomain("types:\n  - {name: G, coefficients: [x]}\n", "d.yaml", &error));
+  EXPECT_NE(error.message.find("fraction"), std::string::npos);
+  EXPECT_FALSE(ParseDomain("types:\n  - {name: G, coefficients: [1]}\n  - {name: G, coefficients: [1]}\n",
+                           "d.yaml", &error));
+  EXPECT_NE(error.message.find("declared twice"), std::string::npos);
+  EXPECT_FALSE(ParseDomain("types: []\n", "d.yaml", &error));
+}
+
+TEST(Domain, DeriveRulesKeyBuildsTheCompleteSet) {
+  Error error;
+  std::optional<Domain> d = ParseDomain(
+      "types:\n  - {name: G, coefficients: [1]}\n  - {name: R, coefficients: [1, -1]}\n"
+      "derive_rules: {max_premises: 2, max_variables: 3}\n",
+      "d.yaml", &error);
+  ASSERT_TRUE(d) << error;
+  EXPECT_EQ(d->rules, DeriveRules(d->types, DeriveRulesOptions{2, 3}));
+  EXPECT_FALSE(d->rules.empty());
+}
+
+}  // namespace
+}  // namespace mtmr

@@ -1,4 +1,10 @@
-# The numeric stage and its SVG picture (issue 3).
-add_executable(realize_test ${CMAKE_CURRENT_LIST_DIR}/realize_test.cc)
-target_link_libraries(realize_test PRIVATE mtmr_realize mtmr_render GTest::gtest_main)
+# The numeric stage, its SVG picture and the `mtmr realize` command (issue 3).
+add_executable(realize_test
+  ${CMAKE_CURRENT_LIST_DIR}/realize_test.cc
+  ${PROJECT_SOURCE_DIR}/apps/realize_command.cc
+  ${PROJECT_SOURCE_DIR}/apps/commands.cc)
+target_include_directories(realize_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_test PRIVATE
+  mtmr_realize mtmr_render CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(realize_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(realize_test DISCOVERY_TIMEOUT 60)

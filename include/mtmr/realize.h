@@ -50,7 +50,12 @@ struct RealizeOptions {
   // starts or initial_positions, the others from sight seeds of monitored
   // targets).  Default 4.  Must be >= 1.
   int max_starts = 4;
-  // Ceres iterations per phase.  Default 100.  Must be >= 1.
+  // Ceres iterations of the first phase (movement term on): it only chooses
+  // where among the feasible positions to go, so it stops early.  Default 30.
+  // Must be >= 1.
+  int movement_iterations = 30;
+  // Ceres iterations of the second phase (hard constraints only) and of each
+  // later pair round.  Default 100.  Must be >= 1.
   int max_iterations = 100;
   // Pairwise separation: a pair of robots enters the problem only when their
   // centres are closer than the sum of their radii plus this cutoff (metres);

@@ -1,0 +1,628 @@
+#include "mtmr/assignment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+#include "core/expects.h"
+#include "mtmr/incremental.h"
+#include "mtmr/info.h"
+
+namespace mtmr {
+
+using internal::Expects;
+
+namespace {
+
+std::ostream& PrintIndices(std::ostream& os, const std::vector<int>& indices) {
+  os << "{";
+  for (size_t i = 0; i < indices.size(); ++i) os << (i ? ", " : "") << indices[i];
+  return os << "}";
+}
+
+// Every k-subset of {0, ..., n-1}, increasing within, lexicographic overall.
+std::vector<std::vector<int>> Combinations(int n, int k) {
+  std::vector<std::vector<int>> all;
+  if (k > n || k <= 0) return all;
+  std::vector<int> current(k);
+  for (int i = 0; i < k; ++i) current[i] = i;
+  while (true) {
+    all.push_back(current);
+    int i = k - 1;
+    while (i >= 0 && current[i] == n - k + i) --i;
+    if (i < 0) break;
+    ++current[i];
+    for (int j = i + 1; j < k; ++j) current[j] = current[j - 1] + 1;
+  }
+  return all;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<std::string> RobotIds(const Team& team) {
+  std::vector<std::string> ids;
+  for (const Robot& r : team.robots) ids.push_back(r.id);
+  return ids;
+}
+
+std::vector<std::string> TargetIds(const Team& team) {
+  std::vector<std::string> ids;
+  for (const Target& t : team.targets) ids.push_back(t.id);
+  return ids;
+}
+
+Scenario EmptySetting(const Team& team) {
+  Scenario setting;
+  setting.file = "<assignment>";
+  setting.domain = BuiltinUavDomain();
+  setting.robots = team.robots;
+  setting.targets = team.targets;
+  setting.obstacles = team.obstacles;
+  setting.workspace = team.workspace;
+  return setting;
+}
+
+}  // namespace
+
+const char* OfferKindName(OfferKind kind) {
+  switch (kind) {
+    case OfferKind::kMonitoring: return "monitoring";
+    case OfferKind::kCentroid: return "centroid";
+  }
+  return "?";
+}
+
+std::ostream& operator<<(std::ostream& os, OfferKind kind) { return os << OfferKindName(kind); }
+
+bool TaskOffer::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = "offer '" + id + "': " + message;
+    return false;
+  };
+  if (id.empty()) return fail("the id is empty");
+  switch (kind) {
+    case OfferKind::kMonitoring:
+      if (coalition_size != 1) return fail("a monitoring offer needs coalition_size 1");
+      if (target.empty()) return fail("a monitoring offer needs a target");
+      if (at_point || tolerance) return fail("at_point/tolerance are for centroid offers");
+      if (range && !(std::isfinite(*range) && *range > 0)) return fail("range must be > 0");
+      break;
+    case OfferKind::kCentroid:
+      if (coalition_size != 2 && coalition_size != 3)
+        return fail("a centroid offer needs coalition_size 2 or 3");
+      if (!target.empty() || range) return fail("target/range are for monitoring offers");
+      if (tolerance && !(std::isfinite(*tolerance) && *tolerance > 0))
+        return fail("tolerance must be > 0");
+      if (at_point && !(std::isfinite(at_point->x) && std::isfinite(at_point->y)))
+        return fail("at_point must be finite");
+      break;
+  }
+  return true;
+}
+
+bool operator==(const TaskOffer& a, const TaskOffer& b) {
+  return a.id == b.id && a.kind == b.kind && a.coalition_size == b.coalition_size &&
+         a.target == b.target && a.range == b.range && a.line_of_sight == b.line_of_sight &&
+         a.at_point == b.at_point && a.tolerance == b.tolerance;
+}
+bool operator!=(const TaskOffer& a, const TaskOffer& b) { return !(a == b); }
+
+std::ostream& operator<<(std::ostream& os, const TaskOffer& offer) {
+  os << offer.id << ": " << offer.kind;
+  if (offer.kind == OfferKind::kCentroid) {
+    os << " C" << offer.coalition_size;
+    if (offer.at_point) os << " at " << *offer.at_point;
+    if (offer.tolerance) os << " tolerance " << *offer.tolerance;
+  } else {
+    os << " " << offer.target;
+    if (offer.range) os << " range " << *offer.range;
+    if (offer.line_of_sight) os << " sight";
+  }
+  return os;
+}
+
+TaskOffer MonitoringOffer(const std::string& id, const std::string& target) {
+  TaskOffer offer;
+  offer.id = id;
+  offer.kind = OfferKind::kMonitoring;
+  offer.coalition_size = 1;
+  offer.target = target;
+  return offer;
+}
+
+TaskOffer CentroidOffer(const std::string& id, int coalition_size) {
+  TaskOffer offer;
+  offer.id = id;
+  offer.kind = OfferKind::kCentroid;
+  offer.coalition_size = coalition_size;
+  return offer;
+}
+
+bool Team::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = "team: " + message;
+    return false;
+  };
+  if (robots.empty()) return fail("no robots");
+  std::set<std::string> ids;
+  for (const Robot& r : robots) {
+    if (r.id.empty()) return fail("a robot id is empty");
+    if (!ids.insert(r.id).second) return fail("id '" + r.id + "' is used twice");
+  }
+  for (const Target& t : targets) {
+    if (t.id.empty()) return fail("a target id is empty");
+    if (!ids.insert(t.id).second) return fail("id '" + t.id + "' is used twice");
+  }
+  return true;
+}
+
+Team MakeTeam(const std::vector<std::string>& robot_ids) {
+  Team team;
+  for (const std::string& id : robot_ids) {
+    Robot robot;
+    robot.id = id;
+    team.robots.push_back(robot);
+  }
+  return team;
+}
+
+void AddTargets(const std::vector<TaskOffer>& offers, Team* team) {
+  std::set<std::string> known;
+  for (const Target& t : team->targets) known.insert(t.id);
+  for (const TaskOffer& offer : offers) {
+    if (offer.kind != OfferKind::kMonitoring || offer.target.empty()) continue;
+    if (!known.insert(offer.target).second) continue;
+    Target target;
+    target.id = offer.target;
+    team->targets.push_back(target);
+  }
+}
+
+const char* AssignmentRuleName(AssignmentRule rule) {
+  switch (rule) {
+    case AssignmentRule::kBaseline: return "baseline";
+    case AssignmentRule::kSynergy: return "synergy";
+    case AssignmentRule::kOptimal: return "optimal";
+  }
+  return "?";
+}
+
+std::optional<AssignmentRule> ParseAssignmentRule(const std::string& name) {
+  for (AssignmentRule rule :
+       {AssignmentRule::kBaseline, AssignmentRule::kSynergy, AssignmentRule::kOptimal})
+    if (name == AssignmentRuleName(rule)) return rule;
+  return std::nullopt;
+}
+
+const char* SettingTestName(SettingTest test) {
+  switch (test) {
+    case SettingTest::kExact: return "exact";
+    case SettingTest::kGraph: return "graph";
+    case SettingTest::kCustom: return "custom";
+  }
+  return "?";
+}
+
+const char* CoalitionPreferenceName(CoalitionPreference preference) {
+  switch (preference) {
+    case CoalitionPreference::kLeastLoaded: return "least-loaded";
+    case CoalitionPreference::kLowestIndex: return "lowest-index";
+  }
+  return "?";
+}
+
+std::optional<CoalitionPreference> ParseCoalitionPreference(const std::string& name) {
+  for (CoalitionPreference p :
+       {CoalitionPreference::kLeastLoaded, CoalitionPreference::kLowestIndex})
+    if (name == CoalitionPreferenceName(p)) return p;
+  return std::nullopt;
+}
+
+bool AssignmentOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = "assignment options: " + message;
+    return false;
+  };
+  if (rule == AssignmentRule::kSynergy && test == SettingTest::kCustom && !custom_test)
+    return fail("test is custom but custom_test is empty");
+  if (max_candidates < 0) return fail("max_candidates must be >= 0");
+  if (max_optimal_nodes < 1) return fail("max_optimal_nodes must be >= 1");
+  std::string graph_error;
+  if (!graph_options.IsValid(&graph_error)) return fail("graph_options: " + graph_error);
+  return true;
+}
+
+bool operator==(const OfferDecision& a, const OfferDecision& b) {
+  return a.offer == b.offer && a.accepted == b.accepted && a.coalition == b.coalition;
+}
+bool operator!=(const OfferDecision& a, const OfferDecision& b) { return !(a == b); }
+
+std::ostream& operator<<(std::ostream& os, const OfferDecision& decision) {
+  os << "offer " << decision.offer << ": ";
+  if (!decision.accepted) return os << "declined";
+  os << "accepted by ";
+  return PrintIndices(os, decision.coalition);
+}
+
+int AssignmentResult::assigned() const { return AssignedAfter(static_cast<int>(decisions.size())); }
+
+int AssignmentResult::AssignedAfter(int offers) const {
+  int n = 0;
+  for (int i = 0; i < offers && i < static_cast<int>(decisions.size()); ++i)
+    n += decisions[i].accepted ? 1 : 0;
+  return n;
+}
+
+std::vector<int> AssignmentResult::Loads(int robots) const {
+  std::vector<int> loads(robots, 0);
+  for (const OfferDecision& d : decisions)
+    for (int r : d.coalition) {
+      Expects(r >= 0 && r < robots, "AssignmentResult::Loads: robot index out of range");
+      ++loads[r];
+    }
+  return loads;
+}
+
+bool operator==(const AssignmentResult& a, const AssignmentResult& b) {
+  return a.decisions == b.decisions;
+}
+bool operator!=(const AssignmentResult& a, const AssignmentResult& b) { return !(a == b); }
+
+std::ostream& operator<<(std::ostream& os, const AssignmentResult& result) {
+  os << result.assigned() << " of " << result.decisions.size() << " offers assigned";
+  for (const OfferDecision& d : result.decisions) os << "\n  " << d;
+  return os;
+}
+
+std::string AssignmentSummary::BriefReport() const {
+  std::ostringstream os;
+  os << assigned << " of " << offers << " offers assigned, " << setting_tests
+     << " setting tests";
+  if (limit_reached) os << " (" << limit_reached << " hit a graph limit)";
+  if (nodes) os << ", " << nodes << " search nodes" << (proven_optimal ? "" : " (limit reached)");
+  os << ", " << seconds << " s";
+  return os.str();
+}
+
+Task MakeTask(const TaskOffer& offer, const Team& team, const std::vector<int>& coalition) {
+  Expects(static_cast<int>(coalition.size()) == offer.coalition_size,
+          "MakeTask: the coalition does not have the offer's size");
+  std::vector<std::string> robots;
+  for (int r : coalition) {
+    Expects(r >= 0 && r < team.size(), "MakeTask: robot index out of range");
+    robots.push_back(team.robots[r].id);
+  }
+  Task task;
+  task.id = offer.id;
+  task.robots = robots;
+  switch (offer.kind) {
+    case OfferKind::kMonitoring: {
+      task.type = TaskType::kMonitor;
+      task.target = offer.target;
+      task.range = offer.range;
+      task.line_of_sight = offer.line_of_sight;
+      Constraint g;
+      g.instance = Instance{"G", {offer.target}};
+      Constraint r;
+      r.instance = Instance{"R", {robots[0], offer.target}};
+      task.constraints = {g, r};
+      break;
+    }
+    case OfferKind::kCentroid: {
+      task.type = TaskType::kCentroid;
+      task.at_point = offer.at_point;
+      task.tolerance = offer.tolerance;
+      Constraint c;
+      c.instance = Instance{"C" + std::to_string(robots.size()), robots};
+      task.constraints = {c};
+      break;
+    }
+  }
+  return task;
+}
+
+Scenario MakeSetting(const Team& team, const std::vector<TaskOffer>& offers,
+                     const AssignmentResult& result) {
+  Scenario setting = EmptySetting(team);
+  for (const OfferDecision& d : result.decisions) {
+    if (!d.accepted) continue;
+    Expects(d.offer >= 0 && d.offer < static_cast<int>(offers.size()),
+            "MakeSetting: decision refers to no offer");
+    setting.tasks.push_back(MakeTask(offers[d.offer], team, d.coalition));
+  }
+  return setting;
+}
+
+// ---------------------------------------------------------------------------
+// The online rules.
+
+struct Assigner::Impl {
+  Impl(const Team& t, const AssignmentOptions& o)
+      : team(t),
+        options(o),
+        checker(BuiltinUavDomain(), RobotIds(t), TargetIds(t)),
+        setting(EmptySetting(t)),
+        loads(t.robots.size(), 0) {
+    for (const Target& target : team.targets) target_ids.insert(target.id);
+  }
+
+  // The coalitions of `size` robots in the order the preference tries them.
+  std::vector<std::vector<int>> Candidates(int size) const {
+    std::vector<std::vector<int>> all = Combinations(team.size(), size);
+    if (options.preference == CoalitionPreference::kLowestIndex) return all;
+    auto key = [&](const std::vector<int>& c) {
+      int busy = 0, total = 0, largest = 0;
+      for (int r : c) {
+        busy += loads[r] > 0 ? 1 : 0;
+        total += loads[r];
+        largest = std::max(largest, loads[r]);
+      }
+      return std::make_tuple(busy, total, largest);
+    };
+    std::stable_sort(all.begin(), all.end(),
+                     [&](const std::vector<int>& a, const std::vector<int>& b) {
+                       return key(a) < key(b);
+                     });
+    return all;
+  }
+
+  bool Acceptable(const Task& task) {
+    ++summary.setting_tests;
+    switch (options.test) {
+      case SettingTest::kExact:
+        return checker.CanAdd(task);
+      case SettingTest::kGraph: {
+        CheckOptions check_options = options.graph_options;
+        check_options.method = CheckMethod::kGraph;
+        setting.tasks.push_back(task);
+        const CheckResult result = Check(setting, check_options);
+        setting.tasks.pop_back();
+        if (result.verdict == Verdict::kLimitReached) ++summary.limit_reached;
+        return result.verdict == Verdict::kCompatible;
+      }
+      case SettingTest::kCustom: {
+        setting.tasks.push_back(task);
+        const bool ok = options.custom_test(setting);
+        setting.tasks.pop_back();
+        return ok;
+      }
+    }
+    return false;
+  }
+
+  void Take(const Task& task, const std::vector<int>& coalition, OfferDecision* decision) {
+    decision->accepted = true;
+    decision->coalition = coalition;
+    for (int r : coalition) ++loads[r];
+    checker.Add(task);
+    setting.tasks.push_back(task);
+  }
+
+  const OfferDecision& Offer(const TaskOffer& offer) {
+    const auto start = std::chrono::steady_clock::now();
+    std::string error;
+    Expects(offer.IsValid(&error), "Assigner::Offer: invalid offer");
+    Expects(offer_ids.insert(offer.id).second, "Assigner::Offer: offer id used twice");
+    Expects(offer.kind != OfferKind::kMonitoring || target_ids.count(offer.target) > 0,
+            "Assigner::Offer: the monitoring target is not one of the team's targets");
+    OfferDecision decision;
+    decision.offer = static_cast<int>(result.decisions.size());
+    const std::vector<std::vector<int>> candidates = Candidates(offer.coalition_size);
+    if (options.rule == AssignmentRule::kBaseline) {
+      for (const std::vector<int>& c : candidates) {
+        if (std::all_of(c.begin(), c.end(), [&](int r) { return loads[r] == 0; })) {
+          Take(MakeTask(offer, team, c), c, &decision);
+          break;
+        }
+      }
+    } else {
+      int tried = 0;
+      for (const std::vector<int>& c : candidates) {
+        if (options.max_candidates > 0 && tried >= options.max_candidates) break;
+        ++tried;
+        const Task task = MakeTask(offer, team, c);
+        if (Acceptable(task)) {
+          Take(task, c, &decision);
+          break;
+        }
+      }
+    }
+    result.decisions.push_back(decision);
+    ++summary.offers;
+    summary.assigned += decision.accepted ? 1 : 0;
+    summary.seconds += SecondsSince(start);
+    return result.decisions.back();
+  }
+
+  Team team;
+  AssignmentOptions options;
+  IncrementalChecker checker;
+  Scenario setting;  // Accepted tasks; used by the graph and custom tests.
+  std::vector<int> loads;
+  std::set<std::string> target_ids;
+  std::set<std::string> offer_ids;
+  AssignmentResult result;
+  AssignmentSummary summary;
+};
+
+Assigner::Assigner(const Team& team, const AssignmentOptions& options) {
+  std::string error;
+  Expects(team.IsValid(&error), "Assigner: invalid team");
+  Expects(options.IsValid(&error), "Assigner: invalid options");
+  Expects(options.rule != AssignmentRule::kOptimal,
+          "Assigner: the optimal rule needs every offer (use Assign)");
+  impl_ = std::make_unique<Impl>(team, options);
+}
+
+Assigner::~Assigner() = default;
+Assigner::Assigner(Assigner&&) noexcept = default;
+Assigner& Assigner::operator=(Assigner&&) noexcept = default;
+
+const OfferDecision& Assigner::Offer(const TaskOffer& offer) { return impl_->Offer(offer); }
+const AssignmentResult& Assigner::result() const { return impl_->result; }
+const std::vector<int>& Assigner::loads() const { return impl_->loads; }
+const AssignmentSummary& Assigner::summary() const { return impl_->summary; }
+
+// ---------------------------------------------------------------------------
+// The optimal rule: branch and bound.
+//
+// Offers of the same kind and size are interchangeable for the symbolic test:
+// a monitoring task's robot row is e_v whatever its target (the target is
+// fixed by the world, NOTES.md), a centroid's row depends on its robots only.
+// So the search fills one group of interchangeable offers after another,
+// choosing each group's coalitions in increasing candidate order (a set, not a
+// sequence), the group's first offers taking them.  Every accepted offer adds
+// one independent robot row, so no setting holds more than (robots) tasks:
+// that and the offers left bound each branch.  Before anything is accepted
+// all robots are alike, so the first coalition taken is the first candidate.
+
+namespace {
+
+class OptimalSearch {
+ public:
+  OptimalSearch(const Team& team, const std::vector<TaskOffer>& offers,
+                const AssignmentOptions& options, AssignmentSummary* summary)
+      : team_(team),
+        offers_(offers),
+        options_(options),
+        summary_(summary),
+        checker_(BuiltinUavDomain(), RobotIds(team), TargetIds(team)) {
+    std::map<std::pair<int, int>, int> group_of;
+    for (int i = 0; i < static_cast<int>(offers.size()); ++i) {
+      const auto key = std::make_pair(static_cast<int>(offers[i].kind), offers[i].coalition_size);
+      auto [it, inserted] = group_of.emplace(key, static_cast<int>(groups_.size()));
+      if (inserted) {
+        Group group;
+        group.candidates = Combinations(team.size(), offers[i].coalition_size);
+        groups_.push_back(std::move(group));
+      }
+      groups_[it->second].offers.push_back(i);
+    }
+    suffix_offers_.assign(groups_.size() + 1, 0);
+    for (int g = static_cast<int>(groups_.size()) - 1; g >= 0; --g)
+      suffix_offers_[g] = suffix_offers_[g + 1] + static_cast<int>(groups_[g].offers.size());
+    global_bound_ = std::min(team.size(), static_cast<int>(offers.size()));
+  }
+
+  AssignmentResult Run() {
+    Search(0, 0);
+    AssignmentResult result;
+    for (int i = 0; i < static_cast<int>(offers_.size()); ++i) {
+      OfferDecision d;
+      d.offer = i;
+      result.decisions.push_back(d);
+    }
+    for (const auto& [offer, coalition] : best_) {
+      result.decisions[offer].accepted = true;
+      result.decisions[offer].coalition = coalition;
+    }
+    summary_->proven_optimal = !stopped_;
+    return result;
+  }
+
+ private:
+  struct Group {
+    std::vector<int> offers;                   // offer indices, in offer order
+    std::vector<std::vector<int>> candidates;  // every coalition of the size
+  };
+
+  bool Done() const { return stopped_ || static_cast<int>(best_.size()) >= global_bound_; }
+
+  void Record() {
+    if (current_.size() > best_.size()) best_ = current_;
+  }
+
+  void Search(int g, int next) { SearchGroup(g, next, 0); }
+
+  // Group g, whose first `taken` offers hold coalitions < `next`; the groups
+  // before g are settled.
+  void SearchGroup(int g, int next, int taken) {
+    if (Done()) return;
+    if (++summary_->nodes > options_.max_optimal_nodes) {
+      stopped_ = true;
+      return;
+    }
+    Record();
+    if (g == static_cast<int>(groups_.size())) return;
+    const int accepted = static_cast<int>(current_.size());
+    const Group& group = groups_[g];
+    const int left_here = static_cast<int>(group.offers.size()) - taken;
+    const int bound =
+        accepted + std::min(team_.size() - accepted, left_here + suffix_offers_[g + 1]);
+    if (bound <= static_cast<int>(best_.size())) return;
+    if (left_here > 0) {
+      const int candidates = static_cast<int>(group.candidates.size());
+      // Before anything is accepted every robot is alike: the first candidate
+      // stands for all.
+      const int last = accepted == 0 ? std::min(next + 1, candidates) : candidates;
+      for (int c = next; c < last && !Done(); ++c) {
+        const int offer = group.offers[taken];
+        const Task task = MakeTask(offers_[offer], team_, group.candidates[c]);
+        ++summary_->setting_tests;
+        if (!checker_.CanAdd(task)) continue;
+        const int handle = checker_.Add(task);
+        current_.emplace_back(offer, group.candidates[c]);
+        SearchGroup(g, c + 1, taken + 1);
+        current_.pop_back();
+        checker_.Remove(handle);
+      }
+    }
+    if (!Done()) SearchGroup(g + 1, 0, 0);
+  }
+
+  const Team& team_;
+  const std::vector<TaskOffer>& offers_;
+  const AssignmentOptions& options_;
+  AssignmentSummary* summary_;
+  IncrementalChecker checker_;
+  std::vector<Group> groups_;
+  std::vector<int> suffix_offers_;  // offers in groups g, g+1, ...
+  int global_bound_ = 0;
+  std::vector<std::pair<int, std::vector<int>>> current_;
+  std::vector<std::pair<int, std::vector<int>>> best_;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+AssignmentResult Assign(const Team& team, const std::vector<TaskOffer>& offers,
+                        const AssignmentOptions& options, AssignmentSummary* summary) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  Expects(team.IsValid(&error), "Assign: invalid team");
+  Expects(options.IsValid(&error), "Assign: invalid options");
+  AssignmentSummary local;
+  AssignmentSummary* s = summary ? summary : &local;
+  *s = AssignmentSummary{};
+  AssignmentResult result;
+  if (options.rule == AssignmentRule::kOptimal) {
+    std::set<std::string> ids, targets;
+    for (const Target& t : team.targets) targets.insert(t.id);
+    for (const TaskOffer& offer : offers) {
+      Expects(offer.IsValid(&error), "Assign: invalid offer");
+      Expects(ids.insert(offer.id).second, "Assign: offer id used twice");
+      Expects(offer.kind != OfferKind::kMonitoring || targets.count(offer.target) > 0,
+              "Assign: the monitoring target is not one of the team's targets");
+    }
+    OptimalSearch search(team, offers, options, s);
+    result = search.Run();
+    s->offers = static_cast<int>(offers.size());
+    s->assigned = result.assigned();
+  } else {
+    Assigner assigner(team, options);
+    for (const TaskOffer& offer : offers) assigner.Offer(offer);
+    result = assigner.result();
+    *s = assigner.summary();
+  }
+  s->seconds = SecondsSince(start);
+  return result;
+}
+
+}  // namespace mtmr
