@@ -41,7 +41,8 @@ struct CompiledRule {
   int variables = 0;
 };
 
-using Footprint = std::vector<int>;  // sorted leaf numbers
+// A set of leaf numbers as a bitset of a fixed number of 64-bit words.
+using Footprint = std::vector<uint64_t>;
 
 struct Node {
   Key key;
@@ -53,7 +54,29 @@ struct Node {
 };
 
 bool IsSubset(const Footprint& a, const Footprint& b) {
-  return std::includes(b.begin(), b.end(), a.begin(), a.end());
+  for (size_t w = 0; w < a.size(); ++w)
+    if (a[w] & ~b[w]) return false;
+  return true;
+}
+
+bool IsEmpty(const Footprint& a) {
+  for (uint64_t w : a)
+    if (w) return false;
+  return true;
+}
+
+Footprint LeafSet(int words, int leaf) {
+  Footprint f(words, 0);
+  if (leaf >= 0) f[leaf / 64] |= uint64_t{1} << (leaf % 64);
+  return f;
+}
+
+std::vector<int> Members(const Footprint& f) {
+  std::vector<int> out;
+  for (size_t w = 0; w < f.size(); ++w)
+    for (int b = 0; b < 64; ++b)
+      if (f[w] >> b & 1) out.push_back(static_cast<int>(w * 64 + b));
+  return out;
 }
 
 // The graph over one set of leaves.  In checking mode (the main graph) a
@@ -66,8 +89,9 @@ class Graph {
   // environment_nodes, instances over uncontrolled entities alone are
   // environment facts (NOTES.md) and are not built as nodes.
   Graph(const std::vector<CompiledRule>& rules, int types, const std::vector<bool>& uncontrolled,
-        bool environment_nodes)
+        bool environment_nodes, int leaves)
       : rules_(rules), types_(types), entities_(static_cast<int>(uncontrolled.size())),
+        words_(std::max(1, (leaves + 63) / 64)),
         uncontrolled_(uncontrolled),
         environment_nodes_(environment_nodes),
         rules_by_type_(types),
@@ -90,7 +114,7 @@ class Graph {
     Node node;
     node.key = key;
     node.leaf = leaf;
-    if (leaf >= 0) node.footprint = {leaf};
+    node.footprint = LeafSet(words_, leaf);
     return Append(std::move(node));
   }
 
@@ -178,26 +202,30 @@ class Graph {
     // application is enumerated once.
     const int limit = static_cast<int>(q) < delta_premise ? delta_begin : delta_end;
     const std::vector<int>* candidates = &by_type_[pattern.type];
+    // The most selective index among the already bound positions.
     for (size_t i = 0; i < pattern.vars.size(); ++i) {
       const int e = (*binding)[pattern.vars[i]];
-      if (e >= 0) {
-        candidates = &by_slot_[Slot(pattern.type, static_cast<int>(i), e)];
-        break;
-      }
+      if (e < 0) continue;
+      const std::vector<int>* slot = &by_slot_[Slot(pattern.type, static_cast<int>(i), e)];
+      if (slot->size() < candidates->size()) candidates = slot;
     }
-    const std::vector<int> saved = *binding;
+    // Variables this premise binds afresh, to unbind after each candidate.
+    std::array<int, kMaxArity> fresh{};
+    int fresh_count = 0;
+    for (int v : pattern.vars)
+      if ((*binding)[v] < 0) fresh[fresh_count++] = v;
     // Appending nodes may reallocate the list: index it, never iterate it.
     for (size_t i = 0; i < candidates->size(); ++i) {
       const int c = (*candidates)[i];
       if (c >= limit) break;  // Lists are in id order.
-      if (!Bind(pattern, nodes_[c].key, binding)) {
-        *binding = saved;
-        continue;
+      const bool bound = Bind(pattern, nodes_[c].key, binding);
+      bool go_on = true;
+      if (bound) {
+        (*premises)[q] = c;
+        go_on = Join(rule, r, delta_premise, q + 1, delta_begin, delta_end, level, binding,
+                     premises, on_duplicate, stop_at, found);
       }
-      (*premises)[q] = c;
-      const bool go_on = Join(rule, r, delta_premise, q + 1, delta_begin, delta_end, level,
-                              binding, premises, on_duplicate, stop_at, found);
-      *binding = saved;
+      for (int k = 0; k < fresh_count; ++k) (*binding)[fresh[k]] = -1;
       if (!go_on) return false;
     }
     return true;
@@ -210,13 +238,10 @@ class Graph {
     key.type = rule.conclusion.type;
     for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
       key.refs[i] = binding[rule.conclusion.vars[i]];
-    Footprint footprint;
-    for (int p : premises) {
-      Footprint merged;
-      std::set_union(footprint.begin(), footprint.end(), nodes_[p].footprint.begin(),
-                     nodes_[p].footprint.end(), std::back_inserter(merged));
-      footprint.swap(merged);
-    }
+    Footprint& footprint = scratch_;  // Reused: most applications add no node.
+    footprint.assign(words_, 0);
+    for (int p : premises)
+      for (int w = 0; w < words_; ++w) footprint[w] |= nodes_[p].footprint[w];
     if (!environment_nodes_) {
       bool environment_fact = true;
       for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
@@ -235,7 +260,7 @@ class Graph {
     Node node;
     node.key = key;
     node.level = level;
-    node.footprint = std::move(footprint);
+    node.footprint = footprint;
     node.rule = r;
     node.premises = premises;
     Append(std::move(node));
@@ -245,6 +270,8 @@ class Graph {
   const std::vector<CompiledRule>& rules_;
   int types_;
   int entities_;
+  int words_;
+  Footprint scratch_;
   const std::vector<bool>& uncontrolled_;
   bool environment_nodes_;
   std::vector<std::vector<std::pair<int, int>>> rules_by_type_;  // (rule, premise)
@@ -282,7 +309,12 @@ class GraphChecker {
 
   void Run(CheckResult* result) {
     const int types = static_cast<int>(scenario_.domain.types.size());
-    Graph graph(rules_, types, uncontrolled_, options_.graph_environment_nodes);
+    int task_leaves = 0;
+    for (const Task& task : scenario_.tasks)
+      for (const Constraint& c : task.constraints)
+        if (!IsEnvironment(ToKey(c.instance))) ++task_leaves;
+    words_ = std::max(1, (task_leaves + 63) / 64);
+    Graph graph(rules_, types, uncontrolled_, options_.graph_environment_nodes, task_leaves);
     // Level 0: the task constraints, and the environment facts.
     for (size_t t = 0; t < scenario_.tasks.size(); ++t) {
       const Task& task = scenario_.tasks[t];
@@ -299,8 +331,9 @@ class GraphChecker {
         leaf_keys_.push_back(key);
         bool duplicate = false;
         const int existing = graph.AddLeaf(key, leaf, &duplicate);
-        if (duplicate && !Consistent(graph.nodes()[existing].footprint, {leaf}, key)) {
-          Report(graph, existing, {leaf}, -1, {}, leaf, 0, result);
+        const Footprint mine = LeafSet(words_, leaf);
+        if (duplicate && !Consistent(graph.nodes()[existing].footprint, mine, key)) {
+          Report(graph, existing, mine, -1, {}, leaf, 0, result);
           return;
         }
       }
@@ -344,7 +377,7 @@ class GraphChecker {
   // C(S) for instances over the scenario's entities (no environment).
   std::vector<Instance> Closure(const std::vector<Instance>& instances) {
     const int types = static_cast<int>(scenario_.domain.types.size());
-    Graph graph(rules_, types, uncontrolled_, true);
+    Graph graph(rules_, types, uncontrolled_, true, static_cast<int>(instances.size()));
     bool duplicate = false;
     for (size_t i = 0; i < instances.size(); ++i)
       graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i), &duplicate);
@@ -404,8 +437,8 @@ class GraphChecker {
   // environment, common to all) infer the instance?
   bool Consistent(const Footprint& a, const Footprint& b, const Key& key) {
     if (IsSubset(a, b) || IsSubset(b, a)) return true;
-    Footprint common;
-    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+    Footprint common(a.size());
+    for (size_t w = 0; w < a.size(); ++w) common[w] = a[w] & b[w];
     return Infers(common, key);
   }
 
@@ -416,9 +449,9 @@ class GraphChecker {
     auto cached = closures_.find(common);
     if (cached == closures_.end()) {
       Graph closure(rules_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
-                    options_.graph_environment_nodes);
+                    options_.graph_environment_nodes, static_cast<int>(leaves_.size()));
       bool duplicate = false;
-      for (int leaf : common) closure.AddLeaf(leaf_keys_[leaf], leaf, &duplicate);
+      for (int leaf : Members(common)) closure.AddLeaf(leaf_keys_[leaf], leaf, &duplicate);
       for (const Key& e : environment_) closure.AddLeaf(e, -1, &duplicate);
       for (int level = 1; level <= options_.max_graph_levels; ++level) {
         int added = 0;
@@ -449,7 +482,7 @@ class GraphChecker {
 
   std::vector<ConstraintRef> Refs(const Footprint& footprint) const {
     std::vector<ConstraintRef> refs;
-    for (int leaf : footprint) refs.push_back(leaves_[leaf]);
+    for (int leaf : Members(footprint)) refs.push_back(leaves_[leaf]);
     return refs;
   }
 
@@ -484,6 +517,7 @@ class GraphChecker {
   std::vector<ConstraintRef> leaves_;
   std::vector<Key> leaf_keys_;
   std::vector<Key> environment_;
+  int words_ = 1;
   std::map<Footprint, std::unordered_set<Key, KeyHash>> closures_;
 };
 

@@ -16,11 +16,10 @@
 namespace mtmr {
 namespace realize_internal {
 
-inline void SetJacobian(double** jacobians, int block, int rows, Vec2 row0) {
+inline void SetJacobian(double** jacobians, int block, Vec2 row0) {
   if (jacobians != nullptr && jacobians[block] != nullptr) {
     jacobians[block][0] = row0.x;
     jacobians[block][1] = row0.y;
-    (void)rows;
   }
 }
 
@@ -64,7 +63,7 @@ class RangeToPointCost : public ceres::SizedCostFunction<1, 2> {
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;
     if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
-    SetJacobian(jacobians, 0, 1, grad);
+    SetJacobian(jacobians, 0, grad);
     return true;
   }
 
@@ -87,8 +86,8 @@ class RangeBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;
     if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
-    SetJacobian(jacobians, 0, 1, grad);
-    SetJacobian(jacobians, 1, 1, -1.0 * grad);
+    SetJacobian(jacobians, 0, grad);
+    SetJacobian(jacobians, 1, -1.0 * grad);
     return true;
   }
 
@@ -109,8 +108,8 @@ class SeparationCost : public ceres::SizedCostFunction<1, 2, 2> {
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;  // d(g)/d(p_i)
     if (g > 0.0) grad = norm > 0.0 ? (-1.0 / norm) * d : Vec2{-1.0, 0.0};
-    SetJacobian(jacobians, 0, 1, grad);
-    SetJacobian(jacobians, 1, 1, -1.0 * grad);
+    SetJacobian(jacobians, 0, grad);
+    SetJacobian(jacobians, 1, -1.0 * grad);
     return true;
   }
 
@@ -131,7 +130,7 @@ class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
     const Vec2 p = ToVec2(parameters[0]);
     if (have_cache_ && Norm(p - cached_point_) < cached_slack_) {
       residuals[0] = 0.0;
-      SetJacobian(jacobians, 0, 1, Vec2{});
+      SetJacobian(jacobians, 0, Vec2{});
       return true;
     }
     Vec2 gradient;
@@ -141,7 +140,7 @@ class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
     cached_point_ = p;
     cached_slack_ = -g;
     residuals[0] = g > 0.0 ? g : 0.0;
-    SetJacobian(jacobians, 0, 1, g > 0.0 ? -1.0 * gradient : Vec2{});
+    SetJacobian(jacobians, 0, g > 0.0 ? -1.0 * gradient : Vec2{});
     return true;
   }
 
@@ -166,7 +165,7 @@ class SightToPointCost : public ceres::SizedCostFunction<1, 2> {
     const double v =
         map_->SightViolation(ToVec2(parameters[0]), point_, &grad_a, &grad_b);
     residuals[0] = v > 0.0 ? v + margin_ : 0.0;
-    SetJacobian(jacobians, 0, 1, v > 0.0 ? grad_a : Vec2{});
+    SetJacobian(jacobians, 0, v > 0.0 ? grad_a : Vec2{});
     return true;
   }
 
@@ -187,8 +186,8 @@ class SightBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
                                           ToVec2(parameters[1]), &grad_a,
                                           &grad_b);
     residuals[0] = v > 0.0 ? v + margin_ : 0.0;
-    SetJacobian(jacobians, 0, 1, v > 0.0 ? grad_a : Vec2{});
-    SetJacobian(jacobians, 1, 1, v > 0.0 ? grad_b : Vec2{});
+    SetJacobian(jacobians, 0, v > 0.0 ? grad_a : Vec2{});
+    SetJacobian(jacobians, 1, v > 0.0 ? grad_b : Vec2{});
     return true;
   }
 
@@ -224,7 +223,7 @@ class LinearCost : public ceres::CostFunction {
       Vec2 unit;
       if (g > 0.0 && norm > 0.0) unit = (1.0 / norm) * value;
       for (size_t i = 0; i < coefficients_.size(); ++i) {
-        SetJacobian(jacobians, static_cast<int>(i), 1, coefficients_[i] * unit);
+        SetJacobian(jacobians, static_cast<int>(i), coefficients_[i] * unit);
       }
     } else {
       residuals[0] = value.x;

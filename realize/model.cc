@@ -172,7 +172,6 @@ bool BuildModel(const Scenario& scenario, const RealizeOptions& options,
   assert(model != nullptr && error != nullptr);
   Model& m = *model;
   m = Model();
-  const int n = static_cast<int>(scenario.robots.size());
   for (const Robot& robot : scenario.robots) {
     m.ids.push_back(robot.id);
     m.radius.push_back(robot.radius);
@@ -476,7 +475,6 @@ bool BuildModel(const Scenario& scenario, const RealizeOptions& options,
     m.bounds_min = blo - Vec2{pad, pad};
     m.bounds_max = bhi + Vec2{pad, pad};
   }
-  (void)n;
   return true;
 }
 

@@ -237,14 +237,11 @@ std::string Join(const std::vector<std::string>& items) {
   return out;
 }
 
-std::string ConstraintName(const ConstraintReport& r, const Realization& real,
-                           size_t index) {
-  (void)real;
-  (void)index;
+// "task/kind", or "robot/kind" for the constraints every robot has (their
+// detail starts with the robot id).
+std::string ConstraintName(const ConstraintReport& r) {
   if (!r.task.empty()) return r.task + "/" + r.kind;
-  // Robot-wide constraints: the robot id starts the detail.
-  const size_t colon = r.detail.find(':');
-  return r.detail.substr(0, colon) + "/" + r.kind;
+  return r.detail.substr(0, r.detail.find(':')) + "/" + r.kind;
 }
 
 }  // namespace
@@ -327,7 +324,7 @@ std::vector<std::string> Realization::ViolatedConstraints() const {
   std::vector<std::string> out;
   for (size_t i = 0; i < constraints.size(); ++i) {
     if (!constraints[i].satisfied) {
-      out.push_back(ConstraintName(constraints[i], *this, i));
+      out.push_back(ConstraintName(constraints[i]));
     }
   }
   return out;

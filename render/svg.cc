@@ -251,11 +251,12 @@ std::string RenderSvg(const Scenario& scenario, const Realization& realization) 
           "stroke-width=\"1\"><title>obstacle " + Escape(o.id) +
           "</title></path>");
     if (!o.polygon.empty()) {
-      Vec2 c;
-      for (Vec2 p : o.polygon) c = c + p;
-      c = (1.0 / o.polygon.size()) * c;
-      w.Text(view.X(c.x), view.Y(c.y), o.id, 10, "#333333",
-             " text-anchor=\"middle\"");
+      // Above the top-most vertex (clear of anything inside a hole).
+      Vec2 top = o.polygon[0];
+      for (Vec2 p : o.polygon) {
+        if (p.y > top.y || (p.y == top.y && p.x < top.x)) top = p;
+      }
+      w.Text(view.X(top.x), view.Y(top.y) - 4, o.id, 10, "#333333");
     }
   }
   w.Raw("</g>");
@@ -394,7 +395,8 @@ std::string RenderSvg(const Scenario& scenario, const Realization& realization) 
     std::ostringstream g;
     g << "<g id=\"legend\"><rect x=\"" << Num(x - 8) << "\" y=\"" << Num(y0 - 18)
       << "\" width=\"" << Num(kLegendWidth - 24)
-      << "\" height=\"330\" fill=\"white\" stroke=\"#999999\"/>";
+      << "\" height=\"" << Num(24 + 22 * 9 + 30 + 14 * std::min<size_t>(3, realization.ViolatedConstraints().size()))
+      << "\" fill=\"white\" stroke=\"#999999\"/>";
     w.Raw(g.str());
     w.Text(x, y0, "legend", 13, "#000000", " font-weight=\"bold\"");
     struct Item {

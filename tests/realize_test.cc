@@ -3,13 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "apps/realize_command.h"
 #include "mtmr/check.h"
 #include "mtmr/scenario.h"
 #include "render/svg.h"
@@ -244,8 +249,10 @@ TEST(Realize, SameRobotNarrowEnoughEntersTheRoom) {
   b.Robot("v1", Vec2{-5, 10}, 0.5).Target("t1", {10, 10});
   b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
   b.Monitor("m1", "v1", "t1", 30.0);
-  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
   ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.starts_tried, 2);  // The first start is stuck outside.
   const Vec2 p = r.positions.at("v1");
   EXPECT_NEAR(p.x, 10.0, 0.5 + 1e-6);
   EXPECT_NEAR(p.y, 10.0, 0.5 + 1e-6);
@@ -494,6 +501,114 @@ TEST(RenderSvg, DrawsAStandaloneLegendedPictureWithViolationsInRed) {
   EXPECT_NE(svg.find("#d62728"), std::string::npos);  // Violated: red.
   EXPECT_NE(svg.find("house"), std::string::npos);
   EXPECT_NE(svg.find("fill-rule=\"evenodd\""), std::string::npos);
+}
+
+const std::string kFig1 = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/fig1_obstacle.yaml";
+
+bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+TEST(Realize, ShippedFig1ScenarioWithObstacleIsRealized) {
+  Error error;
+  std::optional<Scenario> scenario = LoadScenario(kFig1, &error);
+  ASSERT_TRUE(scenario.has_value()) << error;
+  const Realization r = Realize(*scenario, RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleRealized);
+  EXPECT_TRUE(Find(r, "m1", "sight")->satisfied);
+}
+
+TEST(Realize, ParsedScenarioWithRelayAndRawValueIsRealized) {
+  const std::string yaml = R"yaml(
+workspace: {min: [0, 0], max: [100, 100]}
+robots:
+  - {id: v1, start: [10, 20]}
+  - {id: v2, start: [30, 20]}
+  - {id: v3, start: [20, 40]}
+targets:
+  - {id: t1, position: [40, 40]}
+obstacles:
+  - {id: wall, polygon: [[30, 30], [34, 30], [34, 60], [30, 60]]}
+tasks:
+  - {id: r1, type: relay, robot: v3, between: [v1, v2], range: 20, line_of_sight: true}
+  - {id: x1, constraints: [{instance: "R(v2, v1)", value: [12.0, 0.0]}]}
+)yaml";
+  Error error;
+  std::optional<Scenario> scenario = ParseScenario(yaml, "inline.yaml", &error);
+  ASSERT_TRUE(scenario.has_value()) << error;
+  const Realization r = Realize(*scenario, RealizeOptions{}, nullptr);
+  ASSERT_TRUE(r) << r;
+  const Vec2 d = r.positions.at("v2") - r.positions.at("v1");
+  EXPECT_NEAR(d.x, 12.0, 1e-9);
+  EXPECT_NEAR(d.y, 0.0, 1e-9);
+}
+
+TEST(RealizeCommand, PrintsJsonAndWritesTheSvgWhenAsked) {
+  const std::string svg = ::testing::TempDir() + "realize_command_test.svg";
+  std::remove(svg.c_str());
+  std::ostringstream out, err;
+  const int status = RunRealizeCommand(kFig1, /*json=*/true, svg, out, err);
+  EXPECT_EQ(status, 0) << err.str();
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  EXPECT_EQ(doc["status"], "realized");
+  EXPECT_EQ(doc["realized"], true);
+  EXPECT_EQ(doc["positions"].size(), 3u);
+  EXPECT_EQ(doc["positions"]["v1"].size(), 2u);
+  ASSERT_FALSE(doc["constraints"].empty());
+  for (const auto& c : doc["constraints"]) {
+    EXPECT_TRUE(c.contains("task") && c.contains("kind") &&
+                c.contains("satisfied") && c.contains("margin"));
+  }
+  EXPECT_EQ(doc["symbolic"]["cross_check"], "compatible_realized");
+  std::ifstream file(svg);
+  std::stringstream text;
+  text << file.rdbuf();
+  EXPECT_NE(text.str().find("</svg>"), std::string::npos);
+  EXPECT_FALSE(FileExists(svg + ".tmp"));
+  std::remove(svg.c_str());
+}
+
+TEST(RealizeCommand, HumanReportAndExitOneWhenNotRealized) {
+  const std::string path = ::testing::TempDir() + "realize_far.yaml";
+  std::ofstream(path) << R"(
+robots:
+  - {id: v1, start: [0, 0]}
+targets:
+  - {id: t1, position: [0, 0]}
+  - {id: t2, position: [100, 0]}
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1, range: 5}
+  - {id: m2, type: monitor, robot: v1, target: t2, range: 5}
+)";
+  std::ostringstream out, err;
+  EXPECT_EQ(RunRealizeCommand(path, false, "", out, err), 1) << err.str();
+  EXPECT_NE(out.str().find("proven_infeasible"), std::string::npos) << out.str();
+  std::remove(path.c_str());
+}
+
+TEST(RealizeCommand, BadInputPrintsLocatedErrorExitsTwoAndWritesNoFile) {
+  const std::string path = ::testing::TempDir() + "realize_bad.yaml";
+  const std::string svg = ::testing::TempDir() + "realize_bad.svg";
+  std::remove(svg.c_str());
+  std::ofstream(path) << "robots: [\n";
+  std::ostringstream out, err;
+  EXPECT_EQ(RunRealizeCommand(path, true, svg, out, err), 2);
+  EXPECT_NE(err.str().find(path), std::string::npos) << err.str();
+  EXPECT_FALSE(FileExists(svg));
+  // A monitor without range loads but is invalid input for realize.
+  std::ofstream(path) << R"(
+robots:
+  - {id: v1, start: [0, 0]}
+targets:
+  - {id: t1, position: [1, 0]}
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1}
+)";
+  std::ostringstream out2, err2;
+  EXPECT_EQ(RunRealizeCommand(path, false, svg, out2, err2), 2);
+  EXPECT_NE(err2.str().find(path + ":"), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("range"), std::string::npos) << err2.str();
+  EXPECT_FALSE(FileExists(svg));
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -1,0 +1,156 @@
+// Both checkers on random settings of growing size, and the incremental
+// query.  Commands and results: docs/performance.md.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mtmr/check.h"
+#include "mtmr/incremental.h"
+#include "mtmr/scenario.h"
+
+namespace mtmr {
+namespace {
+
+// Draws tasks of the kinds in tests/data/symbolic.jsonl (monitor, centroid of
+// 2 or 3, relay, raw G, raw R) over `robots` robots and robots/2 targets.
+class SettingGenerator {
+ public:
+  SettingGenerator(int robots, uint64_t seed) : robots_(robots), rng_(seed) {
+    scenario_.domain = BuiltinUavDomain();
+    for (int i = 0; i < robots; ++i) scenario_.robots.push_back(Robot{"v" + std::to_string(i)});
+    for (int i = 0; i < std::max(1, robots / 2); ++i)
+      scenario_.targets.push_back(Target{"t" + std::to_string(i)});
+  }
+
+  Task Draw() {
+    auto robot = [&] { return scenario_.robots[rng_() % robots_].id; };
+    auto distinct = [&](int k) {
+      std::vector<std::string> out;
+      while (static_cast<int>(out.size()) < k) {
+        std::string r = robot();
+        if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+      }
+      return out;
+    };
+    Task task;
+    task.id = "task " + std::to_string(++drawn_);
+    const int kind = static_cast<int>(rng_() % 6);
+    if (kind == 0) {
+      const std::string t = scenario_.targets[rng_() % scenario_.targets.size()].id;
+      task.constraints = {{{"G", {t}}}, {{"R", {robot(), t}}}};
+    } else if (kind == 1) {
+      task.constraints = {{{"C2", distinct(2)}}};
+    } else if (kind == 2) {
+      task.constraints = {{{"C3", distinct(3)}}};
+    } else if (kind == 3) {
+      task.constraints = {{{"M", distinct(3)}}};
+    } else if (kind == 4) {
+      task.constraints = {{{"G", {robot()}}}};
+    } else {
+      task.constraints = {{{"R", distinct(2)}}};
+    }
+    return task;
+  }
+
+  // `tasks` drawn tasks, as drawn (usually incompatible once tasks approach
+  // robots).
+  Scenario Random(int tasks) {
+    Scenario s = scenario_;
+    for (int i = 0; i < tasks; ++i) s.tasks.push_back(Draw());
+    return s;
+  }
+
+  // Up to `tasks` drawn tasks that keep the setting compatible (the checker
+  // must then read every row).
+  Scenario Compatible(int tasks) {
+    Scenario s = scenario_;
+    IncrementalChecker checker(s);
+    for (int attempts = 0; static_cast<int>(s.tasks.size()) < tasks && attempts < 20 * tasks;
+         ++attempts) {
+      Task t = Draw();
+      if (checker.CanAdd(t)) {
+        checker.Add(t);
+        s.tasks.push_back(std::move(t));
+      }
+    }
+    return s;
+  }
+
+ private:
+  int robots_;
+  std::mt19937_64 rng_;
+  Scenario scenario_;
+  int drawn_ = 0;
+};
+
+void BM_ExactCheckCompatible(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SettingGenerator gen(n, 1);
+  const Scenario s = gen.Compatible(n);
+  for (auto _ : state) benchmark::DoNotOptimize(Check(s, CheckOptions{}).verdict);
+  state.counters["robots"] = n;
+  state.counters["tasks"] = static_cast<double>(s.tasks.size());
+}
+BENCHMARK(BM_ExactCheckCompatible)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
+
+void BM_ExactCheckRandom(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SettingGenerator gen(n, 2);
+  const Scenario s = gen.Random(n);
+  for (auto _ : state) benchmark::DoNotOptimize(Check(s, CheckOptions{}).verdict);
+  state.counters["robots"] = n;
+  state.counters["tasks"] = n;
+}
+BENCHMARK(BM_ExactCheckRandom)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
+
+// The paper's experiment size: 7 robots, 25 tasks offered; the setting a
+// synergy assignment accepts is compatible, so the graph runs to its end.
+void BM_GraphCheckPaperSize(benchmark::State& state) {
+  SettingGenerator gen(7, 3);
+  const Scenario s = gen.Compatible(25);
+  CheckOptions options;
+  options.method = CheckMethod::kGraph;
+  int nodes = 0;
+  for (auto _ : state) nodes = Check(s, options).graph_nodes;
+  state.counters["tasks"] = static_cast<double>(s.tasks.size());
+  state.counters["nodes"] = nodes;
+}
+BENCHMARK(BM_GraphCheckPaperSize)->Unit(benchmark::kMillisecond);
+
+// Growth of the graph checker with the number of robots (compatible settings
+// of about one task per robot).
+void BM_GraphCheckGrowth(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SettingGenerator gen(n, 4);
+  const Scenario s = gen.Compatible(n);
+  CheckOptions options;
+  options.method = CheckMethod::kGraph;
+  int nodes = 0;
+  for (auto _ : state) nodes = Check(s, options).graph_nodes;
+  state.counters["robots"] = n;
+  state.counters["tasks"] = static_cast<double>(s.tasks.size());
+  state.counters["nodes"] = nodes;
+}
+BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 16, 2)->Arg(20)->Arg(24)->Unit(benchmark::kMillisecond);
+
+// "Would adding this task keep the setting compatible?" with about 0.9 tasks
+// per robot already held.
+void BM_IncrementalCanAdd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SettingGenerator gen(n, 5);
+  const Scenario s = gen.Compatible(n * 9 / 10);
+  IncrementalChecker checker(s);
+  for (const Task& t : s.tasks) checker.Add(t);
+  std::vector<Task> probes;
+  for (int i = 0; i < 256; ++i) probes.push_back(gen.Draw());
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.CanAdd(probes[i++ % probes.size()]));
+  state.counters["robots"] = n;
+  state.counters["held"] = checker.size();
+}
+BENCHMARK(BM_IncrementalCanAdd)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace mtmr
