@@ -59,27 +59,38 @@ int PrimitiveSize(FieldKind kind) {
 }
 
 // Appends element `i` of a field's value.
-void PutElement(const FieldInfo& field, const Value& value, size_t i,
-                std::string* out) {
+void PutElement(const FieldInfo& field, const Value& value, size_t i, std::string* out) {
   switch (field.kind) {
-    case FieldKind::kReal32: PutReal32(value.real32s[i], out); return;
-    case FieldKind::kReal64: PutReal64(value.real64s[i], out); return;
-    case FieldKind::kString: PutString(value.strings[i], out); return;
-    case FieldKind::kStruct: AppendObject(value.objects[i], out); return;
+    case FieldKind::kReal32:
+      PutReal32(value.real32s[i], out);
+      return;
+    case FieldKind::kReal64:
+      PutReal64(value.real64s[i], out);
+      return;
+    case FieldKind::kString:
+      PutString(value.strings[i], out);
+      return;
+    case FieldKind::kStruct:
+      AppendObject(value.objects[i], out);
+      return;
     default:
-      PutUnsigned(static_cast<uint64_t>(value.integers[i]),
-                  PrimitiveSize(field.kind), out);
+      PutUnsigned(static_cast<uint64_t>(value.integers[i]), PrimitiveSize(field.kind), out);
       return;
   }
 }
 
 size_t ElementCount(const FieldInfo& field, const Value& value) {
   switch (field.kind) {
-    case FieldKind::kReal32: return value.real32s.size();
-    case FieldKind::kReal64: return value.real64s.size();
-    case FieldKind::kString: return value.strings.size();
-    case FieldKind::kStruct: return value.objects.size();
-    default: return value.integers.size();
+    case FieldKind::kReal32:
+      return value.real32s.size();
+    case FieldKind::kReal64:
+      return value.real64s.size();
+    case FieldKind::kString:
+      return value.strings.size();
+    case FieldKind::kStruct:
+      return value.objects.size();
+    default:
+      return value.integers.size();
   }
 }
 
@@ -111,8 +122,7 @@ class Reader {
 
   bool Unsigned(int bytes, const std::string& what, uint64_t* value) {
     if (remaining() < static_cast<size_t>(bytes)) {
-      return Fail(offset_, "truncated: " + what + " needs " +
-                               std::to_string(bytes) + " bytes, " +
+      return Fail(offset_, "truncated: " + what + " needs " + std::to_string(bytes) + " bytes, " +
                                std::to_string(remaining()) + " left");
     }
     uint64_t v = 0;
@@ -128,21 +138,18 @@ class Reader {
     uint64_t length = 0;
     if (!Unsigned(2, "the length of " + what, &length)) return false;
     if (remaining() < length) {
-      return Fail(offset_, "truncated: " + what + " has " +
-                               std::to_string(length) + " characters, " +
-                               std::to_string(remaining()) + " bytes left");
+      return Fail(offset_, "truncated: " + what + " has " + std::to_string(length) +
+                               " characters, " + std::to_string(remaining()) + " bytes left");
     }
     value->assign(bytes_.substr(offset_, length));
     offset_ += length;
     return true;
   }
 
-  bool ReadObject(Object* object, uint32_t declared, int depth,
-                  const std::string& what);
+  bool ReadObject(Object* object, uint32_t declared, int depth, const std::string& what);
 
  private:
-  bool Element(const FieldInfo& field, const std::string& what, Value* value,
-               int depth);
+  bool Element(const FieldInfo& field, const std::string& what, Value* value, int depth);
 
   std::string_view bytes_;
   size_t offset_;
@@ -159,8 +166,7 @@ std::string SeriesText(uint64_t series) {
   return text;
 }
 
-bool Reader::ReadObject(Object* object, uint32_t declared, int depth,
-                        const std::string& what) {
+bool Reader::ReadObject(Object* object, uint32_t declared, int depth, const std::string& what) {
   const size_t start = offset_;
   uint64_t flag = 0;
   if (!Unsigned(1, "the null flag of " + what, &flag)) return false;
@@ -169,37 +175,34 @@ bool Reader::ReadObject(Object* object, uint32_t declared, int depth,
     return true;
   }
   if (flag != 1) {
-    return Fail(start, "bad null flag " + std::to_string(flag) + " for " +
-                           what + " (expected 0 or 1)");
+    return Fail(start,
+                "bad null flag " + std::to_string(flag) + " for " + what + " (expected 0 or 1)");
   }
   if (depth > kMaxDepth) {
-    return Fail(start, "objects nested deeper than " +
-                           std::to_string(kMaxDepth) + " levels");
+    return Fail(start, "objects nested deeper than " + std::to_string(kMaxDepth) + " levels");
   }
   uint64_t series = 0, type = 0, version = 0;
   const size_t series_at = offset_;
   if (!Unsigned(8, "the series name of " + what, &series)) return false;
   if (series != static_cast<uint64_t>(kCmasiSeriesId)) {
-    return Fail(series_at, "unknown series \"" + SeriesText(series) +
-                               "\" for " + what + " (only CMASI is known)");
+    return Fail(series_at, "unknown series \"" + SeriesText(series) + "\" for " + what +
+                               " (only CMASI is known)");
   }
   const size_t type_at = offset_;
   if (!Unsigned(4, "the type number of " + what, &type)) return false;
   const StructInfo* info = FindStruct(static_cast<uint32_t>(type));
   if (info == nullptr) {
-    return Fail(type_at, "unknown CMASI type " + std::to_string(type) +
-                             " for " + what);
+    return Fail(type_at, "unknown CMASI type " + std::to_string(type) + " for " + what);
   }
   if (declared != 0 && !IsSubtypeOf(static_cast<uint32_t>(type), declared)) {
-    return Fail(type_at, what + " is a " + info->name + ", not a " +
-                             FindStruct(declared)->name + " or subtype");
+    return Fail(type_at, what + " is a " + info->name + ", not a " + FindStruct(declared)->name +
+                             " or subtype");
   }
   const size_t version_at = offset_;
   if (!Unsigned(2, "the series version of " + what, &version)) return false;
   if (version != kCmasiVersion) {
-    return Fail(version_at, "CMASI version " + std::to_string(version) +
-                                " for " + what + " (only version " +
-                                std::to_string(kCmasiVersion) + " is known)");
+    return Fail(version_at, "CMASI version " + std::to_string(version) + " for " + what +
+                                " (only version " + std::to_string(kCmasiVersion) + " is known)");
   }
   Object result;
   result.type = static_cast<uint32_t>(type);
@@ -216,13 +219,11 @@ bool Reader::ReadObject(Object* object, uint32_t declared, int depth,
                              : field.kind == FieldKind::kStruct ? 1
                                                                 : PrimitiveSize(field.kind);
       if (count * minimum > remaining()) {
-        return Fail(offset_ - 2, "truncated: " + field_name + " has " +
-                                     std::to_string(count) + " elements, " +
-                                     std::to_string(remaining()) + " bytes left");
+        return Fail(offset_ - 2, "truncated: " + field_name + " has " + std::to_string(count) +
+                                     " elements, " + std::to_string(remaining()) + " bytes left");
       }
       for (uint64_t j = 0; j < count; ++j) {
-        if (!Element(field, field_name + "[" + std::to_string(j) + "]", &value,
-                     depth)) {
+        if (!Element(field, field_name + "[" + std::to_string(j) + "]", &value, depth)) {
           return false;
         }
       }
@@ -234,8 +235,7 @@ bool Reader::ReadObject(Object* object, uint32_t declared, int depth,
   return true;
 }
 
-bool Reader::Element(const FieldInfo& field, const std::string& what,
-                     Value* value, int depth) {
+bool Reader::Element(const FieldInfo& field, const std::string& what, Value* value, int depth) {
   uint64_t raw = 0;
   switch (field.kind) {
     case FieldKind::kReal32: {
@@ -274,11 +274,19 @@ bool Reader::Element(const FieldInfo& field, const std::string& what,
   if (!Unsigned(size, what, &raw)) return false;
   int64_t v = 0;
   switch (field.kind) {
-    case FieldKind::kInt16: v = static_cast<int16_t>(raw); break;
+    case FieldKind::kInt16:
+      v = static_cast<int16_t>(raw);
+      break;
     case FieldKind::kInt32:
-    case FieldKind::kEnum: v = static_cast<int32_t>(raw); break;
-    case FieldKind::kInt64: v = static_cast<int64_t>(raw); break;
-    default: v = static_cast<int64_t>(raw); break;  // Unsigned kinds.
+    case FieldKind::kEnum:
+      v = static_cast<int32_t>(raw);
+      break;
+    case FieldKind::kInt64:
+      v = static_cast<int64_t>(raw);
+      break;
+    default:
+      v = static_cast<int64_t>(raw);
+      break;  // Unsigned kinds.
   }
   value->integers.push_back(v);
   return true;
@@ -289,9 +297,8 @@ bool SplitAttributes(std::string_view text, Attributes* attributes) {
   size_t start = 0;
   while (true) {
     const size_t bar = text.find('|', start);
-    parts.emplace_back(text.substr(start, bar == std::string_view::npos
-                                              ? std::string_view::npos
-                                              : bar - start));
+    parts.emplace_back(
+        text.substr(start, bar == std::string_view::npos ? std::string_view::npos : bar - start));
     if (bar == std::string_view::npos) break;
     start = bar + 1;
   }
@@ -317,24 +324,22 @@ Message MakeMessage(Object object) {
 
 bool operator==(const Attributes& a, const Attributes& b) {
   return a.content_type == b.content_type && a.descriptor == b.descriptor &&
-         a.source_group == b.source_group &&
-         a.source_entity_id == b.source_entity_id &&
+         a.source_group == b.source_group && a.source_entity_id == b.source_entity_id &&
          a.source_service_id == b.source_service_id;
 }
 
 bool operator==(const Message& a, const Message& b) {
-  return a.address == b.address && a.attributes == b.attributes &&
-         a.object == b.object && a.has_checksum == b.has_checksum;
+  return a.address == b.address && a.attributes == b.attributes && a.object == b.object &&
+         a.has_checksum == b.has_checksum;
 }
 
 bool operator!=(const Message& a, const Message& b) { return !(a == b); }
 
 std::ostream& operator<<(std::ostream& os, const Message& message) {
   const Attributes& a = message.attributes;
-  return os << "Message{address: \"" << message.address << "\", attributes: \""
-            << a.content_type << "|" << a.descriptor << "|" << a.source_group
-            << "|" << a.source_entity_id << "|" << a.source_service_id
-            << "\", checksum: " << (message.has_checksum ? "yes" : "no")
+  return os << "Message{address: \"" << message.address << "\", attributes: \"" << a.content_type
+            << "|" << a.descriptor << "|" << a.source_group << "|" << a.source_entity_id << "|"
+            << a.source_service_id << "\", checksum: " << (message.has_checksum ? "yes" : "no")
             << ", object: " << message.object << "}";
 }
 
@@ -357,8 +362,7 @@ void AppendObject(const Object& object, std::string* out) {
   AppendFields(object, out);
 }
 
-bool ReadObject(std::string_view bytes, size_t* offset, Object* object,
-                std::string* error) {
+bool ReadObject(std::string_view bytes, size_t* offset, Object* object, std::string* error) {
   Reader reader(bytes, *offset);
   if (!reader.ReadObject(object, 0, 0, "the object")) {
     *error = reader.error();
@@ -382,8 +386,8 @@ std::string EncodeLmcpMessage(const Object& root, bool with_checksum) {
 bool DecodeLmcpMessage(std::string_view bytes, Object* root, bool* has_checksum,
                        std::string* error) {
   if (bytes.size() < 12) {
-    *error = "truncated LMCP message: " + std::to_string(bytes.size()) +
-             " bytes, at least 12 needed";
+    *error =
+        "truncated LMCP message: " + std::to_string(bytes.size()) + " bytes, at least 12 needed";
     return false;
   }
   if (bytes.substr(0, 4) != kControlString) {
@@ -394,9 +398,8 @@ bool DecodeLmcpMessage(std::string_view bytes, Object* root, bool* has_checksum,
   uint64_t size = 0;
   header.Unsigned(4, "the object size", &size);
   if (size + 12 != bytes.size()) {
-    *error = "byte 4: the LMCP header says the object has " +
-             std::to_string(size) + " bytes, the message has room for " +
-             std::to_string(bytes.size() - 12);
+    *error = "byte 4: the LMCP header says the object has " + std::to_string(size) +
+             " bytes, the message has room for " + std::to_string(bytes.size() - 12);
     return false;
   }
   const std::string_view object_bytes = bytes.substr(0, 8 + size);
@@ -412,17 +415,16 @@ bool DecodeLmcpMessage(std::string_view bytes, Object* root, bool* has_checksum,
   }
   if (reader.offset() != object_bytes.size()) {
     *error = "byte " + std::to_string(reader.offset()) + ": " +
-             std::to_string(object_bytes.size() - reader.offset()) +
-             " bytes after the " + object.TypeName() + " object";
+             std::to_string(object_bytes.size() - reader.offset()) + " bytes after the " +
+             object.TypeName() + " object";
     return false;
   }
   Reader trailer(bytes, 8 + size);
   uint64_t checksum = 0;
   trailer.Unsigned(4, "the checksum", &checksum);
   if (checksum != 0 && checksum != ByteSum(object_bytes)) {
-    *error = "byte " + std::to_string(8 + size) + ": LMCP checksum " +
-             std::to_string(checksum) + " does not match the bytes' sum " +
-             std::to_string(ByteSum(object_bytes));
+    *error = "byte " + std::to_string(8 + size) + ": LMCP checksum " + std::to_string(checksum) +
+             " does not match the bytes' sum " + std::to_string(ByteSum(object_bytes));
     return false;
   }
   if (has_checksum != nullptr) *has_checksum = checksum != 0;
@@ -435,18 +437,16 @@ std::string EncodeFrameBody(const Message& message) {
   const Attributes& a = message.attributes;
   std::string body = message.address;
   body += '$';
-  body += a.content_type + "|" + a.descriptor + "|" + a.source_group + "|" +
-          a.source_entity_id + "|" + a.source_service_id;
+  body += a.content_type + "|" + a.descriptor + "|" + a.source_group + "|" + a.source_entity_id +
+          "|" + a.source_service_id;
   body += '$';
   body += EncodeLmcpMessage(message.object, message.has_checksum);
   return body;
 }
 
-bool DecodeFrameBody(std::string_view body, Message* message,
-                     std::string* error) {
+bool DecodeFrameBody(std::string_view body, Message* message, std::string* error) {
   const size_t first = body.find('$');
-  const size_t second =
-      first == std::string_view::npos ? first : body.find('$', first + 1);
+  const size_t second = first == std::string_view::npos ? first : body.find('$', first + 1);
   if (second == std::string_view::npos) {
     *error = "the frame body has no \"ADDRESS$ATTRIBUTES$\" prefix";
     return false;
@@ -455,18 +455,17 @@ bool DecodeFrameBody(std::string_view body, Message* message,
   result.address = std::string(body.substr(0, first));
   const std::string_view attributes = body.substr(first + 1, second - first - 1);
   if (!SplitAttributes(attributes, &result.attributes)) {
-    *error = "frame attributes \"" + std::string(attributes) +
-             "\" are not five '|'-separated fields";
+    *error =
+        "frame attributes \"" + std::string(attributes) + "\" are not five '|'-separated fields";
     return false;
   }
   if (result.attributes.content_type != "lmcp") {
-    *error = "content type \"" + result.attributes.content_type +
-             "\" is not lmcp";
+    *error = "content type \"" + result.attributes.content_type + "\" is not lmcp";
     return false;
   }
   std::string lmcp_error;
-  if (!DecodeLmcpMessage(body.substr(second + 1), &result.object,
-                         &result.has_checksum, &lmcp_error)) {
+  if (!DecodeLmcpMessage(body.substr(second + 1), &result.object, &result.has_checksum,
+                         &lmcp_error)) {
     *error = "in the LMCP message of " + result.address + ": " + lmcp_error;
     return false;
   }

@@ -62,8 +62,7 @@ void AppendObject(const Object& object, std::string* out);
 // Reads a struct value at bytes[*offset], advancing *offset.  On bad input
 // returns false with *error saying what and at which byte offset (relative to
 // `bytes`); *offset and *object are then unspecified.
-bool ReadObject(std::string_view bytes, size_t* offset, Object* object,
-                std::string* error);
+bool ReadObject(std::string_view bytes, size_t* offset, Object* object, std::string* error);
 
 // An LMCP message: "LMCP", uint32 size, the root object, uint32 checksum of
 // everything before it (or 0).  Asserts that `root` is non-null and valid.
@@ -75,8 +74,7 @@ bool DecodeLmcpMessage(std::string_view bytes, Object* root, bool* has_checksum,
 
 // ADDRESS $ ATTRIBUTES $ LMCP-MESSAGE, and the inverse.
 std::string EncodeFrameBody(const Message& message);
-bool DecodeFrameBody(std::string_view body, Message* message,
-                     std::string* error);
+bool DecodeFrameBody(std::string_view body, Message* message, std::string* error);
 
 // The whole frame, markers, size and checksum included.
 std::string EncodeFrame(const Message& message);

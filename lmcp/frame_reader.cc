@@ -14,8 +14,8 @@ enum class NumberStatus { kOk, kNeedMore, kBad };
 
 // Parses decimal digits at text[*pos] followed by `terminator`; on success
 // advances *pos past the terminator.
-NumberStatus ParseNumber(std::string_view text, size_t* pos,
-                         std::string_view terminator, uint64_t* value) {
+NumberStatus ParseNumber(std::string_view text, size_t* pos, std::string_view terminator,
+                         uint64_t* value) {
   size_t i = *pos;
   uint64_t v = 0;
   while (i < text.size() && IsDigit(text[i])) {
@@ -36,8 +36,7 @@ NumberStatus ParseNumber(std::string_view text, size_t* pos,
 }  // namespace
 
 std::ostream& operator<<(std::ostream& os, const ReadResult& result) {
-  os << "ReadResult{offset: " << result.offset << ", size: " << result.size
-     << ", ";
+  os << "ReadResult{offset: " << result.offset << ", size: " << result.size << ", ";
   if (result.message) return os << *result.message << "}";
   return os << "error: " << result.error << "}";
 }
@@ -53,17 +52,14 @@ void FrameReader::Feed(std::string_view bytes) {
   buffer_.append(bytes);
 }
 
-std::string_view FrameReader::Pending() const {
-  return std::string_view(buffer_).substr(start_);
-}
+std::string_view FrameReader::Pending() const { return std::string_view(buffer_).substr(start_); }
 
 void FrameReader::Consume(size_t bytes) {
   start_ += bytes;
   consumed_ += bytes;
 }
 
-void FrameReader::MakeError(uint64_t offset, size_t size,
-                            const std::string& message,
+void FrameReader::MakeError(uint64_t offset, size_t size, const std::string& message,
                             ReadResult* result) const {
   *result = ReadResult();
   result->offset = offset;
@@ -72,25 +68,32 @@ void FrameReader::MakeError(uint64_t offset, size_t size,
   result->error.message = "byte " + std::to_string(offset) + ": " + message;
 }
 
-bool FrameReader::Next(ReadResult* result) {
-  return Parse(result) == Step::kDone;
-}
+bool FrameReader::Next(ReadResult* result) { return Parse(result) == Step::kDone; }
 
 FrameReader::Step FrameReader::Parse(ReadResult* result) {
   while (true) {
     std::string_view pending = Pending();
-    // Look for a frame start, skipping anything else.
-    const size_t marker = pending.find(kFrameStart);
+    // Look for a frame start, skipping anything else.  In a run of "+="
+    // pairs the frame starts at the last marker (SIZE starts with a digit).
+    size_t marker = pending.find(kFrameStart);
+    if (marker != std::string_view::npos) {
+      constexpr std::string_view kPair = "+=";
+      while (pending.substr(marker + kFrameStart.size(), kPair.size()) == kPair) {
+        marker += kPair.size();
+      }
+      const std::string_view after = pending.substr(marker + kFrameStart.size());
+      if (!after.empty() && after.size() < kPair.size() && kPair.substr(0, after.size()) == after) {
+        return Step::kNeedMore;  // Perhaps another pair; wait and see.
+      }
+    }
     if (marker != 0) {
       // Keep a tail that may be the beginning of a marker.
       size_t skip = marker;
       if (marker == std::string_view::npos) {
-        skip = pending.size() >= kFrameStart.size() - 1
-                   ? pending.size() - (kFrameStart.size() - 1)
-                   : 0;
+        skip = pending.size() >= kFrameStart.size() - 1 ? pending.size() - (kFrameStart.size() - 1)
+                                                        : 0;
         while (skip < pending.size() &&
-               kFrameStart.substr(0, pending.size() - skip) !=
-                   pending.substr(skip)) {
+               kFrameStart.substr(0, pending.size() - skip) != pending.substr(skip)) {
           ++skip;
         }
       }
@@ -105,35 +108,37 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
       pending = Pending();
     }
     resyncing_ = false;
-    if (garbage_size_ > 0) {
-      MakeError(garbage_offset_, garbage_size_,
-                "skipped " + std::to_string(garbage_size_) +
-                    " bytes that are not part of a frame",
-                result);
-      garbage_size_ = 0;
-      return Step::kDone;
-    }
     const uint64_t frame_offset = consumed_;
     // A bad frame: report it and resume the search one byte further on.
     auto bad_frame = [&](const std::string& message) {
-      MakeError(frame_offset, 1, message + "; skipping to the next frame",
-                result);
+      MakeError(frame_offset, 1, message + "; skipping to the next frame", result);
       Consume(1);
       resyncing_ = true;
       return Step::kDone;
     };
     size_t pos = kFrameStart.size();
     uint64_t body_size = 0;
-    switch (ParseNumber(pending, &pos, kSizeEnd, &body_size)) {
-      case NumberStatus::kNeedMore: return Step::kNeedMore;
+    const NumberStatus size_status = ParseNumber(pending, &pos, kSizeEnd, &body_size);
+    if (size_status == NumberStatus::kNeedMore) return Step::kNeedMore;
+    // Skipped bytes are reported once the frame start is certain.
+    if (garbage_size_ > 0) {
+      MakeError(garbage_offset_, garbage_size_,
+                "skipped " + std::to_string(garbage_size_) + " bytes that are not part of a frame",
+                result);
+      garbage_size_ = 0;
+      return Step::kDone;
+    }
+    switch (size_status) {
+      case NumberStatus::kNeedMore:
+        return Step::kNeedMore;
       case NumberStatus::kBad:
-        return bad_frame("bad frame size (expected decimal digits and \"" +
-                         std::string(kSizeEnd) + "\")");
-      case NumberStatus::kOk: break;
+        return bad_frame("bad frame size (expected decimal digits and \"" + std::string(kSizeEnd) +
+                         "\")");
+      case NumberStatus::kOk:
+        break;
     }
     if (body_size > max_body_size_) {
-      return bad_frame("frame size " + std::to_string(body_size) +
-                       " exceeds the limit of " +
+      return bad_frame("frame size " + std::to_string(body_size) + " exceeds the limit of " +
                        std::to_string(max_body_size_) + " bytes");
     }
     const size_t body_start = pos;
@@ -148,11 +153,13 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     pos = body_end + kBodyEnd.size();
     uint64_t checksum = 0;
     switch (ParseNumber(pending, &pos, kFrameEnd, &checksum)) {
-      case NumberStatus::kNeedMore: return Step::kNeedMore;
+      case NumberStatus::kNeedMore:
+        return Step::kNeedMore;
       case NumberStatus::kBad:
         return bad_frame("bad frame checksum (expected decimal digits and \"" +
                          std::string(kFrameEnd) + "\")");
-      case NumberStatus::kOk: break;
+      case NumberStatus::kOk:
+        break;
     }
     const std::string_view body = pending.substr(body_start, body_size);
     const size_t frame_size = pos;
@@ -161,8 +168,8 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
       // The frame is well delimited: skip all of it.
       MakeError(frame_offset, frame_size,
                 "frame checksum " + std::to_string(checksum) +
-                    " does not match the body's byte sum " +
-                    std::to_string(sum) + "; frame skipped",
+                    " does not match the body's byte sum " + std::to_string(sum) +
+                    "; frame skipped",
                 result);
       Consume(frame_size);
       return Step::kDone;
@@ -190,10 +197,9 @@ bool FrameReader::Finish(ReadResult* result) {
   const size_t size = garbage_size_ + left;
   const bool starts_frame = left > 0 && Pending().substr(0, 1) == "+";
   MakeError(offset, size,
-            std::to_string(size) +
-                (starts_frame && garbage_size_ == 0
-                     ? " bytes of a truncated frame at the end of the stream"
-                     : " bytes left over at the end of the stream"),
+            std::to_string(size) + (starts_frame && garbage_size_ == 0
+                                        ? " bytes of a truncated frame at the end of the stream"
+                                        : " bytes left over at the end of the stream"),
             result);
   Consume(left);
   garbage_size_ = 0;

@@ -42,8 +42,7 @@ class FrameReader {
  public:
   // `source` names the stream in error locations; a frame body longer than
   // `max_body_size` bytes is reported as a bad size.
-  explicit FrameReader(std::string source = "<stream>",
-                       size_t max_body_size = kDefaultMaxBodySize);
+  explicit FrameReader(std::string source = "<stream>", size_t max_body_size = kDefaultMaxBodySize);
 
   static constexpr size_t kDefaultMaxBodySize = 16 << 20;
 

@@ -39,11 +39,16 @@ const FieldInfo& Info(const Object& object, std::string_view name, int* index) {
 size_t ElementCount(const Value& value, FieldKind kind) {
   if (IsIntegerKind(kind)) return value.integers.size();
   switch (kind) {
-    case FieldKind::kReal32: return value.real32s.size();
-    case FieldKind::kReal64: return value.real64s.size();
-    case FieldKind::kString: return value.strings.size();
-    case FieldKind::kStruct: return value.objects.size();
-    default: return 0;
+    case FieldKind::kReal32:
+      return value.real32s.size();
+    case FieldKind::kReal64:
+      return value.real64s.size();
+    case FieldKind::kString:
+      return value.strings.size();
+    case FieldKind::kStruct:
+      return value.objects.size();
+    default:
+      return 0;
   }
 }
 
@@ -55,13 +60,11 @@ size_t TotalElements(const Value& value) {
 template <typename Real>
 void PrintReal(std::ostream& os, Real value) {
   char buffer[64];
-  const std::to_chars_result result =
-      std::to_chars(buffer, buffer + sizeof(buffer), value);
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   os.write(buffer, result.ptr - buffer);
 }
 
-void PrintElement(std::ostream& os, const Value& value, const FieldInfo& field,
-                  size_t i) {
+void PrintElement(std::ostream& os, const Value& value, const FieldInfo& field, size_t i) {
   if (IsIntegerKind(field.kind)) {
     const int64_t v = value.integers[i];
     if (field.kind == FieldKind::kEnum) {
@@ -78,11 +81,20 @@ void PrintElement(std::ostream& os, const Value& value, const FieldInfo& field,
     return;
   }
   switch (field.kind) {
-    case FieldKind::kReal32: PrintReal(os, value.real32s[i]); break;
-    case FieldKind::kReal64: PrintReal(os, value.real64s[i]); break;
-    case FieldKind::kString: os << '"' << value.strings[i] << '"'; break;
-    case FieldKind::kStruct: os << value.objects[i]; break;
-    default: break;
+    case FieldKind::kReal32:
+      PrintReal(os, value.real32s[i]);
+      break;
+    case FieldKind::kReal64:
+      PrintReal(os, value.real64s[i]);
+      break;
+    case FieldKind::kString:
+      os << '"' << value.strings[i] << '"';
+      break;
+    case FieldKind::kStruct:
+      os << value.objects[i];
+      break;
+    default:
+      break;
   }
 }
 
@@ -150,16 +162,14 @@ std::string Object::Validate() const {
       return where + " holds values of the wrong kind";
     }
     if (!info.is_array && count != 1) {
-      return where + " is a scalar but holds " + std::to_string(count) +
-             " values";
+      return where + " is a scalar but holds " + std::to_string(count) + " values";
     }
     if (info.is_array && count > 65535) {
       return where + " has more than 65535 elements";
     }
     for (const Object& child : value.objects) {
       if (!child.is_null() && !IsSubtypeOf(child.type, info.ref)) {
-        return where + " holds a " + child.TypeName() + ", not a " +
-               FindStruct(info.ref)->name;
+        return where + " holds a " + child.TypeName() + ", not a " + FindStruct(info.ref)->name;
       }
       std::string child_error = child.Validate();
       if (!child_error.empty()) return child_error;
@@ -293,17 +303,14 @@ void Object::SetObjects(std::string_view name, std::vector<Object> values) {
 }
 
 bool operator==(const Value& a, const Value& b) {
-  if (a.integers != b.integers || a.strings != b.strings ||
-      a.objects != b.objects || a.real32s.size() != b.real32s.size() ||
-      a.real64s.size() != b.real64s.size()) {
+  if (a.integers != b.integers || a.strings != b.strings || a.objects != b.objects ||
+      a.real32s.size() != b.real32s.size() || a.real64s.size() != b.real64s.size()) {
     return false;
   }
   return (a.real32s.empty() ||
-          std::memcmp(a.real32s.data(), b.real32s.data(),
-                      a.real32s.size() * sizeof(float)) == 0) &&
+          std::memcmp(a.real32s.data(), b.real32s.data(), a.real32s.size() * sizeof(float)) == 0) &&
          (a.real64s.empty() ||
-          std::memcmp(a.real64s.data(), b.real64s.data(),
-                      a.real64s.size() * sizeof(double)) == 0);
+          std::memcmp(a.real64s.data(), b.real64s.data(), a.real64s.size() * sizeof(double)) == 0);
 }
 
 bool operator!=(const Value& a, const Value& b) { return !(a == b); }
@@ -316,8 +323,7 @@ bool operator!=(const Object& a, const Object& b) { return !(a == b); }
 
 std::ostream& operator<<(std::ostream& os, const Object& object) {
   if (object.is_null()) return os << "null";
-  if (FindStruct(object.type) == nullptr ||
-      object.fields.size() != AllFields(object.type).size()) {
+  if (FindStruct(object.type) == nullptr || object.fields.size() != AllFields(object.type).size()) {
     return os << "<malformed object of type " << object.type << ">";
   }
   os << object.TypeName() << "{";

@@ -73,21 +73,11 @@ const EnumEntry kEnumEntries[] = {
     {"ReportWaypoints", 3},
 };
 const EnumInfo kEnums[] = {
-    {"WavelengthBand", 0, 6},
-    {"NavigationMode", 6, 6},
-    {"FOVOperationMode", 12, 2},
-    {"GimbalPointingMode", 14, 7},
-    {"ZoneAvoidanceType", 21, 5},
-    {"LoiterType", 26, 5},
-    {"LoiterDirection", 31, 3},
-    {"ServiceStatusType", 34, 3},
-    {"SimulationStatusType", 37, 4},
-    {"SpeedType", 41, 2},
-    {"TurnType", 43, 2},
-    {"CommandStatusType", 45, 5},
-    {"AltitudeType", 50, 2},
-    {"TravelMode", 52, 3},
-    {"WaypointTransferMode", 55, 4},
+    {"WavelengthBand", 0, 6},      {"NavigationMode", 6, 6},     {"FOVOperationMode", 12, 2},
+    {"GimbalPointingMode", 14, 7}, {"ZoneAvoidanceType", 21, 5}, {"LoiterType", 26, 5},
+    {"LoiterDirection", 31, 3},    {"ServiceStatusType", 34, 3}, {"SimulationStatusType", 37, 4},
+    {"SpeedType", 41, 2},          {"TurnType", 43, 2},          {"CommandStatusType", 45, 5},
+    {"AltitudeType", 50, 2},       {"TravelMode", 52, 3},        {"WaypointTransferMode", 55, 4},
 };
 const FieldInfo kFields[] = {
     {"Key", FieldKind::kString, -1, false, ""},
@@ -418,19 +408,32 @@ const FieldTables& Tables() {
 
 const char* FieldKindName(FieldKind kind) {
   switch (kind) {
-    case FieldKind::kBool: return "bool";
-    case FieldKind::kByte: return "byte";
-    case FieldKind::kChar: return "char";
-    case FieldKind::kInt16: return "int16";
-    case FieldKind::kUInt16: return "uint16";
-    case FieldKind::kInt32: return "int32";
-    case FieldKind::kUInt32: return "uint32";
-    case FieldKind::kInt64: return "int64";
-    case FieldKind::kReal32: return "real32";
-    case FieldKind::kReal64: return "real64";
-    case FieldKind::kString: return "string";
-    case FieldKind::kEnum: return "enum";
-    case FieldKind::kStruct: return "struct";
+    case FieldKind::kBool:
+      return "bool";
+    case FieldKind::kByte:
+      return "byte";
+    case FieldKind::kChar:
+      return "char";
+    case FieldKind::kInt16:
+      return "int16";
+    case FieldKind::kUInt16:
+      return "uint16";
+    case FieldKind::kInt32:
+      return "int32";
+    case FieldKind::kUInt32:
+      return "uint32";
+    case FieldKind::kInt64:
+      return "int64";
+    case FieldKind::kReal32:
+      return "real32";
+    case FieldKind::kReal64:
+      return "real64";
+    case FieldKind::kString:
+      return "string";
+    case FieldKind::kEnum:
+      return "enum";
+    case FieldKind::kStruct:
+      return "struct";
   }
   return "?";
 }

@@ -1,0 +1,90 @@
+// mtmr amase: the bridge to OpenAMASE (issue 7).
+//
+//   mtmr amase export SCENARIO.yaml [--lat D] [--lon D] [--scale S]
+//                    [--duration SECONDS] [--altitude M] [--speed M/S] > scenario.xml
+//
+// Further sub-subcommands attach to the "amase" subcommand this file creates.
+// Registrations run in name order, so a file apps/amase_run_command.cc that
+// registers itself as "amase_run" runs after this one and can do
+//   CLI::App* amase = app.get_subcommand("amase");
+//   CLI::App* run = amase->add_subcommand("run", "...");
+// (or its Add function can be called from AddAmase below instead).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/commands.h"
+#include "lmcp/amase_export.h"
+#include "mtmr/scenario.h"
+
+namespace mtmr {
+namespace {
+
+struct ExportArguments {
+  std::string file;
+  lmcp::AmaseExportOptions options;
+};
+
+int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ostream& err) {
+  Error error;
+  std::optional<Scenario> scenario = LoadScenario(arguments.file, &error);
+  if (!scenario) {
+    err << error << "\n";
+    return 2;
+  }
+  lmcp::AmaseExport exported;
+  if (!lmcp::ExportAmaseScenario(*scenario, arguments.options, &exported, &error)) {
+    err << "mtmr amase export: " << error.message << "\n";
+    return 2;
+  }
+  for (const std::string& note : exported.notes) {
+    err << arguments.file << ": note: " << note << "\n";
+  }
+  out << exported.xml;
+  out.flush();
+  return out ? 0 : 2;
+}
+
+void AddExport(CLI::App& amase, int* status) {
+  CLI::App* command =
+      amase.add_subcommand("export",
+                           "write an OpenAMASE scenario file (XML, to standard output) for a "
+                           "scenario: robots as air vehicles, targets as entities, obstacles as "
+                           "keep-out zones");
+  auto arguments = std::make_shared<ExportArguments>();
+  lmcp::AmaseExportOptions& options = arguments->options;
+  command->add_option("SCENARIO", arguments->file, "scenario file (YAML)")->required();
+  command
+      ->add_option("--lat", options.frame.origin_latitude,
+                   "latitude of the scenario origin, degrees")
+      ->capture_default_str();
+  command
+      ->add_option("--lon", options.frame.origin_longitude,
+                   "longitude of the scenario origin, degrees")
+      ->capture_default_str();
+  command->add_option("--scale", options.frame.scale, "AMASE metres per scenario metre")
+      ->capture_default_str();
+  command->add_option("--duration", options.duration, "simulated time of the scenario, seconds")
+      ->capture_default_str();
+  command->add_option("--altitude", options.altitude, "altitude of the robots, metres MSL")
+      ->capture_default_str();
+  command->add_option("--speed", options.speed, "nominal airspeed of the robots, m/s")
+      ->capture_default_str();
+  command->add_option("--name", options.name, "scenario name (default: the file's stem)");
+  command->callback(
+      [arguments, status] { *status = RunAmaseExport(*arguments, std::cout, std::cerr); });
+}
+
+void AddAmase(CLI::App& app, int* status) {
+  CLI::App* amase =
+      app.add_subcommand("amase", "bridge to the OpenAMASE simulator (LMCP over TCP)");
+  amase->require_subcommand(1);
+  AddExport(*amase, status);
+}
+
+const CommandRegistration kAmase("amase", &AddAmase);
+
+}  // namespace
+}  // namespace mtmr

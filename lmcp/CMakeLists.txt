@@ -1,0 +1,12 @@
+# LMCP / CMASI codec, framing, TCP and the AMASE scenario export (issue 7).
+add_library(mtmr_lmcp STATIC
+  amase_export.cc
+  cmasi.cc
+  codec.cc
+  frame_reader.cc
+  object.cc
+  schema.cc
+  tcp.cc
+  xml.cc)
+target_include_directories(mtmr_lmcp PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mtmr_lmcp PUBLIC mtmr_core)

@@ -1,0 +1,973 @@
+// Tests of the LMCP codec, the frame reader, the TCP helper and the AMASE
+// scenario export, partly against OpenAMASE reference data in ../shared/lmcp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lmcp/amase_export.h"
+#include "lmcp/cmasi.h"
+#include "lmcp/codec.h"
+#include "lmcp/frame_reader.h"
+#include "lmcp/object.h"
+#include "lmcp/schema.h"
+#include "lmcp/tcp.h"
+#include "lmcp/xml.h"
+#include "mtmr/scenario.h"
+
+namespace mtmr {
+namespace lmcp {
+namespace {
+
+const std::string kSharedDir = MTMR_LMCP_SHARED_DIR;
+
+// The contents of a shared reference file, or nullopt when it is absent.
+std::optional<std::string> SharedFile(const std::string& name) {
+  std::ifstream file(kSharedDir + "/" + name, std::ios::binary);
+  if (!file) return std::nullopt;
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+#define REQUIRE_SHARED(variable, name)                                       \
+  std::optional<std::string> variable = SharedFile(name);                    \
+  if (!variable) {                                                           \
+    GTEST_SKIP() << "reference data " << kSharedDir << "/" << name           \
+                 << " is absent (the OpenAMASE material of ../shared/lmcp)"; \
+  }
+
+// Feeds `bytes` in chunks of `chunk` bytes (0: all at once) and collects
+// every result, including the one Finish reports.
+std::vector<ReadResult> ReadAll(const std::string& bytes, size_t chunk = 0) {
+  FrameReader reader("test");
+  std::vector<ReadResult> results;
+  ReadResult result;
+  const size_t step = chunk == 0 ? std::max<size_t>(bytes.size(), 1) : chunk;
+  for (size_t i = 0; i < bytes.size(); i += step) {
+    reader.Feed(std::string_view(bytes).substr(i, step));
+    while (reader.Next(&result)) results.push_back(result);
+  }
+  if (reader.Finish(&result)) results.push_back(result);
+  return results;
+}
+
+int CountMessages(const std::vector<ReadResult>& results) {
+  int n = 0;
+  for (const ReadResult& r : results) n += r.ok() ? 1 : 0;
+  return n;
+}
+
+int CountErrors(const std::vector<ReadResult>& results) {
+  return static_cast<int>(results.size()) - CountMessages(results);
+}
+
+// Converts to the typed view and back, expecting identity.
+template <typename T>
+void ExpectTypedRoundTrip(const Object& object) {
+  T typed;
+  std::string error;
+  ASSERT_TRUE(FromObject(object, &typed, &error)) << error;
+  EXPECT_EQ(ToObject(typed), object);
+}
+
+// Typed value -> frame bytes -> reader -> typed value.
+template <typename T>
+T ThroughTheWire(const T& value) {
+  const std::string frame = EncodeFrame(MakeMessage(ToObject(value)));
+  std::vector<ReadResult> results = ReadAll(frame);
+  EXPECT_EQ(results.size(), 1u);
+  T decoded;
+  if (results.empty() || !results[0].ok()) {
+    ADD_FAILURE() << (results.empty() ? "no result" : results[0].error.ToString());
+    return decoded;
+  }
+  std::string error;
+  EXPECT_TRUE(FromObject(results[0].message->object, &decoded, &error)) << error;
+  // And the decoded message re-encodes to the same frame.
+  EXPECT_EQ(EncodeFrame(*results[0].message), frame);
+  return decoded;
+}
+
+Location3D MakeLocation(double latitude, double longitude, float altitude) {
+  Location3D location;
+  location.latitude = latitude;
+  location.longitude = longitude;
+  location.altitude = altitude;
+  return location;
+}
+
+LoiterAction MakeLoiter() {
+  LoiterAction loiter;
+  loiter.associated_task_list = {4, 5};
+  loiter.loiter_type = LoiterType::kCircular;
+  loiter.radius = 300.0f;
+  loiter.length = 0.5f;
+  loiter.direction = LoiterDirection::kClockwise;
+  loiter.duration = 120000;
+  loiter.airspeed = 22.5f;
+  loiter.location = MakeLocation(39.75, -84.1, 450.0f);
+  return loiter;
+}
+
+MissionCommand MakeMissionCommand() {
+  MissionCommand command;
+  command.command_id = 12;
+  command.vehicle_id = 3;
+  command.status = CommandStatusType::kApproved;
+  for (int i = 1; i <= 3; ++i) {
+    Waypoint waypoint;
+    waypoint.latitude = 39.7 + 0.01 * i;
+    waypoint.longitude = -84.0 - 0.01 * i;
+    waypoint.altitude = 400.0f + i;
+    waypoint.number = i;
+    waypoint.next_waypoint = i == 3 ? 1 : i + 1;
+    waypoint.speed = 20.0f + i;
+    waypoint.speed_type = SpeedType::kGroundspeed;
+    waypoint.climb_rate = 1.5f;
+    waypoint.turn_type = i == 2 ? TurnType::kFlyOver : TurnType::kTurnShort;
+    waypoint.associated_tasks = {i, 10 * i};
+    if (i == 3) waypoint.vehicle_action_list.push_back(ToObject(MakeLoiter()));
+    command.waypoint_list.push_back(waypoint);
+  }
+  command.first_waypoint = 1;
+  return command;
+}
+
+AirVehicleState MakeAirVehicleState() {
+  AirVehicleState state;
+  state.id = 7;
+  state.u = 24.5f;
+  state.v = -0.25f;
+  state.heading = 271.5f;
+  state.course = 270.0f;
+  state.groundspeed = 23.0f;
+  state.location = MakeLocation(39.7386, -84.0377, 500.0f);
+  state.energy_available = 88.5f;
+  state.actual_energy_rate = 0.01f;
+  Object gimbal = Object::Make(FindStructByName("GimbalState"));
+  gimbal.SetInt("PayloadID", 1);
+  gimbal.SetReal("Elevation", -45.0);
+  state.payload_state_list.push_back(gimbal);
+  state.current_waypoint = 2;
+  state.current_command = 12;
+  state.mode = NavigationMode::kLoiter;
+  state.associated_tasks = {1, 2, 3};
+  state.time = 123456;
+  state.info = {KeyValuePair{"a", "b"}, KeyValuePair{"", "empty key"}};
+  state.airspeed = 25.0f;
+  state.vertical_speed = -1.0f;
+  state.wind_speed = 3.0f;
+  state.wind_direction = 90.0f;
+  return state;
+}
+
+// --- Schema ------------------------------------------------------------------
+
+TEST(LmcpSchema, TypeNumbersOfTheBridgeMessages) {
+  EXPECT_EQ(FindStructByName("AirVehicleConfiguration"), 13u);
+  EXPECT_EQ(FindStructByName("AirVehicleState"), 15u);
+  EXPECT_EQ(FindStructByName("Waypoint"), 35u);
+  EXPECT_EQ(FindStructByName("MissionCommand"), 36u);
+  EXPECT_EQ(FindStructByName("SessionStatus"), 46u);
+  EXPECT_EQ(FindStructByName("VehicleActionCommand"), 47u);
+  EXPECT_EQ(FindStructByName("LoiterAction"), kLoiterActionType);
+  EXPECT_TRUE(IsSubtypeOf(kMissionCommandType, kVehicleActionCommandType));
+  EXPECT_TRUE(IsSubtypeOf(kLoiterActionType, kVehicleActionType));
+  EXPECT_FALSE(IsSubtypeOf(kVehicleActionType, kLoiterActionType));
+  // Inherited fields first.
+  EXPECT_EQ(FieldIndex(kAirVehicleStateType, "ID"), 0);
+  EXPECT_EQ(FieldIndex(kWaypointType, "Latitude"), 0);
+  EXPECT_EQ(FieldIndex(kMissionCommandType, "WaypointList"), 4);
+}
+
+// The typed structs' defaults are the series' declared defaults.
+TEST(LmcpSchema, TypedDefaultsAreTheDeclaredDefaults) {
+  EXPECT_EQ(ToObject(KeyValuePair()), Object::Make(KeyValuePair::kType));
+  EXPECT_EQ(ToObject(Location3D()), Object::Make(Location3D::kType));
+  EXPECT_EQ(ToObject(FlightProfile()), Object::Make(FlightProfile::kType));
+  EXPECT_EQ(ToObject(EntityConfiguration()), Object::Make(EntityConfiguration::kType));
+  EXPECT_EQ(ToObject(AirVehicleConfiguration()), Object::Make(AirVehicleConfiguration::kType));
+  EXPECT_EQ(ToObject(EntityState()), Object::Make(EntityState::kType));
+  EXPECT_EQ(ToObject(AirVehicleState()), Object::Make(AirVehicleState::kType));
+  EXPECT_EQ(ToObject(LoiterAction()), Object::Make(LoiterAction::kType));
+  EXPECT_EQ(ToObject(Waypoint()), Object::Make(Waypoint::kType));
+  EXPECT_EQ(ToObject(VehicleActionCommand()), Object::Make(VehicleActionCommand::kType));
+  EXPECT_EQ(ToObject(MissionCommand()), Object::Make(MissionCommand::kType));
+  EXPECT_EQ(ToObject(SessionStatus()), Object::Make(SessionStatus::kType));
+  // Every type can be made, validated, encoded and decoded.
+  for (uint32_t type = 1; type <= StructCount(); ++type) {
+    const Object object = Object::Make(type);
+    EXPECT_EQ(object.Validate(), "") << type;
+    Object decoded;
+    std::string error;
+    ASSERT_TRUE(DecodeLmcpMessage(EncodeLmcpMessage(object), &decoded, nullptr, &error))
+        << object.TypeName() << ": " << error;
+    EXPECT_EQ(decoded, object);
+  }
+}
+
+// The tables agree with the series definition, struct by struct and field by
+// field (names, types, order, parents).
+TEST(LmcpSchema, MatchesCmasiXml) {
+  REQUIRE_SHARED(xml, "CMASI.xml");
+  // Drop comments, then walk Struct and Field elements in document order.
+  const std::string text = std::regex_replace(*xml, std::regex("<!--[\\s\\S]*?-->"), "");
+  const std::regex tag(R"(<(Struct|Field|/StructList)\b([^>]*)>)");
+  const std::regex name_attribute(R"(\bName\s*=\s*"([^"]*)\")");
+  const std::regex type_attribute(R"(\bType\s*=\s*"([^"]*)\")");
+  const std::regex extends_attribute(R"(\bExtends\s*=\s*"([^"]*)\")");
+  const size_t struct_list = text.find("<StructList");
+  ASSERT_NE(struct_list, std::string::npos);
+  uint32_t type = 0;
+  int field = 0;
+  auto check_field_count = [&] {
+    if (type != 0) {
+      EXPECT_EQ(field, FindStruct(type)->field_count) << FindStruct(type)->name;
+    }
+  };
+  for (auto it = std::sregex_iterator(text.begin() + struct_list, text.end(), tag);
+       it != std::sregex_iterator(); ++it) {
+    const std::string kind = (*it)[1];
+    const std::string attributes = (*it)[2];
+    std::smatch m;
+    if (kind == "/StructList") break;
+    if (kind == "Struct") {
+      check_field_count();
+      ++type;
+      field = 0;
+      const StructInfo* info = FindStruct(type);
+      ASSERT_NE(info, nullptr) << "struct number " << type;
+      ASSERT_TRUE(std::regex_search(attributes, m, name_attribute));
+      EXPECT_EQ(m[1].str(), info->name);
+      const std::string parent =
+          std::regex_search(attributes, m, extends_attribute) ? m[1].str() : "";
+      EXPECT_EQ(parent, info->parent == 0 ? "" : FindStruct(info->parent)->name) << info->name;
+      continue;
+    }
+    const StructInfo* info = FindStruct(type);
+    ASSERT_NE(info, nullptr);
+    ASSERT_LT(field, info->field_count) << info->name;
+    const FieldInfo& f = *AllFields(type)[AllFields(type).size() - info->field_count + field];
+    ASSERT_TRUE(std::regex_search(attributes, m, name_attribute));
+    EXPECT_EQ(m[1].str(), f.name) << info->name;
+    ASSERT_TRUE(std::regex_search(attributes, m, type_attribute));
+    std::string declared = m[1].str();
+    const bool is_array = declared.size() > 2 && declared.substr(declared.size() - 2) == "[]";
+    if (is_array) declared.resize(declared.size() - 2);
+    EXPECT_EQ(is_array, f.is_array) << info->name << "." << f.name;
+    const std::string ours = f.kind == FieldKind::kEnum     ? Enum(f.ref).name
+                             : f.kind == FieldKind::kStruct ? FindStruct(f.ref)->name
+                                                            : FieldKindName(f.kind);
+    EXPECT_EQ(declared, ours) << info->name << "." << f.name;
+    ++field;
+  }
+  check_field_count();
+  EXPECT_EQ(type, StructCount());
+}
+
+// --- Capture -----------------------------------------------------------------
+
+TEST(LmcpCapture, EveryFrameDecodesAndReencodesToTheSameBytes) {
+  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  const std::vector<ReadResult> results = ReadAll(*capture);
+  ASSERT_EQ(results.size(), 153u);
+  int session_statuses = 0, states = 0;
+  size_t covered = 0;
+  for (const ReadResult& result : results) {
+    ASSERT_TRUE(result.ok()) << result.error;
+    EXPECT_EQ(result.offset, covered);
+    covered += result.size;
+    const Message& message = *result.message;
+    EXPECT_EQ(EncodeFrame(message), capture->substr(result.offset, result.size))
+        << "frame at byte " << result.offset;
+    EXPECT_EQ(message.address, message.object.FullTypeName());
+    EXPECT_TRUE(message.has_checksum);
+    if (message.object.type == kSessionStatusType) {
+      ++session_statuses;
+      ExpectTypedRoundTrip<SessionStatus>(message.object);
+    } else if (message.object.type == kAirVehicleStateType) {
+      ++states;
+      ExpectTypedRoundTrip<AirVehicleState>(message.object);
+      std::optional<AirVehicleState> state = As<AirVehicleState>(message.object);
+      ASSERT_TRUE(state.has_value());
+      EXPECT_GE(state->id, 1);
+      EXPECT_LE(state->id, 3);
+      ASSERT_TRUE(state->location.has_value());
+      EXPECT_NEAR(state->location->latitude, 39.78, 0.2);
+      EXPECT_NEAR(state->location->longitude, -84.08, 0.2);
+    }
+  }
+  EXPECT_EQ(covered, capture->size());
+  EXPECT_GT(session_statuses, 0);
+  EXPECT_GT(states, 0);
+  EXPECT_EQ(session_statuses + states, 153);
+}
+
+TEST(LmcpCapture, ChunkingDoesNotMatter) {
+  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  const std::vector<ReadResult> whole = ReadAll(*capture);
+  for (size_t chunk : {1, 7, 100, 4096}) {
+    const std::vector<ReadResult> pieces = ReadAll(*capture, chunk);
+    ASSERT_EQ(pieces.size(), whole.size()) << "chunk " << chunk;
+    for (size_t i = 0; i < whole.size(); ++i) {
+      ASSERT_TRUE(pieces[i].ok());
+      EXPECT_EQ(*pieces[i].message, *whole[i].message);
+    }
+  }
+}
+
+// The generic layer keeps subtypes in polymorphic lists.
+TEST(LmcpCapture, PayloadStatesKeepTheirSubtypes) {
+  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  for (const ReadResult& result : ReadAll(*capture)) {
+    if (!result.ok() || result.message->object.type != kAirVehicleStateType) continue;
+    const AirVehicleState state = *As<AirVehicleState>(result.message->object);
+    ASSERT_FALSE(state.payload_state_list.empty());
+    for (const Object& payload : state.payload_state_list) {
+      EXPECT_TRUE(IsSubtypeOf(payload.type, kPayloadStateType)) << payload;
+      EXPECT_NE(payload.type, kPayloadStateType) << "expected subtypes in the capture";
+    }
+    return;
+  }
+  FAIL() << "no AirVehicleState in the capture";
+}
+
+TEST(LmcpMissionCommand, SharedCommandDecodesAndReencodesIdentically) {
+  REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
+  const std::vector<ReadResult> results = ReadAll(*bytes);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_TRUE(results[0].ok()) << results[0].error;
+  const Message& message = *results[0].message;
+  EXPECT_EQ(EncodeFrame(message), *bytes);
+  std::optional<MissionCommand> command = As<MissionCommand>(message.object);
+  ASSERT_TRUE(command.has_value()) << message;
+  EXPECT_EQ(command->command_id, 77);
+  EXPECT_EQ(command->vehicle_id, 1);
+  EXPECT_EQ(command->status, CommandStatusType::kApproved);
+  EXPECT_EQ(command->first_waypoint, 1);
+  ASSERT_EQ(command->waypoint_list.size(), 1u);
+  EXPECT_EQ(command->waypoint_list[0].latitude, 39.714);
+  EXPECT_EQ(command->waypoint_list[0].longitude, -84.0377);
+}
+
+// An encoder writing the README's values produces the shared bytes exactly.
+TEST(LmcpMissionCommand, BuiltFromScratchMatchesTheSharedBytes) {
+  REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
+  MissionCommand command;
+  command.command_id = 77;
+  command.vehicle_id = 1;
+  command.status = CommandStatusType::kApproved;
+  Waypoint waypoint;
+  waypoint.latitude = 39.714;
+  waypoint.longitude = -84.0377;
+  waypoint.altitude = 500.0f;
+  waypoint.altitude_type = AltitudeType::kMsl;
+  waypoint.number = 1;
+  waypoint.next_waypoint = 1;
+  waypoint.speed = 25.0f;
+  waypoint.speed_type = SpeedType::kAirspeed;
+  waypoint.turn_type = TurnType::kTurnShort;
+  command.waypoint_list.push_back(waypoint);
+  command.first_waypoint = 1;
+  EXPECT_EQ(EncodeFrame(MakeMessage(ToObject(command))), *bytes);
+}
+
+// --- Round trips of what the bridge writes -------------------------------------
+
+TEST(LmcpRoundTrip, MissionCommandWithWaypoints) {
+  const MissionCommand command = MakeMissionCommand();
+  EXPECT_EQ(ThroughTheWire(command), command);
+  EXPECT_NE(ThroughTheWire(command), MissionCommand());
+}
+
+TEST(LmcpRoundTrip, VehicleActionCommandWithLoiterAction) {
+  VehicleActionCommand command;
+  command.command_id = 5;
+  command.vehicle_id = 2;
+  command.status = CommandStatusType::kPending;
+  command.vehicle_action_list.push_back(ToObject(MakeLoiter()));
+  const VehicleActionCommand decoded = ThroughTheWire(command);
+  EXPECT_EQ(decoded, command);
+  ASSERT_EQ(decoded.vehicle_action_list.size(), 1u);
+  std::optional<LoiterAction> loiter = As<LoiterAction>(decoded.vehicle_action_list[0]);
+  ASSERT_TRUE(loiter.has_value());
+  EXPECT_EQ(*loiter, MakeLoiter());
+}
+
+TEST(LmcpRoundTrip, LoiterActionAlone) {
+  EXPECT_EQ(ThroughTheWire(MakeLoiter()), MakeLoiter());
+  LoiterAction without_location = MakeLoiter();
+  without_location.location.reset();
+  EXPECT_EQ(ThroughTheWire(without_location), without_location);
+}
+
+TEST(LmcpRoundTrip, AirVehicleState) {
+  const AirVehicleState state = MakeAirVehicleState();
+  EXPECT_EQ(ThroughTheWire(state), state);
+  AirVehicleState no_location = state;
+  no_location.location.reset();  // A null object on the wire.
+  EXPECT_EQ(ThroughTheWire(no_location), no_location);
+}
+
+TEST(LmcpRoundTrip, AirVehicleConfiguration) {
+  AirVehicleConfiguration config;
+  config.id = 4;
+  config.affiliation = "Blue";
+  config.entity_type = "FixedWing";
+  config.label = "UAV 4";
+  config.nominal_speed = 30.0f;
+  config.nominal_altitude = 700.0f;
+  config.info = {KeyValuePair{"mtmr.id", "v4"}};
+  Object camera = Object::Make(FindStructByName("CameraConfiguration"));
+  camera.SetInt("PayloadID", 10001);
+  camera.SetReal("MaxHorizontalFieldOfView", 50.0);
+  config.payload_configuration_list.push_back(camera);
+  config.minimum_speed = 20.0f;
+  config.maximum_speed = 60.0f;
+  FlightProfile cruise;
+  cruise.name = "Cruise";
+  cruise.airspeed = 41.155f;
+  cruise.max_bank_angle = 45.0f;
+  config.nominal_flight_profile = cruise;
+  cruise.name = "Dash";
+  config.alternate_flight_profiles = {cruise, cruise};
+  config.available_loiter_types = {LoiterType::kCircular, LoiterType::kHover};
+  config.available_turn_types = {TurnType::kFlyOver};
+  config.max_altitude_type = AltitudeType::kAgl;
+  EXPECT_EQ(ThroughTheWire(config), config);
+}
+
+TEST(LmcpRoundTrip, SessionStatus) {
+  SessionStatus status;
+  status.state = SimulationStatusType::kRunning;
+  status.start_time = 1000;
+  status.scenario_time = 20500;
+  status.real_time_multiple = 2.0f;
+  status.parameters = {KeyValuePair{"ScenarioName", "fig1"}};
+  EXPECT_EQ(ThroughTheWire(status), status);
+}
+
+TEST(LmcpRoundTrip, UnnamedEnumValuesAndNoChecksumSurvive) {
+  SessionStatus status;
+  status.state = static_cast<SimulationStatusType>(42);
+  Message message = MakeMessage(ToObject(status));
+  message.has_checksum = false;
+  const std::string frame = EncodeFrame(message);
+  const std::vector<ReadResult> results = ReadAll(frame);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_TRUE(results[0].ok()) << results[0].error;
+  EXPECT_EQ(*results[0].message, message);
+  EXPECT_FALSE(results[0].message->has_checksum);
+  EXPECT_EQ(EncodeFrame(*results[0].message), frame);
+}
+
+TEST(LmcpRoundTrip, TypedViewRejectsOtherTypes) {
+  LoiterAction loiter;
+  std::string error;
+  EXPECT_FALSE(FromObject(ToObject(MakeMissionCommand()), &loiter, &error));
+  EXPECT_NE(error.find("LoiterAction"), std::string::npos) << error;
+  // A Waypoint where the typed view expects exactly a Location3D.
+  Object state = ToObject(MakeAirVehicleState());
+  Waypoint waypoint;
+  state.SetObject("Location", ToObject(waypoint));
+  AirVehicleState typed;
+  EXPECT_FALSE(FromObject(state, &typed, &error));
+  EXPECT_NE(error.find("AirVehicleState.Location"), std::string::npos) << error;
+  // The generic codec still carries it faithfully.
+  const std::string frame = EncodeFrame(MakeMessage(state));
+  const std::vector<ReadResult> results = ReadAll(frame);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_TRUE(results[0].ok());
+  EXPECT_EQ(results[0].message->object, state);
+}
+
+TEST(LmcpRoundTrip, PrintsBothSides) {
+  std::ostringstream out;
+  out << MakeLoiter();
+  EXPECT_NE(out.str().find("LoiterType: Circular"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("Location: Location3D{Latitude: 39.75"), std::string::npos) << out.str();
+}
+
+// --- Bad input ---------------------------------------------------------------
+
+std::string SessionFrame(int64_t scenario_time) {
+  SessionStatus status;
+  status.state = SimulationStatusType::kRunning;
+  status.scenario_time = scenario_time;
+  return EncodeFrame(MakeMessage(ToObject(status)));
+}
+
+// The scenario times of the messages among `results`.
+std::vector<int64_t> Times(const std::vector<ReadResult>& results) {
+  std::vector<int64_t> times;
+  for (const ReadResult& r : results) {
+    if (r.ok()) times.push_back(As<SessionStatus>(r.message->object)->scenario_time);
+  }
+  return times;
+}
+
+TEST(LmcpBadInput, TruncatedFrameAtTheEnd) {
+  const std::string frame = SessionFrame(1);
+  for (size_t length : {size_t{3}, size_t{12}, size_t{40}, frame.size() - 1}) {
+    const std::vector<ReadResult> results = ReadAll(SessionFrame(0) + frame.substr(0, length));
+    ASSERT_EQ(results.size(), 2u) << length;
+    EXPECT_TRUE(results[0].ok());
+    EXPECT_FALSE(results[1].ok());
+    EXPECT_NE(results[1].error.message.find("end of the stream"), std::string::npos)
+        << results[1].error;
+    EXPECT_EQ(results[1].error.location.file, "test");
+  }
+}
+
+TEST(LmcpBadInput, BadFrameChecksumSkipsOnlyThatFrame) {
+  std::string bad = SessionFrame(2);
+  bad[bad.size() - 10] = bad[bad.size() - 10] == '1' ? '2' : '1';  // A checksum digit.
+  const std::vector<ReadResult> results = ReadAll(SessionFrame(1) + bad + SessionFrame(3));
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_FALSE(results[1].ok());
+  EXPECT_NE(results[1].error.message.find("checksum"), std::string::npos) << results[1].error;
+  EXPECT_EQ(Times(results), (std::vector<int64_t>{1, 3}));
+}
+
+TEST(LmcpBadInput, CorruptedBodyIsCaughtByTheChecksum) {
+  std::string bad = SessionFrame(2);
+  bad[bad.size() / 2] ^= 0x40;
+  const std::vector<ReadResult> results = ReadAll(bad + SessionFrame(3));
+  EXPECT_EQ(CountErrors(results), 1);
+  EXPECT_EQ(Times(results), (std::vector<int64_t>{3}));
+}
+
+TEST(LmcpBadInput, BadSizes) {
+  const std::string good = SessionFrame(2);
+  const size_t size_end = good.find(kSizeEnd);
+  const std::string body_and_rest = good.substr(size_end);
+  const std::string size = good.substr(kFrameStart.size(), size_end - kFrameStart.size());
+  const std::vector<std::string> bad_frames = {
+      std::string(kFrameStart) + "12x" + body_and_rest,          // Not a number.
+      std::string(kFrameStart) + body_and_rest,                  // No digits.
+      std::string(kFrameStart) + "99999999999" + body_and_rest,  // Too many digits.
+      std::string(kFrameStart) + "999999999" + body_and_rest,    // Over the limit.
+      std::string(kFrameStart) + std::to_string(std::stoi(size) - 1) + body_and_rest,
+      std::string(kFrameStart) + std::to_string(std::stoi(size) + 5) + body_and_rest,
+  };
+  for (const std::string& bad : bad_frames) {
+    const std::vector<ReadResult> results =
+        ReadAll(SessionFrame(1) + bad + SessionFrame(3) + SessionFrame(4));
+    EXPECT_EQ(Times(results), (std::vector<int64_t>{1, 3, 4})) << bad.substr(0, 30);
+    EXPECT_GE(CountErrors(results), 1);
+    for (const ReadResult& r : results) {
+      if (!r.ok()) {
+        EXPECT_NE(r.error.message.find("byte "), std::string::npos);
+      }
+    }
+  }
+}
+
+TEST(LmcpBadInput, GarbageBeforeAFrame) {
+  const std::string garbage = "hello +=+= world \x01\x02\x03 +=+=+=";
+  const std::vector<ReadResult> results = ReadAll(garbage + SessionFrame(1) + SessionFrame(2));
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_FALSE(results[0].ok());
+  EXPECT_EQ(results[0].offset, 0u);
+  EXPECT_EQ(results[0].size, garbage.size());
+  EXPECT_NE(results[0].error.message.find("skipped"), std::string::npos) << results[0].error;
+  EXPECT_EQ(Times(results), (std::vector<int64_t>{1, 2}));
+  // Fed byte by byte, the same.
+  const std::vector<ReadResult> slow = ReadAll(garbage + SessionFrame(1) + SessionFrame(2), 1);
+  ASSERT_EQ(slow.size(), 3u);
+  EXPECT_EQ(slow[0].size, garbage.size());
+  EXPECT_EQ(Times(slow), (std::vector<int64_t>{1, 2}));
+}
+
+// A well-framed body whose LMCP content is bad: the frame checksum is right,
+// the decoder reports the problem and the reader goes on.
+TEST(LmcpBadInput, BadLmcpContent) {
+  const std::string lmcp = EncodeLmcpMessage(ToObject(SessionStatus()));
+  auto frame_with = [](const std::string& lmcp_bytes) {
+    std::string body = "afrl.cmasi.SessionStatus$lmcp|afrl.cmasi.SessionStatus||0|0$" + lmcp_bytes;
+    return std::string(kFrameStart) + std::to_string(body.size()) + std::string(kSizeEnd) + body +
+           std::string(kBodyEnd) + std::to_string(ByteSum(body)) + std::string(kFrameEnd);
+  };
+  std::string bad_control = lmcp;
+  bad_control[0] = 'X';
+  std::string bad_series = lmcp;
+  bad_series[9] = 'X';
+  std::string bad_type = lmcp;
+  bad_type[20] = 99;  // Type number 99.
+  std::string bad_checksum = lmcp;
+  bad_checksum.back() ^= 1;
+  std::string bad_flag = lmcp;
+  bad_flag[8] = 7;
+  std::string bad_size = lmcp;
+  bad_size[7] += 1;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {bad_control, "LMCP"},
+      {bad_series, "series"},
+      {bad_type, "type 99"},
+      {bad_checksum, "checksum"},
+      {bad_flag, "null flag"},
+      {bad_size, "header"},
+      {lmcp.substr(0, 30), "has room"},
+      {lmcp + "x", "has room"},
+  };
+  for (const auto& [bytes, expected] : cases) {
+    const std::vector<ReadResult> results = ReadAll(frame_with(bytes) + SessionFrame(5));
+    ASSERT_EQ(results.size(), 2u) << expected;
+    EXPECT_FALSE(results[0].ok());
+    EXPECT_NE(results[0].error.message.find(expected), std::string::npos) << results[0].error;
+    EXPECT_EQ(Times(results), (std::vector<int64_t>{5}));
+  }
+  // Unknown content types and malformed attributes.
+  for (const char* prefix : {"x$json|a||0|0$", "x$lmcp|a|0|0$", "no dollar"}) {
+    std::string body = std::string(prefix) + lmcp;
+    const std::string frame = std::string(kFrameStart) + std::to_string(body.size()) +
+                              std::string(kSizeEnd) + body + std::string(kBodyEnd) +
+                              std::to_string(ByteSum(body)) + std::string(kFrameEnd);
+    const std::vector<ReadResult> results = ReadAll(frame + SessionFrame(6));
+    EXPECT_EQ(CountErrors(results), 1) << prefix;
+    EXPECT_EQ(Times(results), (std::vector<int64_t>{6}));
+  }
+}
+
+TEST(LmcpBadInput, TruncatedObjectsAreErrors) {
+  const std::string lmcp = EncodeLmcpMessage(ToObject(MakeAirVehicleState()));
+  const std::string object = lmcp.substr(8, lmcp.size() - 12);
+  for (size_t length = 0; length < object.size(); ++length) {
+    size_t offset = 0;
+    Object decoded;
+    std::string error;
+    EXPECT_FALSE(ReadObject(object.substr(0, length), &offset, &decoded, &error));
+    EXPECT_FALSE(error.empty());
+  }
+  size_t offset = 0;
+  Object decoded;
+  std::string error;
+  ASSERT_TRUE(ReadObject(object, &offset, &decoded, &error)) << error;
+  EXPECT_EQ(offset, object.size());
+}
+
+// Random damage to the capture: never a crash, and each damaged spot costs at
+// most the frames it touches.
+TEST(LmcpBadInput, RandomDamageResynchronises) {
+  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::string damaged = *capture;
+    const int spots = 1 + trial % 4;
+    for (int i = 0; i < spots; ++i) {
+      const size_t at = random() % damaged.size();
+      switch (random() % 3) {
+        case 0:
+          damaged[at] ^= static_cast<char>(1 + random() % 255);
+          break;
+        case 1:
+          damaged.erase(at, 1 + random() % 50);
+          break;
+        default:
+          damaged.insert(at, std::string(1 + random() % 20, '+'));
+          break;
+      }
+    }
+    const std::vector<ReadResult> results = ReadAll(damaged, 1 + random() % 3000);
+    EXPECT_GE(CountMessages(results), 153 - 2 * spots) << "trial " << trial;
+    EXPECT_GE(CountErrors(results), 1) << "trial " << trial;
+  }
+}
+
+// --- TCP ---------------------------------------------------------------------
+
+// A loopback server replays the capture in uneven pieces and reads one
+// command back; the client sees every message and the server the command.
+TEST(LmcpTcp, LoopbackReplayOfTheCapture) {
+  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  Error error;
+  std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
+  ASSERT_TRUE(listener.has_value()) << error.message;
+  std::vector<ReadResult> server_results;
+  std::string server_error;
+  std::thread server([&] {
+    Error e;
+    std::optional<TcpStream> client = listener->Accept(10000, &e);
+    if (!client) {
+      server_error = e.message;
+      return;
+    }
+    size_t sent = 0, piece = 1;
+    while (sent < capture->size()) {
+      const size_t n = std::min(piece, capture->size() - sent);
+      if (!client->SendAll(std::string_view(*capture).substr(sent, n), &e)) {
+        server_error = e.message;
+        return;
+      }
+      sent += n;
+      piece = piece * 3 % 5000 + 1;
+    }
+    FrameReader reader("client");
+    ReadResult result;
+    while (server_results.empty()) {
+      std::string bytes;
+      bool closed = false;
+      if (!client->Receive(10000, &bytes, &closed, &e) || closed) break;
+      reader.Feed(bytes);
+      while (reader.Next(&result)) server_results.push_back(result);
+    }
+    client->Close();
+  });
+  std::optional<LmcpConnection> connection =
+      LmcpConnection::Connect("127.0.0.1", listener->port(), &error);
+  ASSERT_TRUE(connection.has_value()) << error.message;
+  std::vector<ReadResult> results;
+  while (CountMessages(results) < 153) {
+    ASSERT_TRUE(connection->Poll(10000, &results, &error)) << error.message;
+    ASSERT_FALSE(connection->closed());
+  }
+  ASSERT_TRUE(connection->Send(MakeMessage(ToObject(MakeMissionCommand())), &error))
+      << error.message;
+  for (int i = 0; i < 100 && !connection->closed(); ++i) {
+    ASSERT_TRUE(connection->Poll(100, &results, &error)) << error.message;
+  }
+  server.join();
+  EXPECT_TRUE(server_error.empty()) << server_error;
+  EXPECT_TRUE(connection->closed());
+  EXPECT_EQ(results.size(), 153u);
+  EXPECT_EQ(CountErrors(results), 0);
+  ASSERT_EQ(server_results.size(), 1u);
+  ASSERT_TRUE(server_results[0].ok()) << server_results[0].error;
+  EXPECT_EQ(As<MissionCommand>(server_results[0].message->object), MakeMissionCommand());
+}
+
+TEST(LmcpTcp, ConnectionRefusedIsAnError) {
+  Error error;
+  int port = 0;
+  {
+    std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
+    ASSERT_TRUE(listener.has_value());
+    port = listener->port();
+  }
+  EXPECT_FALSE(LmcpConnection::Connect("127.0.0.1", port, &error).has_value());
+  EXPECT_NE(error.message.find("cannot connect"), std::string::npos) << error.message;
+}
+
+// --- XML and the AMASE export ------------------------------------------------
+
+const char kScenarioYaml[] = R"(
+workspace: {min: [0, 0], max: [200, 200]}
+robots:
+  - {id: v1, start: [80, 90]}
+  - {id: v2, start: [110, 80]}
+  - {id: v_3.x, start: [105, 120]}
+  - {id: v4}
+targets:
+  - {id: base, position: [100, 100]}
+  - {id: t1, position: [150, 100]}
+obstacles:
+  - {id: wall, polygon: [[135, 88], [138, 88], [138, 112], [135, 112]]}
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1, range: 25.0}
+)";
+
+TEST(LmcpExport, GeoFrameMapsMetresToDegreesAndBack) {
+  GeoFrame frame;
+  frame.origin_latitude = 40.0;
+  frame.origin_longitude = -84.0;
+  frame.scale = 2.0;
+  const GeoPoint g = frame.ToGeo(Vec2{1000.0, 500.0});
+  EXPECT_NEAR(g.latitude - 40.0, 1000.0 / kEarthRadius * 180.0 / M_PI, 1e-12);
+  EXPECT_NEAR(g.longitude + 84.0,
+              2000.0 / (kEarthRadius * std::cos(40.0 * M_PI / 180.0)) * 180.0 / M_PI, 1e-12);
+  const Vec2 back = frame.FromGeo(g);
+  EXPECT_NEAR(back.x, 1000.0, 1e-6);
+  EXPECT_NEAR(back.y, 500.0, 1e-6);
+}
+
+TEST(LmcpExport, ParsesBackAndNamesEveryVehicle) {
+  Error error;
+  std::optional<Scenario> scenario = ParseScenario(kScenarioYaml, "fig1.yaml", &error);
+  ASSERT_TRUE(scenario.has_value()) << error;
+  AmaseExportOptions options;
+  options.duration = 1234.5;
+  AmaseExport exported;
+  ASSERT_TRUE(ExportAmaseScenario(*scenario, options, &exported, &error)) << error;
+  ASSERT_EQ(exported.notes.size(), 1u);  // v4 has no start.
+  EXPECT_NE(exported.notes[0].find("v4"), std::string::npos);
+
+  std::optional<XmlElement> root = ParseXml(exported.xml, "export.xml", &error);
+  ASSERT_TRUE(root.has_value()) << error << "\n" << exported.xml;
+  EXPECT_EQ(root->name, "AMASE");
+  const XmlElement* data = root->Child("ScenarioData");
+  ASSERT_NE(data, nullptr);
+  ASSERT_NE(data->Child("ScenarioDuration"), nullptr);
+  EXPECT_EQ(data->Child("ScenarioDuration")->text, "1234.5");
+  EXPECT_EQ(data->Child("ScenarioName")->text, "fig1");
+  const XmlElement* events = root->Child("ScenarioEventList");
+  ASSERT_NE(events, nullptr);
+
+  std::vector<std::string> vehicles, entities;
+  std::map<int64_t, Vec2> positions;
+  int keep_out = 0, keep_in = 0;
+  for (const XmlElement& event : events->children) {
+    ASSERT_NE(event.Attribute("Time"), nullptr);
+    EXPECT_EQ(*event.Attribute("Series"), "CMASI");
+    std::vector<std::string> skipped;
+    std::optional<Object> object = ObjectFromXml(event, "export.xml", &skipped, &error);
+    ASSERT_TRUE(object.has_value()) << error;
+    EXPECT_TRUE(skipped.empty()) << skipped[0];
+    EXPECT_EQ(object->Validate(), "");
+    // Each object also survives the binary codec.
+    const std::vector<ReadResult> wire = ReadAll(EncodeFrame(MakeMessage(*object)));
+    ASSERT_EQ(wire.size(), 1u);
+    EXPECT_EQ(wire[0].message->object, *object);
+    if (object->type == kAirVehicleConfigurationType) {
+      const AirVehicleConfiguration config = *As<AirVehicleConfiguration>(*object);
+      vehicles.push_back(config.label);
+      EXPECT_EQ(config.id, static_cast<int64_t>(vehicles.size()));
+      EXPECT_EQ(config.nominal_speed, 25.0f);
+    } else if (object->type == kEntityConfigurationType) {
+      entities.push_back(As<EntityConfiguration>(*object)->label);
+    } else if (object->type == kAirVehicleStateType || object->type == kEntityStateType) {
+      const Object& location = object->GetObject("Location");
+      ASSERT_FALSE(location.is_null());
+      positions[object->GetInt("ID")] = options.frame.FromGeo(
+          GeoPoint{location.GetReal("Latitude"), location.GetReal("Longitude")});
+      if (object->type == kAirVehicleStateType) {
+        EXPECT_EQ(location.GetReal("Altitude"), 500.0);
+      }
+    } else if (object->type == kKeepOutZoneType) {
+      ++keep_out;
+      EXPECT_EQ(object->GetString("Label"), "wall");
+      EXPECT_EQ(object->GetObject("Boundary").GetObjects("BoundaryPoints").size(), 4u);
+    } else if (object->type == kKeepInZoneType) {
+      ++keep_in;
+    } else {
+      ADD_FAILURE() << "unexpected " << object->TypeName();
+    }
+  }
+  EXPECT_EQ(vehicles, (std::vector<std::string>{"v1", "v2", "v_3.x", "v4"}));
+  EXPECT_EQ(entities, (std::vector<std::string>{"base", "t1"}));
+  EXPECT_EQ(keep_out, 1);
+  EXPECT_EQ(keep_in, 1);
+  ASSERT_EQ(positions.size(), 6u);
+  const std::vector<Vec2> expected = {{80, 90},   {110, 80},  {105, 120},
+                                      {100, 100}, {100, 100}, {150, 100}};
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_NEAR(positions[i + 1].x, expected[i].x, 1e-6) << "id " << i + 1;
+    EXPECT_NEAR(positions[i + 1].y, expected[i].y, 1e-6) << "id " << i + 1;
+  }
+  // The ids the bridge will use agree with the file.
+  const std::vector<AmaseEntity> ids = AmaseEntities(*scenario);
+  ASSERT_EQ(ids.size(), 6u);
+  EXPECT_EQ(ids[4].name, "base");
+  EXPECT_EQ(ids[4].id, 5);
+  EXPECT_FALSE(ids[4].controlled);
+}
+
+TEST(LmcpExport, BadOptionsAreErrors) {
+  Error error;
+  std::optional<Scenario> scenario = ParseScenario(kScenarioYaml, "fig1.yaml", &error);
+  ASSERT_TRUE(scenario.has_value());
+  struct Case {
+    AmaseExportOptions options;
+    const char* option;
+  };
+  std::vector<Case> cases(5);
+  cases[0].options.frame.origin_latitude = 95.0;
+  cases[0].option = "--lat";
+  cases[1].options.frame.origin_longitude = NAN;
+  cases[1].option = "--lon";
+  cases[2].options.frame.scale = 0.0;
+  cases[2].option = "--scale";
+  cases[3].options.duration = -1.0;
+  cases[3].option = "--duration";
+  cases[4].options.speed = INFINITY;
+  cases[4].option = "--speed";
+  for (const Case& c : cases) {
+    AmaseExport exported;
+    Error e;
+    EXPECT_FALSE(ExportAmaseScenario(*scenario, c.options, &exported, &e));
+    EXPECT_NE(e.message.find(c.option), std::string::npos) << e.message;
+    EXPECT_TRUE(exported.xml.empty());
+  }
+}
+
+TEST(LmcpXml, ReadsTheSharedAmaseScenario) {
+  REQUIRE_SHARED(xml, "amase-scenario-TeamSearches.xml");
+  Error error;
+  std::optional<XmlElement> root = ParseXml(*xml, "TeamSearches.xml", &error);
+  ASSERT_TRUE(root.has_value()) << error;
+  const XmlElement* events = root->Child("ScenarioEventList");
+  ASSERT_NE(events, nullptr);
+  std::vector<int64_t> ids;
+  for (const XmlElement& event : events->children) {
+    if (event.name != "AirVehicleConfiguration" && event.name != "AirVehicleState") continue;
+    std::vector<std::string> skipped;  // Fields of older CMASI versions.
+    std::optional<Object> object = ObjectFromXml(event, "TeamSearches.xml", &skipped, &error);
+    ASSERT_TRUE(object.has_value()) << error;
+    if (object->type == kAirVehicleConfigurationType) {
+      ids.push_back(object->GetInt("ID"));
+    } else {
+      const AirVehicleState state = *As<AirVehicleState>(*object);
+      ASSERT_TRUE(state.location.has_value());
+      EXPECT_NEAR(state.location->latitude, 39.78, 0.1);
+      ASSERT_EQ(state.payload_state_list.size(), 2u);
+      EXPECT_STREQ(state.payload_state_list[0].TypeName(), "GimbalState");
+    }
+  }
+  EXPECT_EQ(ids, (std::vector<int64_t>{1, 2, 3}));
+}
+
+// Any object the codec knows survives XML: escaping, enums, arrays, nulls.
+TEST(LmcpXml, ObjectsRoundTripThroughXml) {
+  AirVehicleConfiguration config;
+  config.label = "a <b> & \"c\" 'd'";
+  config.available_turn_types = {TurnType::kFlyOver};
+  config.nominal_flight_profile = FlightProfile{};
+  for (const Object& object :
+       {ToObject(MakeMissionCommand()), ToObject(MakeAirVehicleState()), ToObject(config)}) {
+    std::string xml;
+    AppendObjectXml(object, 0, "", &xml);
+    Error error;
+    std::optional<XmlElement> root = ParseXml(xml, "x.xml", &error);
+    ASSERT_TRUE(root.has_value()) << error << xml;
+    std::vector<std::string> skipped;
+    std::optional<Object> back = ObjectFromXml(*root, "x.xml", &skipped, &error);
+    ASSERT_TRUE(back.has_value()) << error;
+    EXPECT_TRUE(skipped.empty());
+    EXPECT_EQ(*back, object) << xml;
+  }
+}
+
+TEST(LmcpXml, ErrorsAreLocated) {
+  Error error;
+  EXPECT_FALSE(ParseXml("<a>\n  <b></c>\n</a>", "x.xml", &error).has_value());
+  EXPECT_EQ(error.location.line, 2);
+  EXPECT_EQ(error.location.file, "x.xml");
+  EXPECT_FALSE(ParseXml("<a x='1>", "x.xml", &error).has_value());
+  EXPECT_FALSE(ParseXml("<a>&bogus;</a>", "x.xml", &error).has_value());
+  EXPECT_FALSE(ParseXml("<a></a><b/>", "x.xml", &error).has_value());
+  std::optional<XmlElement> ok = ParseXml(
+      "<?xml version='1.0'?><!-- c --><Location3D Series='CMASI'>"
+      "<Latitude>1.5</Latitude><AltitudeType>AGL</AltitudeType></Location3D>",
+      "x.xml", &error);
+  ASSERT_TRUE(ok.has_value()) << error;
+  std::optional<Object> location = ObjectFromXml(*ok, "x.xml", nullptr, &error);
+  ASSERT_TRUE(location.has_value()) << error;
+  EXPECT_EQ(location->GetReal("Latitude"), 1.5);
+  EXPECT_EQ(location->GetInt("AltitudeType"), 0);
+  std::optional<XmlElement> bad =
+      ParseXml("<Location3D>\n<Latitude>north</Latitude></Location3D>", "y.xml", &error);
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_FALSE(ObjectFromXml(*bad, "y.xml", nullptr, &error).has_value());
+  EXPECT_EQ(error.ToString().substr(0, 8), "y.xml:2:") << error;
+}
+
+}  // namespace
+}  // namespace lmcp
+}  // namespace mtmr
