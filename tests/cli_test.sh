@@ -1,2 +1,70 @@
 #!/bin/sh
-exit 0
+# The mtmr command line: exit statuses, located errors, JSON, reproducible rules.
+# Usage: cli_test.sh MTMR SOURCE_DIR
+set -u
+mtmr=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+
+expect_status() {  # expect_status WANT DESCRIPTION -- command...
+  want=$1; what=$2; shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, want $want"; cat "$tmp/out" "$tmp/err"
+    failures=$((failures + 1))
+  fi
+}
+expect_in() {  # expect_in FILE PATTERN DESCRIPTION
+  if ! grep -Eq -- "$2" "$tmp/$1"; then
+    echo "FAIL: $3: /$2/ not in $1"; cat "$tmp/$1"
+    failures=$((failures + 1))
+  fi
+}
+
+expect_status 0 "fig1 is compatible" -- "$mtmr" check "$src/data/scenarios/fig1.yaml"
+expect_in out "compatible" "human verdict"
+expect_status 0 "fig1 by both methods" -- "$mtmr" check "$src/data/scenarios/fig1.yaml" --method both
+expect_status 0 "fig1 as JSON" -- "$mtmr" check "$src/data/scenarios/fig1.yaml" --json
+expect_in out '"compatible": true' "JSON verdict"
+
+cat >"$tmp/two.yaml" <<'YAML'
+robots: [v]
+targets: [t1, t2]
+tasks:
+  - {id: watch1, type: monitor, robot: v, target: t1}
+  - {id: watch2, type: monitor, robot: v, target: t2}
+YAML
+expect_status 1 "one robot, two targets" -- "$mtmr" check "$tmp/two.yaml" --method graph
+expect_in out "conflicting tasks: watch1 watch2" "conflicting tasks named"
+expect_status 1 "incompatible as JSON" -- "$mtmr" check "$tmp/two.yaml" --json
+expect_in out '"compatible": false' "JSON incompatible"
+
+printf 'robots: [v1]\ntasks:\n  - constraints: ["Q(v1)"]\n' >"$tmp/bad.yaml"
+expect_status 2 "unknown type" -- "$mtmr" check "$tmp/bad.yaml"
+expect_in err "bad.yaml:3:19: unknown information type 'Q'" "located error"
+expect_status 2 "missing file" -- "$mtmr" check "$tmp/none.yaml"
+expect_in err "none.yaml: cannot read" "file named"
+: >"$tmp/empty.yaml"
+expect_status 2 "empty file" -- "$mtmr" check "$tmp/empty.yaml"
+expect_status 2 "unknown method" -- "$mtmr" check "$src/data/scenarios/fig1.yaml" --method guess
+expect_status 2 "no subcommand" -- "$mtmr"
+expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
+
+expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
+expect_in out "268 rules" "rule count"
+expect_status 0 "rules derive" -- "$mtmr" rules derive --domain "$src/data/domains/uav.yaml"
+# The shipped file is the derivation's output below its three header lines.
+# (The first line of each names the path it was given.)
+tail -n +5 "$src/data/domains/uav.yaml" >"$tmp/shipped"
+tail -n +2 "$tmp/out" >"$tmp/derived"
+if ! cmp -s "$tmp/derived" "$tmp/shipped"; then
+  echo "FAIL: data/domains/uav.yaml is not what 'mtmr rules derive' prints"
+  diff "$tmp/derived" "$tmp/shipped" | head
+  failures=$((failures + 1))
+fi
+
+[ "$failures" -eq 0 ] && echo "cli_test: all passed"
+exit "$failures"
