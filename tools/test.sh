@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The whole test suite: install what is missing, build, run every CTest test;
+# then the AddressSanitizer/UndefinedBehaviorSanitizer build of the suite and a
+# bounded fuzzing run (.ci/sanitizers.sh, .ci/fuzz.sh).  MTMR_QUICK=1 skips
+# the last two.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+bash tools/build.sh -DMTMR_BUILD_TESTS=ON -DMTMR_BUILD_BENCHMARKS=ON
+(cd build && ctest --output-on-failure -j "$(nproc)")
+if [ "${MTMR_QUICK:-0}" != 1 ]; then
+  [ -f .ci/sanitizers.sh ] && bash .ci/sanitizers.sh
+  [ -f .ci/fuzz.sh ] && bash .ci/fuzz.sh
+fi
+echo "mtmr: all tests passed"
