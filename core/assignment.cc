@@ -348,8 +348,11 @@ struct Assigner::Impl {
       : team(t),
         options(o),
         checker(BuiltinUavDomain(), RobotIds(t), TargetIds(t)),
-        setting(EmptySetting(t)),
         loads(t.robots.size(), 0) {
+    // Only the graph and custom tests read the setting (copying the domain
+    // is most of a baseline run's cost).
+    if (options.rule == AssignmentRule::kSynergy && options.test != SettingTest::kExact)
+      setting = EmptySetting(t);
     for (const Target& target : team.targets) target_ids.insert(target.id);
   }
 
@@ -401,8 +404,10 @@ struct Assigner::Impl {
     decision->accepted = true;
     decision->coalition = coalition;
     for (int r : coalition) ++loads[r];
+    ++accepted_rows;
     checker.Add(task);
-    setting.tasks.push_back(task);
+    if (options.rule == AssignmentRule::kSynergy && options.test != SettingTest::kExact)
+      setting.tasks.push_back(task);
   }
 
   const OfferDecision& Offer(const TaskOffer& offer) {
@@ -422,6 +427,10 @@ struct Assigner::Impl {
           break;
         }
       }
+    } else if (options.test != SettingTest::kCustom && accepted_rows >= team.size()) {
+      // Every accepted offer holds one independent robot row (one scalar
+      // column per robot), so a full setting admits no further row: decline
+      // without testing.  Custom tests (slack) are always asked.
     } else {
       int tried = 0;
       for (const std::vector<int>& c : candidates) {
@@ -444,8 +453,9 @@ struct Assigner::Impl {
   Team team;
   AssignmentOptions options;
   IncrementalChecker checker;
-  Scenario setting;  // Accepted tasks; used by the graph and custom tests.
+  Scenario setting;  // Accepted tasks; built for the graph and custom tests only.
   std::vector<int> loads;
+  int accepted_rows = 0;  // Robot rows of the accepted tasks (one each).
   std::set<std::string> target_ids;
   std::set<std::string> offer_ids;
   AssignmentResult result;
@@ -512,7 +522,7 @@ class OptimalSearch {
   }
 
   AssignmentResult Run() {
-    Search(0, 0);
+    SearchGroup(0, 0, 0);
     AssignmentResult result;
     for (int i = 0; i < static_cast<int>(offers_.size()); ++i) {
       OfferDecision d;
@@ -538,8 +548,6 @@ class OptimalSearch {
   void Record() {
     if (current_.size() > best_.size()) best_ = current_;
   }
-
-  void Search(int g, int next) { SearchGroup(g, next, 0); }
 
   // Group g, whose first `taken` offers hold coalitions < `next`; the groups
   // before g are settled.

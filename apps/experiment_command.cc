@@ -1,0 +1,201 @@
+// `mtmr experiment NAME`: the paper's synthetic evaluation (docs/experiments.md).
+//
+//   mtmr experiment all --out docs/figures
+//
+// Writes OUT/NAME.csv and, with python3 and matplotlib, OUT/NAME.png and
+// OUT/NAME.svg for each experiment.  Exit status 0, or 2 on bad arguments or
+// when an output cannot be written (nothing half-written is left behind).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "apps/commands.h"
+#include "experiments/experiments.h"
+
+namespace mtmr {
+namespace {
+
+// A progress bar on stderr, drawn only when stderr is a terminal and the work
+// has taken more than a second.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label)
+      : label_(std::move(label)),
+        tty_(::isatty(STDERR_FILENO) == 1),
+        start_(std::chrono::steady_clock::now()) {}
+  ~ProgressBar() { Finish(); }
+
+  void Update(int64_t done, int64_t total) {
+    if (!tty_ || total <= 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0) return;
+    if (shown_ && done < total &&
+        std::chrono::duration<double>(now - last_draw_).count() < 0.1)
+      return;
+    last_draw_ = now;
+    shown_ = true;
+    const int width = 30;
+    const int filled = static_cast<int>(width * done / total);
+    std::string bar(filled, '#');
+    bar += std::string(width - filled, '.');
+    std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs", label_.c_str(), bar.c_str(),
+                 static_cast<int>(100 * done / total), elapsed);
+    std::fflush(stderr);
+  }
+
+  void Finish() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size()) + 48, "");
+    std::fflush(stderr);
+    shown_ = false;
+  }
+
+ private:
+  std::string label_;
+  bool tty_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
+};
+
+struct ExperimentArguments {
+  std::string name;
+  int iterations = 100;
+  uint64_t seed = 1;
+  std::string method = "exact";
+  std::string out = ".";
+  bool no_plot = false;
+  bool numeric = false;
+  int numeric_ratio_iterations = 20;
+  double centroid3_probability = 0.5;
+};
+
+int RunExperimentCommand(const ExperimentArguments& arguments) {
+  experiments::ExperimentOptions options;
+  options.iterations = arguments.iterations;
+  options.seed = arguments.seed;
+  options.method = arguments.method == "graph" ? SettingTest::kGraph : SettingTest::kExact;
+  options.numeric = arguments.numeric;
+  options.generation.centroid3_probability = arguments.centroid3_probability;
+  options.numeric_ratio_iterations = arguments.numeric_ratio_iterations;
+  if (arguments.numeric && !experiments::HaveNumericSynergy()) {
+    std::cerr << "mtmr experiment: --numeric needs the numeric stage (mtmr_realize), which "
+                 "this build lacks\n";
+    return 2;
+  }
+  std::string error;
+  if (!options.IsValid(&error)) {
+    std::cerr << "mtmr experiment: " << error << "\n";
+    return 2;
+  }
+  std::vector<std::string> names;
+  if (arguments.name == "all") {
+    names = experiments::ExperimentNames();
+  } else {
+    names = {arguments.name};
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(arguments.out, ec);
+  if (ec || !std::filesystem::is_directory(arguments.out)) {
+    std::cerr << "mtmr experiment: cannot create the output directory '" << arguments.out
+              << "'" << (ec ? ": " + ec.message() : "") << "\n";
+    return 2;
+  }
+  const experiments::PlotOptions plot = experiments::DefaultPlotOptions();
+  const auto all_start = std::chrono::steady_clock::now();
+  // Tables first (each CSV written as soon as it is known), then one plot
+  // run for all of them.
+  std::vector<experiments::ExperimentTable> tables;
+  std::vector<experiments::PlotJob> jobs;
+  tables.reserve(names.size());
+  for (const std::string& name : names) {
+    const auto start = std::chrono::steady_clock::now();
+    ProgressBar bar(name);
+    experiments::ExperimentOptions run = options;
+    run.progress = [&bar](int64_t done, int64_t total) { bar.Update(done, total); };
+    std::optional<experiments::ExperimentTable> table =
+        experiments::RunExperiment(name, run, &error);
+    bar.Finish();
+    if (!table) {
+      std::cerr << "mtmr experiment: " << error << "\n";
+      return 2;
+    }
+    const std::string prefix = (std::filesystem::path(arguments.out) / name).string();
+    const std::string csv = prefix + ".csv";
+    if (!experiments::WriteFileAtomically(csv, table->ToCsv(), &error)) {
+      std::cerr << "mtmr experiment: " << error << "\n";
+      return 2;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << name << ": " << table->title << "\n";
+    for (const std::string& note : table->notes) std::cout << "  " << note << "\n";
+    std::cout << "  wrote " << csv << " (" << seconds << " s)\n";
+    std::cout << table->ToCsv();
+    tables.push_back(std::move(*table));
+    jobs.push_back(experiments::PlotJob{nullptr, csv, prefix});
+  }
+  if (!arguments.no_plot) {
+    for (size_t i = 0; i < jobs.size(); ++i) jobs[i].table = &tables[i];
+    std::string message;
+    if (experiments::PlotTables(jobs, plot, &message)) {
+      for (const experiments::PlotJob& job : jobs)
+        std::cout << "plotted " << job.prefix << ".png, " << job.prefix << ".svg\n";
+    } else {
+      std::cerr << "mtmr experiment: " << message << "\n";
+    }
+  }
+  if (names.size() > 1) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - all_start).count();
+    std::cout << "all: " << names.size() << " experiments in " << seconds << " s\n";
+  }
+  return 0;
+}
+
+void AddExperiment(CLI::App& app, int* status) {
+  CLI::App* command = app.add_subcommand(
+      "experiment", "reproduce the paper's synthetic evaluation (Fig. 1, Fig. 2): CSV and plots");
+  auto arguments = std::make_shared<ExperimentArguments>();
+  std::vector<std::string> names = experiments::ExperimentNames();
+  names.push_back("all");
+  command->add_option("NAME", arguments->name, "fig1-balanced, fig1-monitoring-heavy, "
+                                               "fig1-saturated, fig2-growth, fig2-ratio, or all")
+      ->required()
+      ->check(CLI::IsMember(names));
+  command->add_option("--iterations", arguments->iterations,
+                      "random problems per figure (per ratio for fig2-ratio); default 100")
+      ->check(CLI::Range(1, 1000000));
+  command->add_option("--seed", arguments->seed, "seed of everything random; default 1");
+  command->add_option("--method", arguments->method,
+                      "checker of the synergy rule: exact (IncrementalChecker, default) or "
+                      "graph (the paper's graph checker, from scratch)")
+      ->check(CLI::IsMember({"exact", "graph"}));
+  command->add_option("--out", arguments->out, "output directory; default .");
+  command->add_option("--centroid3-probability", arguments->centroid3_probability,
+                      "probability that a centroid task is over 3 robots (else 2); default 0.5")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--no-plot", arguments->no_plot, "write the CSVs only");
+  command->add_flag("--numeric", arguments->numeric,
+                    "add the numeric-synergy column (Realize finds positions; slow)");
+  command->add_option("--numeric-ratio-iterations", arguments->numeric_ratio_iterations,
+                      "fig2-ratio: numeric synergy on the first N iterations of each ratio; "
+                      "0 = all; default 20")
+      ->check(CLI::Range(0, 1000000));
+  command->callback([arguments, status] { *status = RunExperimentCommand(*arguments); });
+}
+
+const CommandRegistration kExperiment("experiment", &AddExperiment);
+
+}  // namespace
+}  // namespace mtmr

@@ -1,0 +1,13 @@
+# mtmr_experiments: the paper's synthetic evaluation (issue 4): task
+# generation, the Fig. 1 / Fig. 2 configurations, the runner, CSV and plots.
+# The assignment rules themselves live in mtmr_core (core/assignment.cc).
+add_library(mtmr_experiments STATIC experiments.cc)
+target_include_directories(mtmr_experiments PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_link_libraries(mtmr_experiments PUBLIC mtmr_core)
+target_compile_definitions(mtmr_experiments PRIVATE
+  MTMR_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot.py")
+# Numeric synergy (Realize) when the numeric stage is part of the build.
+if(TARGET mtmr_realize)
+  target_link_libraries(mtmr_experiments PUBLIC mtmr_realize)
+  target_compile_definitions(mtmr_experiments PUBLIC MTMR_HAVE_REALIZE=1)
+endif()
