@@ -50,20 +50,22 @@ int RunCheck(const std::string& file, const std::string& method_name, bool json)
   return 3;
 }
 
+// The domain in `domain_file`, or the builtin uav domain when it is empty;
+// nullopt (the error printed) when the file does not load.
+std::optional<Domain> DomainOrBuiltin(const std::string& domain_file) {
+  if (domain_file.empty()) return BuiltinUavDomain();
+  Error error;
+  std::optional<Domain> loaded = LoadDomain(domain_file, &error);
+  if (!loaded) std::cerr << error << "\n";
+  return loaded;
+}
+
 // Prints a domain file with the complete derived rule list.
 int RunRulesDerive(const std::string& domain_file, int max_premises, int max_variables) {
-  Domain domain = BuiltinUavDomain();
-  std::string source = "the builtin uav domain";
-  if (!domain_file.empty()) {
-    Error error;
-    std::optional<Domain> loaded = LoadDomain(domain_file, &error);
-    if (!loaded) {
-      std::cerr << error << "\n";
-      return 2;
-    }
-    domain = *loaded;
-    source = domain_file;
-  }
+  const std::optional<Domain> loaded = DomainOrBuiltin(domain_file);
+  if (!loaded) return 2;
+  const Domain& domain = *loaded;
+  const std::string source = domain_file.empty() ? "the builtin uav domain" : domain_file;
   DeriveRulesOptions options;
   options.max_premises = max_premises;
   options.max_variables = max_variables;
@@ -92,16 +94,9 @@ int RunRulesDerive(const std::string& domain_file, int max_premises, int max_var
 }
 
 int RunRulesList(const std::string& domain_file) {
-  Domain domain = BuiltinUavDomain();
-  if (!domain_file.empty()) {
-    Error error;
-    std::optional<Domain> loaded = LoadDomain(domain_file, &error);
-    if (!loaded) {
-      std::cerr << error << "\n";
-      return 2;
-    }
-    domain = *loaded;
-  }
+  const std::optional<Domain> loaded = DomainOrBuiltin(domain_file);
+  if (!loaded) return 2;
+  const Domain& domain = *loaded;
   std::cout << "domain " << domain.name << ": " << domain.types.size() << " types, "
             << domain.rules.size() << " rules, all valid and minimal\n";
   for (size_t i = 0; i < domain.rules.size(); ++i)
