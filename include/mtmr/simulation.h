@@ -1,0 +1,386 @@
+// The paper's convoy scenario as a simulation (issue 6, docs/simulation.md):
+// tasks appear over time, robots multitask, and every tick the robots' goals
+// come from Realize(), warm-started from the previous tick.
+//
+// Two halves, so that an external simulator (an OpenAMASE bridge) can reuse
+// the per-tick loop:
+//   * a World says where every entity is (WorldState) and moves the
+//     controlled ones towards their goals: KinematicWorld integrates our own
+//     fixed-wing model and the scripted paths; a bridge fills WorldState from
+//     observed AirVehicleState messages instead;
+//   * the Controller turns one observed WorldState into goals: it updates the
+//     task set (standing tasks, monitoring tasks for detected intruders),
+//     assigns new tasks with synergy (IncrementalChecker plus a numeric test),
+//     builds a Scenario of the current tasks at the current positions, calls
+//     Realize() warm-started from the last tick and returns the goals (the
+//     last feasible ones when no realization exists).
+//
+// Example:
+//   mtmr::Error error;
+//   auto config = mtmr::sim::LoadSimulationConfig("data/scenarios/convoy.yaml", &error);
+//   if (!config) { std::cerr << error << "\n"; return 2; }
+//   mtmr::sim::SimulationResult result = mtmr::sim::RunSimulation(*config, {});
+//   std::cout << result.metrics << "\n";
+#ifndef MTMR_SIMULATION_H_
+#define MTMR_SIMULATION_H_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "mtmr/error.h"
+#include "mtmr/realize.h"
+#include "mtmr/scenario.h"
+#include "mtmr/vec2.h"
+
+namespace mtmr {
+namespace sim {
+
+// ---------------------------------------------------------------- config --
+
+// A fixed-wing vehicle: bounded speed (it cannot hover) and turn rate.
+// Defaults are those of a small fixed-wing UAV (ScanEagle class).
+struct VehicleModel {
+  double max_speed = 20.0;        // m/s.  Must be > min_speed.
+  double min_speed = 10.0;        // m/s, the stall margin.  Must be > 0.
+  double max_turn_rate = 0.5;     // rad/s.  Must be > 0.
+  double max_acceleration = 2.0;  // m/s^2 (speed changes).  Must be > 0.
+  // Radius of the circle a vehicle flies around a goal it has reached when
+  // the goal moves slower than min_speed.  Default 30 m.  Must be >=
+  // min_speed / max_turn_rate (the tightest turn at min speed, 20 m).
+  double loiter_radius = 30.0;
+  // Closing speed per metre of distance to the goal, 1/s.  Default 0.15.
+  // Must be > 0.
+  double approach_gain = 0.15;
+
+  bool IsValid(std::string* error) const;
+};
+bool operator==(const VehicleModel& a, const VehicleModel& b);
+
+// A scripted path: from waypoints[0] along the polyline at `speed`; the
+// entity stays at the last waypoint (or disappears, see VehicleSpec).
+struct Route {
+  double speed = 0.0;  // m/s, > 0.
+  std::vector<Vec2> waypoints;  // At least 1.
+};
+bool operator==(const Route& a, const Route& b);
+
+struct VehicleSpec {
+  std::string id;
+  bool controlled = true;
+  double radius = 3.0;  // Metres, >= 0.
+  std::string colour;   // SVG colour; "" = from a fixed palette.
+  // Controlled: initial state and model.
+  Vec2 start;
+  double heading = 0.0;  // Radians, counter-clockwise from +x.
+  double speed = 0.0;    // Initial speed; 0 = model.min_speed.
+  VehicleModel model;
+  // Uncontrolled: a scripted path (none = stays at `start`), the time it
+  // appears (before it the entity is absent), and whether it disappears at
+  // the end of its route (intruders leave).
+  std::optional<Route> route;
+  double appear_time = 0.0;
+  bool vanish_at_end = false;
+  Location location;
+};
+bool operator==(const VehicleSpec& a, const VehicleSpec& b);
+
+// A task that exists from `start_time` to `end_time`: the escort (a centroid
+// on an entity) and the relay.  `robots` empty = the assigner chooses a
+// coalition of `coalition_size` (centroid: 2 or 3; relay: 1).
+struct TaskSpec {
+  std::string id;
+  TaskType type = TaskType::kCentroid;  // kCentroid or kRelay.
+  int coalition_size = 1;
+  std::vector<std::string> robots;
+  std::string at_entity;           // Centroid: held on this entity ...
+  std::optional<Vec2> at_point;    // ... or on this point.
+  double tolerance = 1.0;          // Centroid: metres.
+  std::vector<std::string> between;  // Relay: the two ends.
+  double range = 0.0;              // Relay: metres.
+  bool line_of_sight = true;       // Relay.
+  double start_time = 0.0;
+  std::optional<double> end_time;
+  Location location;
+};
+bool operator==(const TaskSpec& a, const TaskSpec& b);
+
+// Monitoring tasks: entity t of `targets` gets the task "monitor-t" once it
+// is present, inside the area and within detection_range of a controlled
+// vehicle; the task is removed when t leaves the area or disappears.
+struct MonitoringSpec {
+  std::vector<std::string> targets;
+  double detection_range = 500.0;
+  double range = 200.0;
+  bool line_of_sight = true;
+};
+bool operator==(const MonitoringSpec& a, const MonitoringSpec& b);
+
+// How the controller plans (not part of the file format except where noted).
+struct ControllerOptions {
+  // Realize() plans with ranges times this fraction, so that the vehicles,
+  // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
+  double range_plan_fraction = 0.85;
+  // ... and with centroid tolerances times this one.  Default 0.3.  In (0, 1].
+  double tolerance_plan_fraction = 0.3;
+  // Realize() plans with every obstacle grown by this many metres (holes
+  // dropped), so that sight lines and clearances of the goals keep that far
+  // from the real obstacles while the vehicles circle their goals.
+  // Default 25.  Must be >= 0.
+  double obstacle_plan_margin = 25.0;
+  // Goal pacing (docs/simulation.md, "The tick"): when the plan jumps (a
+  // task is added or removed), goals move from the previous goals to the
+  // plan at this many m/s relative to the plan, by one common fraction for
+  // the robots of each group of tasks sharing robots, so that a coalition
+  // changes formation in step.  Default 8.  0 = off.  Must be >= 0.
+  double goal_rate = 8.0;
+  // A declined task is offered again after this many seconds.  Default 5.
+  // Must be > 0.
+  double reoffer_period = 5.0;
+  // Besides the symbolic test (IncrementalChecker), a candidate coalition
+  // must be realizable at the current positions.  Default true.
+  bool numeric_offer_test = true;
+  // Options of every Realize() call.  Default: RealizeOptions{} with
+  // symbolic_cross_check = false (the assigner already keeps the setting
+  // compatible).  max_seconds stays 10: it only bounds pathological solves
+  // (a cut would make the run depend on the machine's speed).
+  RealizeOptions realize = DefaultRealizeOptions();
+
+  static RealizeOptions DefaultRealizeOptions();
+  bool IsValid(std::string* error) const;
+};
+
+struct SimulationConfig {
+  std::string file;          // Where it was loaded from.
+  double time_step = 0.5;    // Seconds per control tick, > 0.
+  int world_substeps = 5;    // Integration steps per tick, >= 1.
+  double duration = 200.0;   // Seconds, > 0.
+  Workspace area;            // The workspace; intruders outside it have left.
+  std::vector<double> snapshot_times;  // Seconds: the pictures.
+  std::vector<VehicleSpec> vehicles;   // Controlled and uncontrolled.
+  std::vector<Obstacle> obstacles;     // Block sight lines (and goals).
+  std::vector<TaskSpec> tasks;
+  MonitoringSpec monitoring;
+  ControllerOptions controller;
+
+  int FindVehicle(const std::string& id) const;  // index or -1
+};
+
+// Loads and validates the simulation file (docs/simulation.md, "File
+// format").  On bad input returns nullopt and fills *error (never null) with
+// a FILE:LINE:COL message.
+std::optional<SimulationConfig> LoadSimulationConfig(const std::string& path, Error* error);
+std::optional<SimulationConfig> ParseSimulationConfig(const std::string& yaml_text,
+                                                      const std::string& file_name,
+                                                      Error* error);
+
+// ----------------------------------------------------------------- world --
+
+// One entity as observed at one instant.
+struct EntityState {
+  std::string id;
+  Vec2 position;
+  double heading = 0.0;  // Radians, counter-clockwise from +x.
+  double speed = 0.0;    // m/s.
+  bool present = true;   // False before an intruder appears / after it left.
+};
+bool operator==(const EntityState& a, const EntityState& b);
+std::ostream& operator<<(std::ostream& os, const EntityState& state);
+
+// Every entity of the configuration, in configuration order.
+struct WorldState {
+  double time = 0.0;
+  std::vector<EntityState> entities;
+
+  const EntityState* Find(const std::string& id) const;  // null when absent
+};
+bool operator==(const WorldState& a, const WorldState& b);
+
+// Where positions come from.
+class World {
+ public:
+  virtual ~World() = default;
+  virtual WorldState State() const = 0;
+  // Moves time forward by `seconds`, the controlled vehicles towards `goals`
+  // (by id; a vehicle without a goal keeps flying its course).
+  virtual void Advance(const std::map<std::string, Vec2>& goals, double seconds) = 0;
+};
+
+// Our own world: scripted uncontrolled entities and the fixed-wing model
+// (docs/simulation.md, "Vehicle model").  Deterministic.
+class KinematicWorld : public World {
+ public:
+  explicit KinematicWorld(const SimulationConfig& config);
+  WorldState State() const override;
+  void Advance(const std::map<std::string, Vec2>& goals, double seconds) override;
+
+ private:
+  struct Vehicle {
+    const VehicleSpec* spec;
+    EntityState state;
+    std::optional<Vec2> last_goal;
+    Vec2 goal_velocity;
+  };
+  void Script(Vehicle* vehicle) const;
+  std::optional<Vec2> Evasion(const Vehicle& vehicle) const;
+  const SimulationConfig* config_;
+  double time_ = 0.0;
+  std::vector<Vehicle> vehicles_;
+};
+
+// One step of the fixed-wing guidance law: the new state after `seconds`
+// flying towards `goal`, which moves at `goal_velocity`.  Exposed for tests
+// and for bridges that simulate their own vehicles.
+EntityState SteerTowards(const EntityState& state, const VehicleModel& model, Vec2 goal,
+                         Vec2 goal_velocity, double seconds);
+
+// ------------------------------------------------------------ controller --
+
+// A current task and who holds it.
+struct TaskStatus {
+  std::string id;
+  std::string type;                 // "centroid", "relay", "monitor"
+  std::vector<std::string> robots;  // empty: not assigned (declined so far)
+  std::string target;               // monitor: the intruder
+  double since = 0.0;               // when the task appeared
+};
+bool operator==(const TaskStatus& a, const TaskStatus& b);
+
+// Everything the controller decided in one tick: the log line.
+struct TickRecord {
+  int tick = 0;
+  double time = 0.0;
+  std::vector<TaskStatus> tasks;     // in creation order
+  std::vector<std::string> events;   // "detected v5", "assigned monitor-v5 to v2", ...
+  bool compatible = true;            // symbolic verdict of the assigned setting
+  std::string realize_status;        // RealizeStatusName, "none" without tasks
+  std::vector<std::string> violated; // the plan's violated constraints
+  std::string reason;                // Realize's reason when not realized
+  bool goals_kept = false;           // not realized: the last feasible goals ...
+  std::vector<std::string> goals_kept_by;  // ... of these vehicles (others: the attempt)
+  std::map<std::string, Vec2> goals;
+  WorldState observed;               // the positions the tick started from
+  // The tasks' constraints evaluated at the observed positions (what holds
+  // now), then one "separation" report per present vehicle.
+  std::vector<ConstraintReport> holds;
+  int realize_solves = 0;            // Ceres solves (deterministic)
+};
+bool operator==(const TickRecord& a, const TickRecord& b);
+
+// The per-tick loop without the world: feed observations, read goals.
+class Controller {
+ public:
+  // `config` must outlive the controller; asserts config.controller.IsValid().
+  explicit Controller(const SimulationConfig& config);
+  ~Controller();
+  Controller(Controller&&) noexcept;
+  Controller& operator=(Controller&&) noexcept;
+
+  // One tick: update tasks, assign, realize, choose goals.  Entities missing
+  // from `observed` count as absent.
+  const TickRecord& Step(const WorldState& observed);
+  // The goals of the last Step (by controlled vehicle id).
+  const std::map<std::string, Vec2>& goals() const;
+  // The scenario handed to Realize in the last Step (for pictures).
+  const Scenario& scenario() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Evaluates the constraints of `scenario`'s tasks (with their real ranges and
+// tolerances) at `state`, plus separation of the present entities.
+std::vector<ConstraintReport> EvaluateConstraints(const Scenario& scenario,
+                                                  const SimulationConfig& config,
+                                                  const WorldState& state);
+
+// ------------------------------------------------------------ simulation --
+
+struct SimulationOptions {
+  // Simulated seconds; <= 0 = the configuration's duration.  Default 0.
+  double seconds = 0.0;
+  bool IsValid(std::string* error) const;
+};
+
+// Figures of merit of a run (docs/simulation.md, "Tests").
+struct SimulationMetrics {
+  int ticks = 0;
+  // Ticks with at least one intruder present and in the area, and among them
+  // those in which two different vehicles each hold a centroid task and a
+  // monitoring task.
+  int intruder_ticks = 0;
+  int multitask_ticks = 0;
+  std::vector<std::string> multitaskers;  // vehicles that did so, sorted
+  // After the escort first holds at the observed positions: ticks, and ticks
+  // it holds.  Same for the relay (range and sight, both ends).
+  int escort_ticks = 0;
+  int escort_hold_ticks = 0;
+  int relay_ticks = 0;
+  int relay_hold_ticks = 0;
+  double min_separation_margin = 0.0;  // metres; < 0 = a collision
+  int not_realized_ticks = 0;
+
+  double multitask_fraction() const;
+  double escort_fraction() const;
+  double relay_fraction() const;
+};
+std::ostream& operator<<(std::ostream& os, const SimulationMetrics& metrics);
+
+struct SimulationResult {
+  std::vector<TickRecord> ticks;
+  // The scenario of each tick (Controller::scenario()), for the pictures.
+  std::vector<Scenario> scenarios;
+  SimulationMetrics metrics;
+};
+
+// Runs the configuration in a KinematicWorld.  Deterministic.
+SimulationResult RunSimulation(const SimulationConfig& config, const SimulationOptions& options);
+// The same loop on any world.
+SimulationResult RunSimulation(const SimulationConfig& config, const SimulationOptions& options,
+                               World* world);
+
+SimulationMetrics ComputeMetrics(const SimulationConfig& config,
+                                 const std::vector<TickRecord>& ticks);
+
+// --------------------------------------------------------------- outputs --
+
+// One JSON object on one line (no newline), deterministic.
+std::string TickToJson(const TickRecord& record);
+// The whole log: one line per tick.
+std::string LogJsonl(const SimulationResult& result);
+// A Fig. 4 style picture of tick `index`.
+std::string SnapshotSvg(const SimulationConfig& config, const SimulationResult& result,
+                        int index);
+// An animated SVG (SMIL) of the whole run, `speedup` simulated seconds per
+// second of playback.
+std::string AnimationSvg(const SimulationConfig& config, const SimulationResult& result,
+                         double speedup);
+// time, then one column per task constraint (margin at the observed
+// positions, empty while the task does not exist).
+std::string MarginsCsv(const SimulationResult& result);
+
+struct OutputOptions {
+  std::string prefix;          // File name prefix ("convoy-").  Default "".
+  bool log = true;             // Write PREFIXlog.jsonl.
+  bool animation = true;       // Write PREFIXanimation.svg.
+  bool plot = true;            // Run the plot script (PNG + SVG).
+  std::string python = "/usr/bin/python3";
+  std::string plot_script;     // Default: sim/plot_margins.py of the source tree.
+  double animation_speedup = 10.0;
+};
+// Writes every output into `directory` (created if missing), each through a
+// temporary file renamed into place.  Returns false and sets *error on an
+// I/O failure; *notes receives the names written and "plot skipped: ..."
+// messages.
+bool WriteOutputs(const SimulationConfig& config, const SimulationResult& result,
+                  const std::string& directory, const OutputOptions& options,
+                  std::vector<std::string>* notes, std::string* error);
+
+}  // namespace sim
+}  // namespace mtmr
+
+#endif  // MTMR_SIMULATION_H_

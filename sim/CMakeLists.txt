@@ -1,0 +1,10 @@
+# mtmr_sim: the convoy simulation (issue 6, docs/simulation.md): the file
+# format, the kinematic world, the controller (tasks, assignment, realize,
+# goals), the log and the pictures.
+add_library(mtmr_sim STATIC config.cc world.cc controller.cc simulation.cc outputs.cc)
+target_include_directories(mtmr_sim PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_link_libraries(mtmr_sim
+  PUBLIC mtmr_realize mtmr_core
+  PRIVATE mtmr_geometry yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(mtmr_sim PRIVATE
+  MTMR_SIM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_margins.py")

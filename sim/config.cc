@@ -1,0 +1,472 @@
+// The simulation file format (docs/simulation.md, "File format"), parsed with
+// yaml-cpp.  Every error is located: FILE:LINE:COL.
+#include <yaml-cpp/yaml.h>
+
+#include <cassert>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "geometry/geometry.h"
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+namespace {
+
+struct ParseFailure {
+  Location location;
+  std::string message;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  Location At(const YAML::Node& node) const {
+    Location location{file_, 0, 0};
+    if (node.IsDefined()) {
+      const YAML::Mark mark = node.Mark();
+      if (mark.line >= 0) {
+        location.line = mark.line + 1;
+        location.column = mark.column + 1;
+      }
+    }
+    return location;
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const {
+    throw ParseFailure{At(node), message};
+  }
+  [[noreturn]] void FailAt(const Location& location, const std::string& message) const {
+    throw ParseFailure{location, message};
+  }
+
+  void ExpectMap(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsMap()) Fail(node, what + " must be a mapping");
+  }
+  void ExpectKeys(const YAML::Node& node, const std::set<std::string>& keys,
+                  const std::string& what) const {
+    ExpectMap(node, what);
+    for (const auto& item : node) {
+      const std::string key = item.first.Scalar();
+      if (!keys.count(key)) {
+        std::string known;
+        for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+        Fail(item.first, "unknown key '" + key + "' in " + what + " (expected " + known + ")");
+      }
+    }
+  }
+  YAML::Node Require(const YAML::Node& node, const std::string& key,
+                     const std::string& what) const {
+    YAML::Node child = node[key];
+    if (!child.IsDefined() || child.IsNull()) Fail(node, what + " needs '" + key + "'");
+    return child;
+  }
+  double Number(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) Fail(node, what + " must be a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(node, what + " must be a number, not '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) Fail(node, what + " must be finite");
+    return value;
+  }
+  double Positive(const YAML::Node& node, const std::string& what) const {
+    const double value = Number(node, what);
+    if (value <= 0.0) Fail(node, what + " must be positive");
+    return value;
+  }
+  double NonNegative(const YAML::Node& node, const std::string& what) const {
+    const double value = Number(node, what);
+    if (value < 0.0) Fail(node, what + " must not be negative");
+    return value;
+  }
+  int Integer(const YAML::Node& node, const std::string& what) const {
+    const double value = Number(node, what);
+    if (value != std::floor(value) || std::fabs(value) > 1e9)
+      Fail(node, what + " must be an integer");
+    return static_cast<int>(value);
+  }
+  bool Bool(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) Fail(node, what + " must be true or false");
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      Fail(node, what + " must be true or false, not '" + node.Scalar() + "'");
+    }
+  }
+  std::string String(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) Fail(node, what + " must be a string");
+    return node.Scalar();
+  }
+  Vec2 Point(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsSequence() || node.size() != 2) Fail(node, what + " must be a point [x, y]");
+    return {Number(node[0], what), Number(node[1], what)};
+  }
+  std::vector<Vec2> Points(const YAML::Node& node, const std::string& what,
+                           size_t minimum) const {
+    if (!node.IsSequence()) Fail(node, what + " must be a list of points");
+    std::vector<Vec2> points;
+    for (const YAML::Node& p : node) points.push_back(Point(p, "a point of " + what));
+    if (points.size() < minimum)
+      Fail(node, what + " needs at least " + std::to_string(minimum) + " points");
+    return points;
+  }
+
+ private:
+  std::string file_;
+};
+
+class ConfigParser {
+ public:
+  explicit ConfigParser(const std::string& file) : reader_(file) {}
+
+  SimulationConfig Parse(const YAML::Node& root, const std::string& file) {
+    SimulationConfig config;
+    config.file = file;
+    if (!root.IsDefined() || root.IsNull()) {
+      reader_.FailAt({file, 1, 1}, "the simulation file is empty");
+    }
+    reader_.ExpectKeys(root, {"name", "simulation", "controller", "vehicle_model", "vehicles",
+                              "obstacles", "tasks", "monitoring"},
+                       "the simulation file");
+    ReadSimulation(reader_.Require(root, "simulation", "the simulation file"), &config);
+    if (root["controller"].IsDefined()) ReadController(root["controller"], &config.controller);
+    VehicleModel model;
+    if (root["vehicle_model"].IsDefined()) model = ReadModel(root["vehicle_model"], model);
+    ReadVehicles(reader_.Require(root, "vehicles", "the simulation file"), model, &config);
+    if (root["obstacles"].IsDefined()) ReadObstacles(root["obstacles"], &config);
+    if (root["tasks"].IsDefined()) ReadTasks(root["tasks"], &config);
+    if (root["monitoring"].IsDefined()) ReadMonitoring(root["monitoring"], &config);
+    return config;
+  }
+
+ private:
+  void ReadSimulation(const YAML::Node& node, SimulationConfig* config) {
+    reader_.ExpectKeys(node, {"time_step", "substeps", "duration", "area", "snapshots"},
+                       "simulation");
+    if (node["time_step"].IsDefined())
+      config->time_step = reader_.Positive(node["time_step"], "time_step");
+    if (node["substeps"].IsDefined()) {
+      config->world_substeps = reader_.Integer(node["substeps"], "substeps");
+      if (config->world_substeps < 1) reader_.Fail(node["substeps"], "substeps must be >= 1");
+    }
+    if (node["duration"].IsDefined())
+      config->duration = reader_.Positive(node["duration"], "duration");
+    const YAML::Node area = reader_.Require(node, "area", "simulation");
+    reader_.ExpectKeys(area, {"min", "max"}, "area");
+    config->area.min = reader_.Point(reader_.Require(area, "min", "area"), "min of area");
+    config->area.max = reader_.Point(reader_.Require(area, "max", "area"), "max of area");
+    if (!(config->area.min.x < config->area.max.x && config->area.min.y < config->area.max.y))
+      reader_.Fail(area, "area: min must be below and left of max");
+    if (node["snapshots"].IsDefined()) {
+      const YAML::Node snapshots = node["snapshots"];
+      if (!snapshots.IsSequence()) reader_.Fail(snapshots, "snapshots must be a list of times");
+      for (const YAML::Node& t : snapshots)
+        config->snapshot_times.push_back(reader_.NonNegative(t, "a snapshot time"));
+    }
+  }
+
+  void ReadController(const YAML::Node& node, ControllerOptions* options) {
+    reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
+                              "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
+                              "goal_rate"},
+                       "controller");
+    auto fraction = [&](const char* key, double* value) {
+      if (!node[key].IsDefined()) return;
+      *value = reader_.Positive(node[key], key);
+      if (*value > 1.0) reader_.Fail(node[key], std::string(key) + " must be at most 1");
+    };
+    fraction("range_plan_fraction", &options->range_plan_fraction);
+    fraction("tolerance_plan_fraction", &options->tolerance_plan_fraction);
+    if (node["reoffer_period"].IsDefined())
+      options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
+    if (node["obstacle_plan_margin"].IsDefined())
+      options->obstacle_plan_margin =
+          reader_.NonNegative(node["obstacle_plan_margin"], "obstacle_plan_margin");
+    if (node["goal_rate"].IsDefined())
+      options->goal_rate = reader_.NonNegative(node["goal_rate"], "goal_rate");
+    if (node["numeric_offer_test"].IsDefined())
+      options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
+  }
+
+  VehicleModel ReadModel(const YAML::Node& node, VehicleModel model) {
+    reader_.ExpectKeys(node, {"max_speed", "min_speed", "max_turn_rate", "max_acceleration",
+                              "loiter_radius", "approach_gain"},
+                       "vehicle model");
+    auto positive = [&](const char* key, double* value) {
+      if (node[key].IsDefined()) *value = reader_.Positive(node[key], key);
+    };
+    positive("max_speed", &model.max_speed);
+    positive("min_speed", &model.min_speed);
+    positive("max_turn_rate", &model.max_turn_rate);
+    positive("max_acceleration", &model.max_acceleration);
+    positive("loiter_radius", &model.loiter_radius);
+    positive("approach_gain", &model.approach_gain);
+    std::string error;
+    if (!model.IsValid(&error)) reader_.Fail(node, "vehicle model: " + error);
+    return model;
+  }
+
+  void ClaimId(const YAML::Node& node, const std::string& id, const std::string& what) {
+    if (id.empty()) reader_.Fail(node, what + " id must not be empty");
+    if (!ids_.insert(id).second) reader_.Fail(node, "id '" + id + "' is used twice");
+  }
+
+  void ReadVehicles(const YAML::Node& node, const VehicleModel& model,
+                    SimulationConfig* config) {
+    if (!node.IsSequence()) reader_.Fail(node, "vehicles must be a list");
+    for (const YAML::Node& v : node) {
+      reader_.ExpectKeys(v, {"id", "controlled", "radius", "colour", "start", "heading", "speed",
+                             "model", "route", "appear", "vanish"},
+                         "vehicle");
+      VehicleSpec spec;
+      spec.location = reader_.At(v);
+      const YAML::Node id = reader_.Require(v, "id", "a vehicle");
+      spec.id = reader_.String(id, "vehicle id");
+      ClaimId(id, spec.id, "vehicle");
+      const std::string what = "vehicle " + spec.id;
+      if (v["controlled"].IsDefined()) spec.controlled = reader_.Bool(v["controlled"], "controlled");
+      if (v["radius"].IsDefined()) spec.radius = reader_.NonNegative(v["radius"], "radius of " + what);
+      if (v["colour"].IsDefined()) spec.colour = reader_.String(v["colour"], "colour of " + what);
+      if (v["heading"].IsDefined()) spec.heading = reader_.Number(v["heading"], "heading of " + what);
+      spec.model = model;
+      if (spec.controlled) {
+        spec.start = reader_.Point(reader_.Require(v, "start", what), "start of " + what);
+        for (const char* key : {"route", "appear", "vanish"})
+          if (v[key].IsDefined())
+            reader_.Fail(v[key], what + ": '" + key + "' is for uncontrolled vehicles only");
+        if (v["model"].IsDefined()) spec.model = ReadModel(v["model"], model);
+        if (v["speed"].IsDefined()) spec.speed = reader_.NonNegative(v["speed"], "speed of " + what);
+        if (spec.speed == 0.0) spec.speed = spec.model.min_speed;
+        if (spec.speed < spec.model.min_speed || spec.speed > spec.model.max_speed)
+          reader_.Fail(v["speed"], what + ": speed must lie between min_speed and max_speed");
+      } else {
+        if (v["model"].IsDefined())
+          reader_.Fail(v["model"], what + ": 'model' is for controlled vehicles only");
+        if (v["route"].IsDefined()) {
+          const YAML::Node route = v["route"];
+          reader_.ExpectKeys(route, {"speed", "waypoints"}, "route of " + what);
+          Route r;
+          r.speed = reader_.Positive(reader_.Require(route, "speed", "route of " + what),
+                                     "speed of the route of " + what);
+          r.waypoints = reader_.Points(reader_.Require(route, "waypoints", "route of " + what),
+                                       "waypoints of " + what, 1);
+          spec.route = r;
+          spec.start = r.waypoints.front();
+          if (v["start"].IsDefined())
+            reader_.Fail(v["start"], what + ": a routed vehicle starts at its first waypoint");
+          if (r.waypoints.size() >= 2) {
+            const Vec2 d = r.waypoints[1] - r.waypoints[0];
+            if (Norm(d) > 0.0) spec.heading = std::atan2(d.y, d.x);
+          }
+          spec.speed = r.speed;
+        } else {
+          spec.start = reader_.Point(reader_.Require(v, "start", what), "start of " + what);
+          spec.speed = 0.0;
+        }
+        if (v["appear"].IsDefined())
+          spec.appear_time = reader_.NonNegative(v["appear"], "appear of " + what);
+        if (v["vanish"].IsDefined()) spec.vanish_at_end = reader_.Bool(v["vanish"], "vanish");
+        if (v["speed"].IsDefined())
+          reader_.Fail(v["speed"], what + ": an uncontrolled vehicle's speed is its route's");
+      }
+      config->vehicles.push_back(spec);
+    }
+    if (config->vehicles.empty()) reader_.Fail(node, "vehicles must not be empty");
+  }
+
+  void ReadObstacles(const YAML::Node& node, SimulationConfig* config) {
+    if (!node.IsSequence()) reader_.Fail(node, "obstacles must be a list");
+    for (const YAML::Node& o : node) {
+      reader_.ExpectKeys(o, {"id", "polygon", "holes"}, "obstacle");
+      Obstacle obstacle;
+      obstacle.location = reader_.At(o);
+      const YAML::Node id = reader_.Require(o, "id", "an obstacle");
+      obstacle.id = reader_.String(id, "obstacle id");
+      ClaimId(id, obstacle.id, "obstacle");
+      const YAML::Node polygon = reader_.Require(o, "polygon", "obstacle " + obstacle.id);
+      obstacle.polygon = reader_.Points(polygon, "polygon of " + obstacle.id, 3);
+      if (o["holes"].IsDefined()) {
+        if (!o["holes"].IsSequence()) reader_.Fail(o["holes"], "holes must be a list of rings");
+        for (const YAML::Node& h : o["holes"])
+          obstacle.holes.push_back(reader_.Points(h, "hole of " + obstacle.id, 3));
+      }
+      geometry::PolygonProblem problem;
+      if (!geometry::ValidatePolygon({obstacle.polygon, obstacle.holes}, &problem))
+        reader_.Fail(polygon, "obstacle " + obstacle.id + ": " + problem.message);
+      config->obstacles.push_back(obstacle);
+    }
+  }
+
+  // An id of a vehicle: controlled (want 1), uncontrolled (want 0), any (-1).
+  std::string VehicleRef(const YAML::Node& node, const SimulationConfig& config,
+                         const std::string& what, int want) {
+    const std::string id = reader_.String(node, what);
+    const int index = config.FindVehicle(id);
+    if (index < 0) reader_.Fail(node, what + ": no vehicle '" + id + "'");
+    const bool controlled = config.vehicles[index].controlled;
+    if (want == 1 && !controlled) reader_.Fail(node, what + ": vehicle '" + id + "' is not controlled");
+    if (want == 0 && controlled)
+      reader_.Fail(node, what + ": vehicle '" + id + "' is controlled (expected an uncontrolled one)");
+    return id;
+  }
+
+  void ReadTasks(const YAML::Node& node, SimulationConfig* config) {
+    if (!node.IsSequence()) reader_.Fail(node, "tasks must be a list");
+    for (const YAML::Node& t : node) {
+      reader_.ExpectMap(t, "a task");
+      TaskSpec spec;
+      spec.location = reader_.At(t);
+      const YAML::Node id = reader_.Require(t, "id", "a task");
+      spec.id = reader_.String(id, "task id");
+      ClaimId(id, spec.id, "task");
+      const std::string what = "task " + spec.id;
+      const std::string type = reader_.String(reader_.Require(t, "type", what), "type of " + what);
+      if (type == "centroid") {
+        spec.type = TaskType::kCentroid;
+        reader_.ExpectKeys(t, {"id", "type", "size", "robots", "at", "tolerance", "start", "end"},
+                           what);
+        const YAML::Node at = reader_.Require(t, "at", what);
+        if (at.IsSequence()) {
+          spec.at_point = reader_.Point(at, "at of " + what);
+        } else {
+          spec.at_entity = VehicleRef(at, *config, "at of " + what, 0);
+        }
+        spec.tolerance = reader_.Positive(reader_.Require(t, "tolerance", what),
+                                          "tolerance of " + what);
+        spec.coalition_size = 3;
+      } else if (type == "relay") {
+        spec.type = TaskType::kRelay;
+        reader_.ExpectKeys(t, {"id", "type", "robot", "between", "range", "line_of_sight", "start",
+                               "end"},
+                           what);
+        const YAML::Node between = reader_.Require(t, "between", what);
+        if (!between.IsSequence() || between.size() != 2)
+          reader_.Fail(between, "between of " + what + " must list exactly two vehicles");
+        spec.between = {VehicleRef(between[0], *config, "end of " + what, -1),
+                        VehicleRef(between[1], *config, "end of " + what, -1)};
+        if (spec.between[0] == spec.between[1])
+          reader_.Fail(between, what + ": the two ends must differ");
+        spec.range = reader_.Positive(reader_.Require(t, "range", what), "range of " + what);
+        if (t["line_of_sight"].IsDefined())
+          spec.line_of_sight = reader_.Bool(t["line_of_sight"], "line_of_sight of " + what);
+        if (t["robot"].IsDefined())
+          spec.robots = {VehicleRef(t["robot"], *config, "robot of " + what, 1)};
+        spec.coalition_size = 1;
+      } else {
+        reader_.Fail(t["type"], "unknown task type '" + type + "' (expected centroid or relay; "
+                                "monitoring tasks come from the 'monitoring' section)");
+      }
+      if (spec.type == TaskType::kCentroid) {
+        if (t["robots"].IsDefined()) {
+          const YAML::Node robots = t["robots"];
+          if (!robots.IsSequence()) reader_.Fail(robots, "robots of " + what + " must be a list");
+          std::set<std::string> seen;
+          for (const YAML::Node& r : robots) {
+            spec.robots.push_back(VehicleRef(r, *config, "robot of " + what, 1));
+            if (!seen.insert(spec.robots.back()).second)
+              reader_.Fail(r, what + ": robot '" + spec.robots.back() + "' is listed twice");
+          }
+          spec.coalition_size = static_cast<int>(spec.robots.size());
+          if (t["size"].IsDefined() && reader_.Integer(t["size"], "size") != spec.coalition_size)
+            reader_.Fail(t["size"], what + ": size differs from the number of robots");
+        } else if (t["size"].IsDefined()) {
+          spec.coalition_size = reader_.Integer(t["size"], "size of " + what);
+        }
+        if (spec.coalition_size != 2 && spec.coalition_size != 3)
+          reader_.Fail(t["robots"].IsDefined() ? t["robots"] : t,
+                       what + ": a centroid needs a coalition of 2 or 3 robots");
+      }
+      if (t["start"].IsDefined()) spec.start_time = reader_.NonNegative(t["start"], "start of " + what);
+      if (t["end"].IsDefined()) {
+        spec.end_time = reader_.NonNegative(t["end"], "end of " + what);
+        if (*spec.end_time <= spec.start_time)
+          reader_.Fail(t["end"], what + ": end must be after start");
+      }
+      config->tasks.push_back(spec);
+    }
+  }
+
+  void ReadMonitoring(const YAML::Node& node, SimulationConfig* config) {
+    reader_.ExpectKeys(node, {"targets", "detection_range", "range", "line_of_sight"},
+                       "monitoring");
+    const YAML::Node targets = reader_.Require(node, "targets", "monitoring");
+    if (!targets.IsSequence()) reader_.Fail(targets, "targets of monitoring must be a list");
+    std::set<std::string> seen;
+    for (const YAML::Node& t : targets) {
+      config->monitoring.targets.push_back(VehicleRef(t, *config, "monitoring target", 0));
+      if (!seen.insert(config->monitoring.targets.back()).second)
+        reader_.Fail(t, "monitoring target '" + config->monitoring.targets.back() +
+                            "' is listed twice");
+      if (ids_.count("monitor-" + config->monitoring.targets.back()))
+        reader_.Fail(t, "the task id 'monitor-" + config->monitoring.targets.back() +
+                            "' of this target is already used");
+    }
+    if (node["detection_range"].IsDefined())
+      config->monitoring.detection_range =
+          reader_.Positive(node["detection_range"], "detection_range");
+    if (node["range"].IsDefined())
+      config->monitoring.range = reader_.Positive(node["range"], "range of monitoring");
+    if (node["line_of_sight"].IsDefined())
+      config->monitoring.line_of_sight = reader_.Bool(node["line_of_sight"], "line_of_sight");
+  }
+
+  Reader reader_;
+  std::set<std::string> ids_;
+};
+
+}  // namespace
+
+std::optional<SimulationConfig> ParseSimulationConfig(const std::string& yaml_text,
+                                                      const std::string& file_name,
+                                                      Error* error) {
+  assert(error != nullptr);
+  *error = Error{};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    error->location = {file_name, e.mark.line + 1, e.mark.column + 1};
+    error->message = "not valid YAML: " + e.msg;
+    return std::nullopt;
+  }
+  try {
+    ConfigParser parser(file_name);
+    SimulationConfig config = parser.Parse(root, file_name);
+    std::string message;
+    if (!config.controller.IsValid(&message)) {
+      error->location = {file_name, 0, 0};
+      error->message = "controller: " + message;
+      return std::nullopt;
+    }
+    return config;
+  } catch (const ParseFailure& failure) {
+    error->location = failure.location;
+    error->message = failure.message;
+  } catch (const YAML::Exception& e) {
+    error->location = {file_name, e.mark.line + 1, e.mark.column + 1};
+    error->message = e.msg;
+  }
+  return std::nullopt;
+}
+
+std::optional<SimulationConfig> LoadSimulationConfig(const std::string& path, Error* error) {
+  assert(error != nullptr);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    *error = Error{{path, 0, 0}, "cannot read the file"};
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return ParseSimulationConfig(text.str(), path, error);
+}
+
+}  // namespace sim
+}  // namespace mtmr

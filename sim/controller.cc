@@ -1,0 +1,628 @@
+// The per-tick loop without the world (docs/simulation.md, "The tick"):
+// tasks appear and vanish, new ones are assigned with synergy, Realize()
+// turns the current tasks at the current positions into goals.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <tuple>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "geometry/geometry.h"
+#include "mtmr/incremental.h"
+#include "mtmr/info.h"
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+std::string Fixed(double v, int digits = 1) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+double SegmentSegmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  auto cross = [](Vec2 u, Vec2 v) { return u.x * v.y - u.y * v.x; };
+  const Vec2 r = b - a;
+  const Vec2 s = d - c;
+  const double denominator = cross(r, s);
+  if (denominator != 0.0) {
+    const double t = cross(c - a, s) / denominator;
+    const double u = cross(c - a, r) / denominator;
+    if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) return 0.0;
+  }
+  auto point_segment = [](Vec2 p, Vec2 a0, Vec2 b0) {
+    const Vec2 ab = b0 - a0;
+    const double l2 = Dot(ab, ab);
+    const double t = l2 > 0.0 ? std::clamp(Dot(p - a0, ab) / l2, 0.0, 1.0) : 0.0;
+    return Norm(p - (a0 + t * ab));
+  };
+  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
+                   point_segment(d, a, b)});
+}
+
+std::vector<geometry::PolygonWithHoles> Polygons(const std::vector<Obstacle>& obstacles) {
+  std::vector<geometry::PolygonWithHoles> polygons;
+  for (const Obstacle& o : obstacles) polygons.push_back({o.polygon, o.holes});
+  return polygons;
+}
+
+// Sight margin of segment a-b: its distance from the nearest obstacle
+// boundary when clear, minus the blocking depth when blocked.
+double SightMargin(const geometry::ObstacleMap& map, const std::vector<Obstacle>& obstacles,
+                   Vec2 a, Vec2 b) {
+  if (map.empty()) return kInfinity;
+  if (map.SegmentBlocked(a, b, nullptr)) return -map.SightViolation(a, b, nullptr, nullptr);
+  double best = kInfinity;
+  for (const Obstacle& o : obstacles) {
+    auto ring = [&](const std::vector<Vec2>& points) {
+      for (size_t i = 0; i < points.size(); ++i)
+        best = std::min(best, SegmentSegmentDistance(a, b, points[i],
+                                                     points[(i + 1) % points.size()]));
+    };
+    ring(o.polygon);
+    for (const auto& h : o.holes) ring(h);
+  }
+  return best;
+}
+
+ConstraintReport Report(const std::string& task, const std::string& kind, double margin,
+                        const std::string& detail) {
+  ConstraintReport r;
+  r.task = task;
+  r.kind = kind;
+  r.margin = margin;
+  r.satisfied = margin >= 0.0;
+  r.detail = detail;
+  return r;
+}
+
+std::vector<ConstraintReport> Evaluate(const Scenario& scenario, const SimulationConfig& config,
+                                       const WorldState& state,
+                                       const geometry::ObstacleMap& map) {
+  std::vector<ConstraintReport> reports;
+  auto position = [&](const std::string& id) {
+    const EntityState* e = state.Find(id);
+    assert(e != nullptr && "a task refers to an absent entity");
+    return e->position;
+  };
+  for (const Task& task : scenario.tasks) {
+    if (task.type == TaskType::kMonitor) {
+      const Vec2 v = position(task.robots[0]);
+      const Vec2 t = position(task.target);
+      const double d = Norm(v - t);
+      reports.push_back(Report(task.id, "range", task.range.value_or(kInfinity) - d,
+                               task.robots[0] + "-" + task.target));
+      if (task.line_of_sight)
+        reports.push_back(Report(task.id, "sight", SightMargin(map, scenario.obstacles, v, t),
+                                 task.robots[0] + "-" + task.target));
+    } else if (task.type == TaskType::kCentroid) {
+      Vec2 mean{0.0, 0.0};
+      for (const std::string& r : task.robots) mean = mean + position(r);
+      mean = (1.0 / task.robots.size()) * mean;
+      const Vec2 at = task.at_point ? *task.at_point : position(task.at_entity);
+      reports.push_back(Report(task.id, "centroid",
+                               task.tolerance.value_or(0.0) - Norm(mean - at),
+                               task.at_point ? "point" : task.at_entity));
+    } else if (task.type == TaskType::kRelay) {
+      const Vec2 r = position(task.robots[0]);
+      for (const std::string& end : task.between) {
+        const Vec2 e = position(end);
+        reports.push_back(Report(task.id, "relay_range", task.range.value_or(kInfinity) - Norm(r - e),
+                                 task.robots[0] + "-" + end));
+        if (task.line_of_sight)
+          reports.push_back(Report(task.id, "relay_sight",
+                                   SightMargin(map, scenario.obstacles, r, e),
+                                   task.robots[0] + "-" + end));
+      }
+    }
+  }
+  // Separation of every present entity from its nearest present neighbour.
+  for (size_t i = 0; i < config.vehicles.size(); ++i) {
+    const EntityState* a = state.Find(config.vehicles[i].id);
+    if (a == nullptr) continue;
+    double best = kInfinity;
+    std::string other;
+    for (size_t j = 0; j < config.vehicles.size(); ++j) {
+      if (j == i) continue;
+      const EntityState* b = state.Find(config.vehicles[j].id);
+      if (b == nullptr) continue;
+      const double m = Norm(a->position - b->position) - config.vehicles[i].radius -
+                       config.vehicles[j].radius;
+      if (m < best) {
+        best = m;
+        other = b->id;
+      }
+    }
+    if (!other.empty())
+      reports.push_back(Report("", "separation", best, a->id + "-" + other));
+  }
+  return reports;
+}
+
+// The obstacle grown by `margin` (mitred vertex offsets), for planning: goals
+// keep their sight lines and clearances that far from the real obstacle.
+// Falls back to the obstacle itself when the grown polygon is not simple.
+Obstacle Inflate(const Obstacle& obstacle, double margin) {
+  if (margin <= 0.0) return obstacle;
+  const std::vector<Vec2>& p = obstacle.polygon;
+  const size_t n = p.size();
+  double area = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = p[i], b = p[(i + 1) % n];
+    area += a.x * b.y - b.x * a.y;
+  }
+  const double orientation = area > 0.0 ? 1.0 : -1.0;  // counter-clockwise: +1
+  Obstacle grown = obstacle;
+  grown.holes.clear();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 prev = p[(i + n - 1) % n], here = p[i], next = p[(i + 1) % n];
+    auto outward = [&](Vec2 a, Vec2 b) {
+      const Vec2 d = b - a;
+      const double l = Norm(d);
+      return Vec2{orientation * d.y / l, -orientation * d.x / l};
+    };
+    const Vec2 n1 = outward(prev, here), n2 = outward(here, next);
+    const Vec2 bisector = n1 + n2;
+    const double c = Dot(bisector, n1);
+    // Mitre length margin / cos(half angle), capped at 3 x margin.
+    const double scale = c > 1e-9 ? std::min(margin / c, 3.0 * margin / Norm(bisector)) : 0.0;
+    grown.polygon[i] = here + scale * bisector;
+  }
+  geometry::PolygonProblem problem;
+  if (!geometry::ValidatePolygon({grown.polygon, {}}, &problem)) return obstacle;
+  return grown;
+}
+
+}  // namespace
+
+RealizeOptions ControllerOptions::DefaultRealizeOptions() {
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  return options;
+}
+
+bool ControllerOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (!(range_plan_fraction > 0.0 && range_plan_fraction <= 1.0))
+    return fail("range_plan_fraction must lie in (0, 1]");
+  if (!(tolerance_plan_fraction > 0.0 && tolerance_plan_fraction <= 1.0))
+    return fail("tolerance_plan_fraction must lie in (0, 1]");
+  if (!(obstacle_plan_margin >= 0.0) || !std::isfinite(obstacle_plan_margin))
+    return fail("obstacle_plan_margin must not be negative");
+  if (!(goal_rate >= 0.0) || !std::isfinite(goal_rate))
+    return fail("goal_rate must not be negative");
+  if (!(reoffer_period > 0.0) || !std::isfinite(reoffer_period))
+    return fail("reoffer_period must be positive");
+  std::string realize_error;
+  if (!realize.IsValid(&realize_error)) return fail("realize: " + realize_error);
+  return true;
+}
+
+bool operator==(const TaskStatus& a, const TaskStatus& b) {
+  return a.id == b.id && a.type == b.type && a.robots == b.robots && a.target == b.target &&
+         a.since == b.since;
+}
+
+bool operator==(const TickRecord& a, const TickRecord& b) {
+  return a.tick == b.tick && a.time == b.time && a.tasks == b.tasks && a.events == b.events &&
+         a.compatible == b.compatible && a.realize_status == b.realize_status &&
+         a.violated == b.violated && a.reason == b.reason && a.goals_kept == b.goals_kept && a.goals_kept_by == b.goals_kept_by &&
+         a.goals == b.goals && a.observed == b.observed && a.holds == b.holds &&
+         a.realize_solves == b.realize_solves;
+}
+
+std::vector<ConstraintReport> EvaluateConstraints(const Scenario& scenario,
+                                                  const SimulationConfig& config,
+                                                  const WorldState& state) {
+  const geometry::ObstacleMap map(Polygons(scenario.obstacles));
+  return Evaluate(scenario, config, state, map);
+}
+
+struct Controller::Impl {
+  // A current task.
+  struct Held {
+    std::string id;
+    TaskType type = TaskType::kCentroid;
+    const TaskSpec* spec = nullptr;  // standing tasks
+    std::string target;              // monitoring tasks
+    int size = 1;
+    std::vector<int> coalition;      // robot indices; empty = unassigned
+    int handle = -1;
+    double since = 0.0;
+    double next_offer = 0.0;
+  };
+
+  explicit Impl(const SimulationConfig& c)
+      : config(c), map(Polygons(c.obstacles)) {
+    for (const VehicleSpec& v : config.vehicles) {
+      (v.controlled ? robots : targets).push_back(v.id);
+    }
+    checker = std::make_unique<IncrementalChecker>(BuiltinUavDomain(), robots, targets);
+    loads.assign(robots.size(), 0);
+    base.file = config.file;
+    base.domain = BuiltinUavDomain();
+    base.obstacles = config.obstacles;
+    for (Obstacle& o : base.obstacles) o = Inflate(o, config.controller.obstacle_plan_margin);
+    base.workspace = config.area;
+  }
+
+  int RobotIndex(const std::string& id) const {
+    for (size_t i = 0; i < robots.size(); ++i)
+      if (robots[i] == id) return static_cast<int>(i);
+    return -1;
+  }
+
+  // The task `held` becomes with `coalition`; ranges and tolerances scaled by
+  // the plan fractions when `plan`.
+  Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan) const {
+    const ControllerOptions& o = config.controller;
+    Task task;
+    task.id = held.id;
+    task.type = held.type;
+    for (int r : coalition) task.robots.push_back(robots[r]);
+    if (held.type == TaskType::kMonitor) {
+      task.target = held.target;
+      task.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0);
+      task.line_of_sight = config.monitoring.line_of_sight;
+      task.constraints.push_back({Instance{"G", {held.target}}, std::nullopt, {}});
+      task.constraints.push_back({Instance{"R", {task.robots[0], held.target}}, std::nullopt, {}});
+    } else if (held.type == TaskType::kCentroid) {
+      task.at_entity = held.spec->at_entity;
+      task.at_point = held.spec->at_point;
+      task.tolerance = held.spec->tolerance * (plan ? o.tolerance_plan_fraction : 1.0);
+      task.constraints.push_back(
+          {Instance{"C" + std::to_string(task.robots.size()), task.robots}, std::nullopt, {}});
+    } else {
+      task.between = held.spec->between;
+      task.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0);
+      task.line_of_sight = held.spec->line_of_sight;
+      task.constraints.push_back(
+          {Instance{"M", {task.between[0], task.between[1], task.robots[0]}}, std::nullopt, {}});
+    }
+    task.location = held.spec ? held.spec->location : Location{config.file, 0, 0};
+    return task;
+  }
+
+  // The scenario of the assigned tasks (plus `extra`) at the observed
+  // positions.
+  Scenario MakeScenario(const WorldState& observed, bool plan, const Held* extra,
+                        const std::vector<int>* extra_coalition) const {
+    Scenario s = base;
+    for (const VehicleSpec& v : config.vehicles) {
+      const EntityState* e = observed.Find(v.id);
+      if (v.controlled) {
+        Robot r;
+        r.id = v.id;
+        r.start = e ? e->position : v.start;
+        r.radius = v.radius;
+        s.robots.push_back(r);
+      } else if (e != nullptr) {
+        Target t;
+        t.id = v.id;
+        t.position = e->position;
+        s.targets.push_back(t);
+      }
+    }
+    for (const Held& h : tasks)
+      if (!h.coalition.empty()) s.tasks.push_back(MakeTask(h, h.coalition, plan));
+    if (extra != nullptr) s.tasks.push_back(MakeTask(*extra, *extra_coalition, plan));
+    return s;
+  }
+
+  // Coalitions of `size` robots in preference order: fewest robots that
+  // already have a task, then the smallest total load, then the smallest
+  // largest load, then the smallest indices.
+  std::vector<std::vector<int>> Candidates(int size) const {
+    std::vector<std::vector<int>> all;
+    const int n = static_cast<int>(robots.size());
+    std::vector<int> current;
+    std::function<void(int)> extend = [&](int first) {
+      if (static_cast<int>(current.size()) == size) {
+        all.push_back(current);
+        return;
+      }
+      for (int i = first; i < n; ++i) {
+        current.push_back(i);
+        extend(i + 1);
+        current.pop_back();
+      }
+    };
+    extend(0);
+    auto key = [&](const std::vector<int>& c) {
+      int busy = 0, total = 0, largest = 0;
+      for (int r : c) {
+        busy += loads[r] > 0;
+        total += loads[r];
+        largest = std::max(largest, loads[r]);
+      }
+      return std::make_tuple(busy, total, largest, c);
+    };
+    std::stable_sort(all.begin(), all.end(),
+                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    return all;
+  }
+
+  void Offer(Held* held, const WorldState& observed, TickRecord* record) {
+    std::vector<std::vector<int>> candidates;
+    if (held->spec != nullptr && !held->spec->robots.empty()) {
+      std::vector<int> pinned;
+      for (const std::string& id : held->spec->robots) pinned.push_back(RobotIndex(id));
+      candidates.push_back(pinned);
+    } else {
+      candidates = Candidates(held->size);
+    }
+    for (const std::vector<int>& coalition : candidates) {
+      const Task task = MakeTask(*held, coalition, true);
+      if (!checker->CanAdd(task)) continue;
+      if (config.controller.numeric_offer_test) {
+        const Scenario candidate = MakeScenario(observed, true, held, &coalition);
+        RealizeSummary summary;
+        const Realization r = Realize(candidate, config.controller.realize, &summary);
+        record->realize_solves += summary.solves;
+        if (!r) continue;
+      }
+      held->coalition = coalition;
+      held->handle = checker->Add(task);
+      std::string who;
+      for (int r : coalition) {
+        ++loads[r];
+        who += (who.empty() ? "" : ", ") + robots[r];
+      }
+      record->events.push_back("assigned " + held->id + " to " + who);
+      return;
+    }
+    held->next_offer = observed.time + config.controller.reoffer_period;
+    record->events.push_back("declined " + held->id + " (no compatible, realizable coalition)");
+  }
+
+  void Remove(size_t index, TickRecord* record, const std::string& why) {
+    Held& h = tasks[index];
+    if (!h.coalition.empty()) {
+      checker->Remove(h.handle);
+      for (int r : h.coalition) --loads[r];
+    }
+    record->events.push_back("removed " + h.id + " (" + why + ")");
+    tasks.erase(tasks.begin() + static_cast<long>(index));
+  }
+
+  int Find(const std::string& id) const {
+    for (size_t i = 0; i < tasks.size(); ++i)
+      if (tasks[i].id == id) return static_cast<int>(i);
+    return -1;
+  }
+
+  bool InArea(Vec2 p) const {
+    return p.x >= config.area.min.x && p.x <= config.area.max.x && p.y >= config.area.min.y &&
+           p.y <= config.area.max.y;
+  }
+
+  void UpdateTasks(const WorldState& observed, TickRecord* record) {
+    const double t = observed.time;
+    // Standing tasks.
+    for (const TaskSpec& spec : config.tasks) {
+      bool active = t >= spec.start_time - 1e-9 && (!spec.end_time || t < *spec.end_time);
+      if (!spec.at_entity.empty() && observed.Find(spec.at_entity) == nullptr) active = false;
+      for (const std::string& end : spec.between)
+        if (observed.Find(end) == nullptr) active = false;
+      const int index = Find(spec.id);
+      if (active && index < 0) {
+        Held h;
+        h.id = spec.id;
+        h.type = spec.type;
+        h.spec = &spec;
+        h.size = spec.coalition_size;
+        h.since = t;
+        h.next_offer = t;
+        tasks.push_back(h);
+        record->events.push_back("task " + spec.id + " appears");
+      } else if (!active && index >= 0) {
+        Remove(index, record, "ended");
+      }
+    }
+    // Monitoring tasks.
+    for (const std::string& target : config.monitoring.targets) {
+      const std::string id = "monitor-" + target;
+      const int index = Find(id);
+      const EntityState* e = observed.Find(target);
+      const bool inside = e != nullptr && InArea(e->position);
+      if (index >= 0 && !inside) {
+        Remove(index, record, target + " left the area");
+        continue;
+      }
+      if (index >= 0 || !inside) continue;
+      bool detected = false;
+      for (const std::string& r : robots) {
+        const EntityState* v = observed.Find(r);
+        if (v && Norm(v->position - e->position) <= config.monitoring.detection_range)
+          detected = true;
+      }
+      if (!detected) continue;
+      Held h;
+      h.id = id;
+      h.type = TaskType::kMonitor;
+      h.target = target;
+      h.since = t;
+      h.next_offer = t;
+      tasks.push_back(h);
+      record->events.push_back("detected " + target);
+    }
+  }
+
+  // Goal pacing: when the task set changed this tick (or the last tick was
+  // not realized), every robot gets an offset from the new plan to its
+  // previous goal; goals are the plan plus the offset, and the offsets of
+  // each group of robots sharing tasks shrink by one common factor so that
+  // the largest shrinks by goal_rate * time_step per tick.  A coalition thus
+  // moves to a new formation in step (its centroid stays put) instead of
+  // each robot racing to its own far goal; between changes the goals follow
+  // the plan (and the convoy) exactly.
+  std::map<std::string, Vec2> Pace(const Scenario& plan, const std::map<std::string, Vec2>& target,
+                                   bool changed) {
+    const double step = config.controller.goal_rate * config.time_step;
+    if (step <= 0.0) return target;
+    if (changed) {
+      offsets.clear();
+      for (const auto& [id, p] : target) {
+        const auto old = feasible_goals.find(id);
+        if (old != feasible_goals.end()) offsets[id] = old->second - p;
+      }
+    }
+    if (offsets.empty()) return target;
+    // Groups: union-find over robot indices of the plan's tasks.
+    std::vector<int> parent(plan.robots.size());
+    for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    std::function<int(int)> root = [&](int i) {
+      return parent[i] == i ? i : parent[i] = root(parent[i]);
+    };
+    auto index = [&](const std::string& id) {
+      for (size_t i = 0; i < plan.robots.size(); ++i)
+        if (plan.robots[i].id == id) return static_cast<int>(i);
+      assert(false && "a task robot missing from the plan");
+      return 0;
+    };
+    for (const Task& task : plan.tasks)
+      for (size_t k = 1; k < task.robots.size(); ++k)
+        parent[root(index(task.robots[k]))] = root(index(task.robots[0]));
+    std::map<int, double> largest;  // group -> largest offset
+    for (const auto& [id, offset] : offsets) {
+      double& l = largest[root(index(id))];
+      l = std::max(l, Norm(offset));
+    }
+    std::map<std::string, Vec2> paced = target;
+    for (auto it = offsets.begin(); it != offsets.end();) {
+      const double l = largest[root(index(it->first))];
+      if (l <= step) {
+        it = offsets.erase(it);
+        continue;
+      }
+      it->second = ((l - step) / l) * it->second;
+      if (paced.count(it->first)) paced[it->first] = paced[it->first] + it->second;
+      ++it;
+    }
+    return paced;
+  }
+
+  std::map<std::string, Vec2> offsets;  // goal pacing
+  bool last_failed = false;
+  const SimulationConfig& config;
+  geometry::ObstacleMap map;
+  std::vector<std::string> robots;   // controlled, config order
+  std::vector<std::string> targets;  // uncontrolled, config order
+  std::unique_ptr<IncrementalChecker> checker;
+  std::vector<int> loads;
+  std::vector<Held> tasks;
+  Scenario base;
+  Scenario scenario;                 // real ranges, of the last Step
+  std::optional<Realization> last;   // last Realize result (warm start)
+  std::map<std::string, Vec2> feasible_goals;
+  std::map<std::string, Vec2> goals;
+  TickRecord record;
+  int tick = 0;
+};
+
+Controller::Controller(const SimulationConfig& config) {
+  std::string error;
+  assert(config.controller.IsValid(&error));
+  impl_ = std::make_unique<Impl>(config);
+}
+Controller::~Controller() = default;
+Controller::Controller(Controller&&) noexcept = default;
+Controller& Controller::operator=(Controller&&) noexcept = default;
+
+const std::map<std::string, Vec2>& Controller::goals() const { return impl_->goals; }
+const Scenario& Controller::scenario() const { return impl_->scenario; }
+
+const TickRecord& Controller::Step(const WorldState& observed) {
+  Impl& m = *impl_;
+  TickRecord record;
+  record.tick = m.tick++;
+  record.time = observed.time;
+  record.observed = observed;
+  m.UpdateTasks(observed, &record);
+  for (Impl::Held& h : m.tasks)
+    if (h.coalition.empty() && observed.time >= h.next_offer - 1e-9) m.Offer(&h, observed, &record);
+  record.compatible = m.checker->compatible();
+  for (const Impl::Held& h : m.tasks) {
+    TaskStatus status;
+    status.id = h.id;
+    status.type = h.type == TaskType::kMonitor ? "monitor" : TaskTypeName(h.type);
+    for (int r : h.coalition) status.robots.push_back(m.robots[r]);
+    status.target = h.target;
+    status.since = h.since;
+    record.tasks.push_back(status);
+  }
+
+  const Scenario plan = m.MakeScenario(observed, true, nullptr, nullptr);
+  m.scenario = m.MakeScenario(observed, false, nullptr, nullptr);
+  if (plan.tasks.empty()) {
+    // Nothing to do: every vehicle circles where it is.
+    record.realize_status = "none";
+    m.goals.clear();
+    for (const Robot& r : plan.robots) m.goals[r.id] = *r.start;
+    m.feasible_goals = m.goals;
+    m.last.reset();
+  } else {
+    RealizeSummary summary;
+    Realization r = m.last ? Realize(plan, m.config.controller.realize, *m.last, &summary)
+                           : Realize(plan, m.config.controller.realize, &summary);
+    record.realize_solves += summary.solves;
+    record.realize_status = RealizeStatusName(r.status);
+    if (r) {
+      m.goals = m.Pace(plan, r.positions, !record.events.empty() || m.last_failed);
+      m.last_failed = false;
+      m.feasible_goals = m.goals;
+      m.last = std::move(r);
+    } else {
+      record.violated = r.ViolatedConstraints();
+      record.reason = r.reason;
+      record.goals_kept = true;
+      m.last_failed = true;
+      // The vehicles of the failing constraints keep their last feasible
+      // goals; the others follow the best attempt, in which every constraint
+      // of theirs holds (so one blocked relay does not freeze the escort).
+      std::set<std::string> failing;
+      for (const ConstraintReport& c : r.constraints) {
+        if (c.satisfied) continue;
+        if (c.task.empty()) {
+          failing.insert(c.detail.substr(0, c.detail.find_first_of(": ")));
+        } else {
+          for (const Task& task : plan.tasks)
+            if (task.id == c.task) failing.insert(task.robots.begin(), task.robots.end());
+        }
+      }
+      m.goals.clear();
+      for (const Robot& robot : plan.robots) {
+        const auto it = m.feasible_goals.find(robot.id);
+        if (!failing.count(robot.id) && r.positions.count(robot.id)) {
+          m.goals[robot.id] = r.positions.at(robot.id);
+        } else {
+          m.goals[robot.id] = it != m.feasible_goals.end() ? it->second : *robot.start;
+        }
+      }
+      record.goals_kept_by.assign(failing.begin(), failing.end());
+      // Warm start the next tick from the goals kept, not the failed attempt.
+      if (m.last) m.last->positions = m.goals;
+    }
+  }
+  record.goals = m.goals;
+  record.holds = Evaluate(m.scenario, m.config, observed, m.map);
+  m.record = std::move(record);
+  return m.record;
+}
+
+}  // namespace sim
+}  // namespace mtmr

@@ -1,0 +1,201 @@
+// The loop (world + controller), the figures of merit and the JSON log.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+
+bool SimulationOptions::IsValid(std::string* error) const {
+  if (!std::isfinite(seconds)) {
+    if (error) *error = "seconds must be finite";
+    return false;
+  }
+  return true;
+}
+
+SimulationResult RunSimulation(const SimulationConfig& config, const SimulationOptions& options) {
+  KinematicWorld world(config);
+  return RunSimulation(config, options, &world);
+}
+
+SimulationResult RunSimulation(const SimulationConfig& config, const SimulationOptions& options,
+                               World* world) {
+  std::string error;
+  assert(options.IsValid(&error));
+  const double seconds = options.seconds > 0.0 ? options.seconds : config.duration;
+  // Ticks at 0, dt, ..., up to and including `seconds` (rounded to a tick).
+  const int ticks = static_cast<int>(std::floor(seconds / config.time_step + 1e-9)) + 1;
+  SimulationResult result;
+  Controller controller(config);
+  for (int k = 0; k < ticks; ++k) {
+    WorldState observed = world->State();
+    observed.time = k * config.time_step;  // no drift from summing steps
+    result.ticks.push_back(controller.Step(observed));
+    result.scenarios.push_back(controller.scenario());
+    if (k + 1 < ticks) world->Advance(controller.goals(), config.time_step);
+  }
+  result.metrics = ComputeMetrics(config, result.ticks);
+  return result;
+}
+
+double SimulationMetrics::multitask_fraction() const {
+  return intruder_ticks ? static_cast<double>(multitask_ticks) / intruder_ticks : 0.0;
+}
+double SimulationMetrics::escort_fraction() const {
+  return escort_ticks ? static_cast<double>(escort_hold_ticks) / escort_ticks : 0.0;
+}
+double SimulationMetrics::relay_fraction() const {
+  return relay_ticks ? static_cast<double>(relay_hold_ticks) / relay_ticks : 0.0;
+}
+
+std::ostream& operator<<(std::ostream& os, const SimulationMetrics& m) {
+  os << "ticks " << m.ticks << "; multitasking " << m.multitask_ticks << "/" << m.intruder_ticks
+     << " intruder ticks by {";
+  for (size_t i = 0; i < m.multitaskers.size(); ++i) os << (i ? ", " : "") << m.multitaskers[i];
+  os << "}; escort holds " << m.escort_hold_ticks << "/" << m.escort_ticks << "; relay holds "
+     << m.relay_hold_ticks << "/" << m.relay_ticks << "; min separation margin "
+     << m.min_separation_margin << " m; not realized " << m.not_realized_ticks;
+  return os;
+}
+
+SimulationMetrics ComputeMetrics(const SimulationConfig& config,
+                                 const std::vector<TickRecord>& ticks) {
+  SimulationMetrics m;
+  m.ticks = static_cast<int>(ticks.size());
+  m.min_separation_margin = std::numeric_limits<double>::infinity();
+  std::set<std::string> multitaskers;
+  std::map<std::string, bool> formed;  // standing task id -> has held once
+  for (const TickRecord& t : ticks) {
+    if (t.realize_status != "realized" && t.realize_status != "none") ++m.not_realized_ticks;
+    bool intruder = false;
+    for (const std::string& target : config.monitoring.targets) {
+      const EntityState* e = t.observed.Find(target);
+      if (e && e->position.x >= config.area.min.x && e->position.x <= config.area.max.x &&
+          e->position.y >= config.area.min.y && e->position.y <= config.area.max.y)
+        intruder = true;
+    }
+    // Vehicles holding a centroid and a monitoring task at once.
+    std::map<std::string, std::pair<bool, bool>> held;
+    for (const TaskStatus& s : t.tasks)
+      for (const std::string& r : s.robots) {
+        if (s.type == "centroid") held[r].first = true;
+        if (s.type == "monitor") held[r].second = true;
+      }
+    std::vector<std::string> both;
+    for (const auto& [id, h] : held)
+      if (h.first && h.second) both.push_back(id);
+    if (intruder) {
+      ++m.intruder_ticks;
+      if (both.size() >= 2) {
+        ++m.multitask_ticks;
+        multitaskers.insert(both.begin(), both.end());
+      }
+    }
+    for (const TaskSpec& spec : config.tasks) {
+      bool exists = false, assigned = false;
+      for (const TaskStatus& s : t.tasks)
+        if (s.id == spec.id) {
+          exists = true;
+          assigned = !s.robots.empty();
+        }
+      if (!exists) continue;
+      bool holds = assigned;
+      for (const ConstraintReport& r : t.holds)
+        if (r.task == spec.id && !r.satisfied) holds = false;
+      if (holds) formed[spec.id] = true;
+      if (!formed[spec.id]) continue;
+      if (spec.type == TaskType::kCentroid) {
+        ++m.escort_ticks;
+        m.escort_hold_ticks += holds;
+      } else {
+        ++m.relay_ticks;
+        m.relay_hold_ticks += holds;
+      }
+    }
+    for (const ConstraintReport& r : t.holds)
+      if (r.kind == "separation") m.min_separation_margin = std::min(m.min_separation_margin, r.margin);
+  }
+  m.multitaskers.assign(multitaskers.begin(), multitaskers.end());
+  return m;
+}
+
+namespace {
+
+nlohmann::json Number(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  const double rounded = std::round(v * 1e4) / 1e4;
+  return rounded == 0.0 ? 0.0 : rounded;  // no "-0.0"
+}
+
+nlohmann::json Point(Vec2 p) { return {Number(p.x), Number(p.y)}; }
+
+}  // namespace
+
+std::string TickToJson(const TickRecord& t) {
+  nlohmann::json doc;
+  doc["tick"] = t.tick;
+  doc["time"] = Number(t.time);
+  nlohmann::json tasks = nlohmann::json::array();
+  std::map<std::string, std::vector<std::string>> assignments;
+  for (const TaskStatus& s : t.tasks) {
+    nlohmann::json task = {{"id", s.id}, {"type", s.type}, {"robots", s.robots},
+                           {"since", Number(s.since)}};
+    if (!s.target.empty()) task["target"] = s.target;
+    tasks.push_back(task);
+    for (const std::string& r : s.robots) assignments[r].push_back(s.id);
+  }
+  doc["tasks"] = tasks;
+  doc["assignments"] = assignments;
+  doc["events"] = t.events;
+  doc["verdict"] = {{"compatible", t.compatible},
+                    {"realize", t.realize_status},
+                    {"violated", t.violated},
+                    {"reason", t.reason},
+                    {"goals_kept", t.goals_kept},
+                    {"goals_kept_by", t.goals_kept_by}};
+  nlohmann::json goals = nlohmann::json::object();
+  for (const auto& [id, p] : t.goals) goals[id] = Point(p);
+  doc["goals"] = goals;
+  nlohmann::json positions = nlohmann::json::object();
+  for (const EntityState& e : t.observed.entities) {
+    if (!e.present) continue;
+    positions[e.id] = {{"p", Point(e.position)},
+                       {"heading", Number(e.heading)},
+                       {"speed", Number(e.speed)}};
+  }
+  doc["positions"] = positions;
+  nlohmann::json holds = nlohmann::json::array();
+  bool all = true;
+  for (const ConstraintReport& r : t.holds) {
+    holds.push_back({{"task", r.task},
+                     {"kind", r.kind},
+                     {"between", r.detail},
+                     {"holds", r.satisfied},
+                     {"margin", Number(r.margin)}});
+    all = all && r.satisfied;
+  }
+  doc["constraints"] = holds;
+  doc["all_hold"] = all;
+  doc["solves"] = t.realize_solves;
+  return doc.dump();
+}
+
+std::string LogJsonl(const SimulationResult& result) {
+  std::string out;
+  for (const TickRecord& t : result.ticks) {
+    out += TickToJson(t);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace sim
+}  // namespace mtmr

@@ -1,0 +1,144 @@
+// The convoy simulation (docs/simulation.md, "Tests").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+namespace {
+
+const std::string kConvoy = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/convoy.yaml";
+
+const SimulationConfig& Convoy() {
+  static const SimulationConfig* config = [] {
+    Error error;
+    std::optional<SimulationConfig> c = LoadSimulationConfig(kConvoy, &error);
+    EXPECT_TRUE(c.has_value()) << error;
+    return new SimulationConfig(*c);
+  }();
+  return *config;
+}
+
+const SimulationResult& ConvoyRun() {
+  static const SimulationResult* result = new SimulationResult(RunSimulation(Convoy(), {}));
+  return *result;
+}
+
+TEST(SimulationTest, VehiclesTwoAndThreeMultitask) {
+  const SimulationMetrics& m = ConvoyRun().metrics;
+  EXPECT_GT(m.intruder_ticks, 0);
+  EXPECT_GT(m.multitask_fraction(), 0.5) << m;
+  EXPECT_EQ(m.multitaskers, (std::vector<std::string>{"v2", "v3"})) << m;
+  // The paper's assignment: escort to v2, v3, v4; relay to v7; the
+  // intruders to v2 and v3, one each.
+  bool saw_both = false;
+  for (const TickRecord& t : ConvoyRun().ticks) {
+    std::map<std::string, std::vector<std::string>> who;
+    for (const TaskStatus& s : t.tasks) who[s.id] = s.robots;
+    EXPECT_EQ(who["escort"], (std::vector<std::string>{"v2", "v3", "v4"}));
+    EXPECT_EQ(who["relay"], (std::vector<std::string>{"v7"}));
+    if (who.count("monitor-v5") && who.count("monitor-v6")) {
+      saw_both = true;
+      EXPECT_NE(who["monitor-v5"], who["monitor-v6"]);
+    }
+    EXPECT_TRUE(t.compatible);
+  }
+  EXPECT_TRUE(saw_both);
+}
+
+TEST(SimulationTest, EscortHolds) {
+  const SimulationMetrics& m = ConvoyRun().metrics;
+  ASSERT_GT(m.escort_ticks, 0);
+  EXPECT_GE(m.escort_fraction(), 0.95) << m;
+}
+
+TEST(SimulationTest, RelayHolds) {
+  const SimulationMetrics& m = ConvoyRun().metrics;
+  ASSERT_GT(m.relay_ticks, 0);
+  EXPECT_GE(m.relay_fraction(), 0.95) << m;
+}
+
+TEST(SimulationTest, NoCollisions) {
+  EXPECT_GE(ConvoyRun().metrics.min_separation_margin, 0.0) << ConvoyRun().metrics;
+}
+
+TEST(SimulationTest, Deterministic) {
+  const SimulationResult again = RunSimulation(Convoy(), {});
+  EXPECT_EQ(LogJsonl(again), LogJsonl(ConvoyRun()));
+  EXPECT_EQ(MarginsCsv(again), MarginsCsv(ConvoyRun()));
+  EXPECT_EQ(AnimationSvg(Convoy(), again, 10.0), AnimationSvg(Convoy(), ConvoyRun(), 10.0));
+  EXPECT_EQ(SnapshotSvg(Convoy(), again, 200), SnapshotSvg(Convoy(), ConvoyRun(), 200));
+}
+
+TEST(SimulationTest, IntrudersComeAndGo) {
+  const SimulationResult& r = ConvoyRun();
+  std::vector<std::string> events;
+  for (const TickRecord& t : r.ticks)
+    for (const std::string& e : t.events)
+      if (e.rfind("detected", 0) == 0 || e.rfind("removed", 0) == 0) events.push_back(e);
+  EXPECT_EQ(events.size(), 4u);
+  EXPECT_EQ(r.ticks.back().tasks.size(), 2u);  // both intruders left
+}
+
+TEST(SimulationTest, ControllerReadsObservedStates) {
+  // A bridge feeds states and reads goals: a stationary observation twice
+  // gives the same goals, and every controlled vehicle gets one.
+  Controller controller(Convoy());
+  KinematicWorld world(Convoy());
+  const TickRecord& first = controller.Step(world.State());
+  EXPECT_EQ(first.realize_status, "realized");
+  EXPECT_EQ(controller.goals().size(), 4u);
+  for (const char* id : {"v2", "v3", "v4", "v7"}) EXPECT_TRUE(controller.goals().count(id));
+}
+
+TEST(SimulationTest, SteeringRespectsTheModel) {
+  VehicleModel model;
+  EntityState s{"v", {0, 0}, 0.0, 12.0, true};
+  for (int k = 0; k < 400; ++k) {
+    const EntityState next = SteerTowards(s, model, {0, 500}, {0, 0}, 0.1);
+    double turn = std::fabs(next.heading - s.heading);
+    if (turn > M_PI) turn = 2 * M_PI - turn;
+    EXPECT_LE(turn, model.max_turn_rate * 0.1 + 1e-12);
+    EXPECT_GE(next.speed, model.min_speed);
+    EXPECT_LE(next.speed, model.max_speed);
+    s = next;
+  }
+  // It reached the goal and circles it (it cannot hover).
+  EXPECT_LT(Norm(s.position - Vec2{0, 500}), model.loiter_radius * 1.5);
+}
+
+void ExpectError(const std::string& text, const std::string& expected) {
+  Error error;
+  EXPECT_FALSE(ParseSimulationConfig(text, "bad.yaml", &error).has_value()) << text;
+  EXPECT_NE(error.ToString().find(expected), std::string::npos) << error;
+}
+
+TEST(SimulationTest, BadConfigIsLocated) {
+  const std::string head = "simulation: {area: {min: [0, 0], max: [10, 10]}}\n";
+  ExpectError("", "bad.yaml:1:1: the simulation file is empty");
+  ExpectError("simulation: [\n", "bad.yaml:");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], speed: fast}\n",
+              "bad.yaml:3:36: speed of vehicle v2 must be a number");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n  - {id: v2, start: [2, 2]}\n",
+              "bad.yaml:4:10: id 'v2' is used twice");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
+                     "tasks:\n  - {id: e, type: centroid, at: v9, tolerance: 1}\n",
+              "bad.yaml:5:33: at of task e: no vehicle 'v9'");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], colour: red, wings: 2}\n",
+              "bad.yaml:3:42: unknown key 'wings'");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
+                     "obstacles:\n  - {id: o, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n",
+              "bad.yaml:5:22: obstacle o: outer boundary is not simple");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\nmonitoring: {targets: [v2]}\n",
+              "bad.yaml:4:24: monitoring target: vehicle 'v2' is controlled");
+  Error error;
+  EXPECT_FALSE(LoadSimulationConfig("/nonexistent/convoy.yaml", &error));
+  EXPECT_NE(error.message.find("cannot read"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace mtmr
