@@ -10,6 +10,7 @@
 //   CLI::App* run = amase->add_subcommand("run", "...");
 // (or its Add function can be called from AddAmase below instead).
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +18,8 @@
 
 #include "apps/commands.h"
 #include "lmcp/amase_export.h"
+#include "lmcp/bridge.h"
+#include "mtmr/simulation.h"
 #include "mtmr/scenario.h"
 
 namespace mtmr {
@@ -27,9 +30,26 @@ struct ExportArguments {
   lmcp::AmaseExportOptions options;
 };
 
+// A simulation file (data/scenarios/convoy.yaml) has a top-level
+// `simulation:` section; anything else is read as a scenario.
+bool IsSimulationFile(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("simulation:", 0) == 0) return true;
+  return false;
+}
+
 int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ostream& err) {
   Error error;
-  std::optional<Scenario> scenario = LoadScenario(arguments.file, &error);
+  std::optional<Scenario> scenario;
+  if (IsSimulationFile(arguments.file)) {
+    // Export the vehicles with the ids `mtmr amase run` gives them.
+    std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(arguments.file, &error);
+    if (config) scenario = lmcp::SimulationScenario(*config);
+  } else {
+    scenario = LoadScenario(arguments.file, &error);
+  }
   if (!scenario) {
     err << error << "\n";
     return 2;

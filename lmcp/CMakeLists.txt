@@ -10,3 +10,10 @@ add_library(mtmr_lmcp STATIC
   xml.cc)
 target_include_directories(mtmr_lmcp PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtmr_lmcp PUBLIC mtmr_core)
+
+# The bridge (lmcp/bridge.h, `mtmr amase run`) drives AMASE with the
+# simulation's controller, so it needs mtmr_sim.
+if(TARGET mtmr_sim)
+  target_sources(mtmr_lmcp PRIVATE bridge.cc)
+  target_link_libraries(mtmr_lmcp PUBLIC mtmr_sim)
+endif()

@@ -66,5 +66,10 @@ if ! cmp -s "$tmp/derived" "$tmp/shipped"; then
   failures=$((failures + 1))
 fi
 
+expect_status 0 "amase export of the convoy simulation" -- "$mtmr" amase export "$src/data/scenarios/convoy.yaml"
+expect_in out "AMASE id 1: robot v2" "simulation ids line up with amase run"
+expect_status 0 "amase export of a scenario" -- "$mtmr" amase export "$src/data/scenarios/fig1_obstacle.yaml"
+expect_in out "<AirVehicleConfiguration" "vehicles exported"
+
 [ "$failures" -eq 0 ] && echo "cli_test: all passed"
 exit "$failures"

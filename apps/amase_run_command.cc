@@ -1,0 +1,176 @@
+// mtmr amase run: drive a running OpenAMASE with the simulation's controller
+// (issue 7, docs/amase.md "3. Drive the vehicles").
+//
+//   mtmr amase run SIMULATION.yaml [--connect HOST:PORT] [--out DIR] [--rate HZ]
+//                  [--lat D] [--lon D] [--scale S] [--command waypoint|loiter] ...
+//
+// Registered as "amase_run" so that it runs after "amase" (apps/amase_command.cc)
+// and can attach itself to that subcommand.
+//
+// Exit status: 0 when it ran and AMASE stopped the session or closed the
+// connection, or on SIGINT; 1 when it could not connect, AMASE closed the
+// connection before the first tick, or the log could not be written; 2 on bad
+// usage (a bad HOST:PORT or option, an invalid simulation file).
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include "apps/commands.h"
+#include "lmcp/bridge.h"
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
+struct RunArguments {
+  std::string file;
+  std::string connect = "localhost:5555";
+  std::string out = "amase-run";
+  bool no_log = false;
+  lmcp::BridgeOptions options;
+};
+
+int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& err) {
+  lmcp::BridgeOptions options = arguments.options;
+  std::string message;
+  if (!lmcp::ParseHostPort(arguments.connect, 5555, &options.host, &options.port, &message)) {
+    err << "mtmr amase run: --connect " << message << "\n";
+    return 2;
+  }
+  if (!options.IsValid(&message)) {
+    err << "mtmr amase run: " << message << "\n";
+    return 2;
+  }
+  Error error;
+  std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(arguments.file, &error);
+  if (!config) {
+    err << error << "\n";
+    return 2;
+  }
+  if (!arguments.no_log) {
+    std::error_code code;
+    std::filesystem::create_directories(arguments.out, code);
+    if (code) {
+      err << "mtmr amase run: cannot create " << arguments.out << ": " << code.message() << "\n";
+      return 1;
+    }
+    options.log_path = (std::filesystem::path(arguments.out) / "log.jsonl").string();
+  }
+  options.messages = &out;
+  g_interrupted.store(false);
+  options.stop = &g_interrupted;
+  struct sigaction action {};
+  struct sigaction previous {};
+  action.sa_handler = &OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  lmcp::BridgeSummary summary;
+  const int status = lmcp::RunBridge(*config, options, &summary);
+  sigaction(SIGINT, &previous, nullptr);
+
+  std::ostream& report = status == 0 ? out : err;
+  report << "mtmr amase run: " << summary.message << "\n";
+  if (summary.connected) {
+    out << "ticks " << summary.ticks << "; commands " << summary.commands.size() << "; states "
+        << summary.states << "; ignored messages " << summary.ignored << "; bad frames "
+        << summary.frame_errors;
+    if (!options.log_path.empty()) out << "; log " << options.log_path;
+    out << "\n";
+  }
+  return status;
+}
+
+void AddAmaseRun(CLI::App& app, int* status) {
+  CLI::App* amase = app.get_subcommand("amase");
+  CLI::App* command = amase->add_subcommand(
+      "run",
+      "connect to a running OpenAMASE, follow its vehicles and steer the controlled ones with "
+      "the simulation's controller (tasks, synergy assignment, realize() every tick)");
+  auto arguments = std::make_shared<RunArguments>();
+  lmcp::BridgeOptions& options = arguments->options;
+  command->add_option("SIMULATION", arguments->file, "simulation file (YAML), as for simulate")
+      ->required();
+  command->add_option("--connect", arguments->connect, "AMASE's LMCP server, HOST:PORT")
+      ->capture_default_str();
+  command->add_option("--out", arguments->out, "output directory for log.jsonl (created)")
+      ->capture_default_str();
+  command->add_flag("--no-log", arguments->no_log, "do not write log.jsonl");
+  command
+      ->add_option("--lat", options.frame.origin_latitude,
+                   "latitude of the scenario origin, degrees (as given to amase export)")
+      ->capture_default_str();
+  command
+      ->add_option("--lon", options.frame.origin_longitude,
+                   "longitude of the scenario origin, degrees (as given to amase export)")
+      ->capture_default_str();
+  command
+      ->add_option("--scale", options.frame.scale,
+                   "AMASE metres per scenario metre (as given to amase export)")
+      ->capture_default_str();
+  command->add_option("--rate", options.rate, "controller ticks per second of simulation time")
+      ->capture_default_str();
+  const std::map<std::string, lmcp::BridgeCommandKind> kinds = {
+      {"waypoint", lmcp::BridgeCommandKind::kWaypoint},
+      {"loiter", lmcp::BridgeCommandKind::kLoiter}};
+  command
+      ->add_option("--command", options.command,
+                   "what is sent: waypoint (MissionCommand, one waypoint looping on itself) or "
+                   "loiter (VehicleActionCommand with a LoiterAction)")
+      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
+      ->option_text("waypoint|loiter [waypoint]");
+  const std::map<std::string, lmcp::UncontrolledSource> sources = {
+      {"amase", lmcp::UncontrolledSource::kAmase},
+      {"script", lmcp::UncontrolledSource::kScript},
+      {"auto", lmcp::UncontrolledSource::kAuto}};
+  command
+      ->add_option("--uncontrolled", options.uncontrolled,
+                   "positions of the uncontrolled vehicles: amase (AMASE's states only), script "
+                   "(the file's routes at AMASE time), auto (AMASE once reported, else script)")
+      ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case))
+      ->option_text("auto|amase|script [auto]");
+  command
+      ->add_option("--altitude", options.altitude,
+                   "commanded altitude, metres MSL, for a vehicle that reported none")
+      ->capture_default_str();
+  command->add_option("--speed", options.speed, "commanded airspeed, m/s")->capture_default_str();
+  command->add_option("--loiter-radius", options.loiter_radius, "--command loiter: radius, m")
+      ->capture_default_str();
+  command
+      ->add_option("--resend-distance", options.resend_distance,
+                   "a new command when the goal moved more than this, scenario metres")
+      ->capture_default_str();
+  command
+      ->add_option("--resend-period", options.resend_period,
+                   "resend an unchanged goal after this many seconds (0: never)")
+      ->capture_default_str();
+  command
+      ->add_option("--min-interval", options.min_command_interval,
+                   "never two commands to one vehicle within this many seconds")
+      ->capture_default_str();
+  command
+      ->add_option("--idle-timeout", options.idle_timeout,
+                   "stop after this many wall-clock seconds without a message (0: wait forever)")
+      ->capture_default_str();
+  command->add_option("--max-ticks", options.max_ticks, "stop after this many ticks (0: no limit)")
+      ->capture_default_str();
+  command->callback(
+      [arguments, status] { *status = RunAmaseRun(*arguments, std::cout, std::cerr); });
+}
+
+const CommandRegistration kAmaseRun("amase_run", &AddAmaseRun);
+
+}  // namespace
+}  // namespace mtmr

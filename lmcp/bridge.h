@@ -1,0 +1,227 @@
+// The OpenAMASE bridge (issue 7, docs/amase.md "mtmr amase run"): drives a
+// running OpenAMASE with the simulation's controller.  AMASE is the World:
+// the bridge keeps the latest AirVehicleState (or EntityState) of every
+// vehicle, maps it to scenario metres with the same GeoFrame as `mtmr amase
+// export`, runs the simulation's per-tick loop (sim::Controller: tasks,
+// synergy assignment, Realize(), goals) at a fixed rate of simulation time,
+// and sends each controlled vehicle a command that takes it to its goal.
+//
+// Ids: a simulation file's vehicles become AMASE ids as `amase export` numbers
+// a scenario's entities (AmaseEntities): the controlled vehicles 1..n in file
+// order, then the uncontrolled ones n+1..n+m (SimulationScenario below).
+//
+// Controlled vehicles AMASE has not reported yet are given to the controller
+// at their start in the file (it needs every one) and are not commanded.
+//
+// Time: AMASE's simulation time, the largest AirVehicleState/EntityState
+// Time or SessionStatus ScenarioTime seen so far.  Ticks fall on the grid
+// k / rate: the tick of the first grid point at or after time T runs once
+// every message stamped T has arrived, i.e. when the first message with a
+// later time arrives (AMASE sends each instant's SessionStatus and states
+// together, so a tick sees one consistent instant whatever the TCP chunking).
+//
+//   Error error;
+//   auto config = sim::LoadSimulationConfig("data/scenarios/convoy.yaml", &error);
+//   BridgeOptions options;
+//   options.log_path = "amase-run/log.jsonl";
+//   BridgeSummary summary;
+//   RunBridge(*config, options, &summary);
+//   return summary.ExitStatus();
+#ifndef MTMR_LMCP_BRIDGE_H_
+#define MTMR_LMCP_BRIDGE_H_
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "lmcp/amase_export.h"
+#include "lmcp/codec.h"
+#include "mtmr/error.h"
+#include "mtmr/scenario.h"
+#include "mtmr/simulation.h"
+#include "mtmr/vec2.h"
+
+namespace mtmr {
+namespace lmcp {
+
+// --------------------------------------------------------------- mapping --
+
+// The scenario `amase export` writes for a simulation file: the controlled
+// vehicles as robots at their start, the uncontrolled ones as targets where
+// their script puts them at time 0 (the first waypoint of a route, else the
+// start), the obstacles, the area as workspace; no tasks.  file = config.file.
+Scenario SimulationScenario(const sim::SimulationConfig& config);
+
+// ExportAmaseScenario of SimulationScenario(config): the AMASE scenario file
+// whose ids RunBridge expects.
+bool ExportSimulationScenario(const sim::SimulationConfig& config,
+                              const AmaseExportOptions& options, AmaseExport* out, Error* error);
+
+// "HOST:PORT", "[IPV6]:PORT" or "HOST" (port `default_port`).  The port must
+// be a decimal number in 1..65535, the host non-empty.  On bad text returns
+// false with *error (never null) saying why.
+bool ParseHostPort(const std::string& text, int default_port, std::string* host, int* port,
+                   std::string* error);
+
+// AMASE heading (degrees clockwise from north) to ours (radians
+// counter-clockwise from +x, in (-pi, pi]) and back.
+double HeadingFromAmase(double degrees);
+double HeadingToAmase(double radians);
+
+// ---------------------------------------------------------------- options --
+
+enum class BridgeCommandKind {
+  // MissionCommand with one Waypoint at the goal whose NextWaypoint is
+  // itself (the form OpenAMASE was seen to accept, see ../shared/lmcp).
+  kWaypoint,
+  // VehicleActionCommand with a circular LoiterAction centred on the goal.
+  kLoiter,
+};
+const char* BridgeCommandKindName(BridgeCommandKind kind);  // "waypoint", "loiter"
+
+// Where the uncontrolled vehicles' positions come from.
+enum class UncontrolledSource {
+  kAmase,   // only AMASE states; a vehicle AMASE has not reported is absent
+  kScript,  // the simulation file's script at AMASE time; AMASE states ignored
+  kAuto,    // the AMASE state once one has arrived, the script until then
+};
+const char* UncontrolledSourceName(UncontrolledSource source);  // "amase", ...
+
+struct BridgeOptions {
+  std::string host = "localhost";  // Non-empty.
+  int port = 5555;                 // AMASE's LMCP server.  In 1..65535.
+  // Scenario metres <-> latitude/longitude; must equal the export's
+  // (defaults: `amase export`'s --lat, --lon, --scale).
+  GeoFrame frame;
+  // Controller ticks per second of AMASE simulation time.  Default 2 (the
+  // convoy file's time_step is 0.5 s).  Must be in (0, 100].
+  double rate = 2.0;
+  BridgeCommandKind command = BridgeCommandKind::kWaypoint;
+  // Altitude of the commanded point when the vehicle has not reported a
+  // location with one (it keeps its own altitude otherwise), metres MSL.
+  // Default 500 (the export's).  Finite.
+  double altitude = 500.0;
+  // Commanded airspeed, AMASE m/s.  Default 25 (the export's nominal
+  // speed).  Must be > 0.
+  double speed = 25.0;
+  // kLoiter: the loiter radius, AMASE metres.  Default 150.  Must be > 0.
+  double loiter_radius = 150.0;
+  // Rate limit, per vehicle: a command goes out on the first tick the vehicle
+  // has a goal, then only when its goal moved more than `resend_distance`
+  // scenario metres from the last commanded one, or `resend_period` seconds
+  // passed since the last command (0 = never resend an unchanged goal); and
+  // never twice within `min_command_interval` seconds of simulation time.
+  // Defaults 5 m, 10 s, 1 s.  resend_distance >= 0, resend_period >= 0,
+  // min_command_interval > 0.
+  double resend_distance = 5.0;
+  double resend_period = 10.0;
+  double min_command_interval = 1.0;
+  UncontrolledSource uncontrolled = UncontrolledSource::kAuto;
+  // Where the JSON lines (one per tick, sim::TickToJson, as `mtmr simulate`'s
+  // log.jsonl) go, written and flushed as the ticks happen.  "" = no log.
+  std::string log_path;
+  // Stop after this many ticks (for tests).  0 = no limit.  >= 0.
+  int max_ticks = 0;
+  // Stop when no message arrived for this many wall-clock seconds.  0 = wait
+  // forever.  >= 0.
+  double idle_timeout = 0.0;
+  // When non-null and set, RunBridge stops within ~0.1 s (SIGINT).
+  const std::atomic<bool>* stop = nullptr;
+  // Progress and warnings, one line each; null = silent.
+  std::ostream* messages = nullptr;
+
+  bool IsValid(std::string* error) const;
+};
+
+// ---------------------------------------------------------------- summary --
+
+enum class BridgeStop {
+  kNone,              // still running (Bridge) / not started
+  kSessionStopped,    // SessionStatus Stopped or Reset after Running
+  kConnectionClosed,  // AMASE closed or dropped the connection
+  kInterrupted,       // options.stop was set
+  kMaxTicks,          // options.max_ticks reached
+  kIdleTimeout,       // options.idle_timeout passed without a message
+  kConnectFailed,     // could not connect
+  kLogFailed,         // could not open or write the log
+};
+const char* BridgeStopName(BridgeStop stop);  // "session stopped", ...
+
+// One command the bridge sent.
+struct SentCommand {
+  int tick = 0;
+  double time = 0.0;      // AMASE seconds.
+  std::string vehicle;    // Simulation id.
+  int64_t amase_id = 0;
+  int64_t command_id = 0;
+  Vec2 goal;              // Scenario metres.
+  Message message;        // As sent.
+};
+
+struct BridgeSummary {
+  BridgeStop stop = BridgeStop::kNone;
+  std::string message;     // Why it stopped, for the user.
+  bool connected = false;
+  int ticks = 0;
+  int messages = 0;        // Decoded messages.
+  int states = 0;          // Vehicle states used.
+  int ignored = 0;         // Messages of other types or of unknown vehicles.
+  int frame_errors = 0;    // Undecodable bytes on the stream.
+  double time = 0.0;       // Last AMASE time seen, seconds.
+  std::vector<SentCommand> commands;
+  std::map<std::string, Vec2> goals;  // Of the last tick.
+
+  bool ran() const { return ticks > 0; }
+  // 0 when it ran and stopped for any reason but a failure to log, or was
+  // interrupted; 1 on a connection failure, a connection closed before the
+  // first tick, or a log failure.
+  int ExitStatus() const;
+};
+
+// ------------------------------------------------------------------ bridge --
+
+// The bridge without the socket: feed it AMASE's messages, send what it
+// returns.  Deterministic for a given message sequence.
+class Bridge {
+ public:
+  // `config` must outlive the bridge; asserts options.IsValid().
+  Bridge(const sim::SimulationConfig& config, const BridgeOptions& options);
+  ~Bridge();
+  Bridge(const Bridge&) = delete;
+  Bridge& operator=(const Bridge&) = delete;
+
+  // Handles one message from AMASE (running a due tick first when its time
+  // is later than the current one) and appends the commands to send.
+  void Handle(const Message& message, std::vector<Message>* commands);
+  // The stream ended: runs a due tick (logged; it sends nothing).
+  void Finish();
+  // Set once the session stopped or max_ticks ticks ran.
+  BridgeStop stop() const;
+  // The AMASE id of a simulation vehicle, 0 if none.
+  int64_t AmaseId(const std::string& vehicle) const;
+  const BridgeSummary& summary() const;
+  BridgeSummary* mutable_summary();
+  // False once writing the log failed (see summary().message).
+  bool log_ok() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Connects to options.host:options.port and runs the bridge until AMASE
+// stops the session or closes the connection, options.stop is set, or a
+// test limit is reached.  Fills *summary (never null); returns
+// summary->ExitStatus().  Asserts options.IsValid().
+int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
+              BridgeSummary* summary);
+
+}  // namespace lmcp
+}  // namespace mtmr
+
+#endif  // MTMR_LMCP_BRIDGE_H_
