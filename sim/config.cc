@@ -175,7 +175,7 @@ class ConfigParser {
   void ReadController(const YAML::Node& node, ControllerOptions* options) {
     reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
-                              "goal_rate"},
+                              "goal_rate", "goal_speed_fraction"},
                        "controller");
     auto fraction = [&](const char* key, double* value) {
       if (!node[key].IsDefined()) return;
@@ -191,6 +191,12 @@ class ConfigParser {
           reader_.NonNegative(node["obstacle_plan_margin"], "obstacle_plan_margin");
     if (node["goal_rate"].IsDefined())
       options->goal_rate = reader_.NonNegative(node["goal_rate"], "goal_rate");
+    if (node["goal_speed_fraction"].IsDefined()) {
+      options->goal_speed_fraction =
+          reader_.NonNegative(node["goal_speed_fraction"], "goal_speed_fraction");
+      if (options->goal_speed_fraction > 1.0)
+        reader_.Fail(node["goal_speed_fraction"], "goal_speed_fraction must be at most 1");
+    }
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
   }

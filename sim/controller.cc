@@ -205,6 +205,8 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("obstacle_plan_margin must not be negative");
   if (!(goal_rate >= 0.0) || !std::isfinite(goal_rate))
     return fail("goal_rate must not be negative");
+  if (!(goal_speed_fraction >= 0.0 && goal_speed_fraction <= 1.0))
+    return fail("goal_speed_fraction must lie in [0, 1]");
   if (!(reoffer_period > 0.0) || !std::isfinite(reoffer_period))
     return fail("reoffer_period must be positive");
   std::string realize_error;
@@ -502,14 +504,48 @@ struct Controller::Impl {
       double& l = largest[root(index(id))];
       l = std::max(l, Norm(offset));
     }
+    // The common factor of each group: at least goal_rate (the largest
+    // offset shrinks by `step`), and as small as the speed budget allows.
+    std::map<int, double> factor;
+    for (const auto& [group, l] : largest) factor[group] = l > step ? (l - step) / l : 0.0;
+    if (config.controller.goal_speed_fraction > 0.0) {
+      // Robot i's goal moves from its last goal g to p + f o (p: the plan,
+      // o: its offset); |p - g + f o| <= s holds on an interval of f.  The
+      // group's smallest f inside every robot's interval is the fastest
+      // convergence all of them can fly.  Robots that cannot keep up with
+      // their plan at any f do not restrict the group.
+      std::map<int, std::pair<double, double>> window;  // group -> [lo, hi]
+      for (const auto& [id, o] : offsets) {
+        const auto last = goals.find(id);
+        const auto p = target.find(id);
+        if (last == goals.end() || p == target.end()) continue;
+        const VehicleSpec& spec = config.vehicles[config.FindVehicle(id)];
+        const double s =
+            config.controller.goal_speed_fraction * spec.model.max_speed * config.time_step;
+        const Vec2 b = p->second - last->second;
+        const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
+        if (aa <= 1e-12) continue;
+        const double discriminant = ab * ab - aa * (bb - s * s);
+        if (discriminant < 0.0) continue;
+        const double root_d = std::sqrt(discriminant);
+        auto& w = window.try_emplace(root(index(id)), -kInfinity, kInfinity).first->second;
+        w.first = std::max(w.first, (-ab - root_d) / aa);
+        w.second = std::min(w.second, (-ab + root_d) / aa);
+      }
+      for (const auto& [group, w] : window) {
+        if (w.first > w.second || w.second < 0.0) continue;
+        factor[group] = std::min(factor[group], std::max(0.0, w.first));
+      }
+    }
     std::map<std::string, Vec2> paced = target;
     for (auto it = offsets.begin(); it != offsets.end();) {
-      const double l = largest[root(index(it->first))];
-      if (l <= step) {
+      const int group = root(index(it->first));
+      const double f = factor[group];
+      if (f * largest[group] <= 1e-6) {
         it = offsets.erase(it);
         continue;
       }
-      it->second = ((l - step) / l) * it->second;
+      it->second = f * it->second;
       if (paced.count(it->first)) paced[it->first] = paced[it->first] + it->second;
       ++it;
     }

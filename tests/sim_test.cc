@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "mtmr/simulation.h"
@@ -59,6 +60,38 @@ TEST(SimulationTest, RelayHolds) {
   const SimulationMetrics& m = ConvoyRun().metrics;
   ASSERT_GT(m.relay_ticks, 0);
   EXPECT_GE(m.relay_fraction(), 0.95) << m;
+}
+
+// What the log's "constraints" re-check at the observed positions says: for
+// each monitoring task, the ticks it exists (assigned) and those on which all
+// its constraints (range and sight to the intruder) hold.
+TEST(SimulationTest, MonitoringConstraintsHold) {
+  std::map<std::string, std::pair<int, int>> ticks;  // task -> (exists, holds)
+  for (const TickRecord& t : ConvoyRun().ticks) {
+    for (const TaskStatus& s : t.tasks) {
+      if (s.type != "monitor") continue;
+      int kinds = 0;
+      bool holds = !s.robots.empty();
+      for (const ConstraintReport& r : t.holds) {
+        if (r.task != s.id) continue;
+        EXPECT_TRUE(r.kind == "range" || r.kind == "sight") << r.kind;
+        ++kinds;
+        holds = holds && r.satisfied;
+      }
+      // Range and sight (the shipped scenario asks for line of sight).
+      if (!s.robots.empty()) {
+        EXPECT_EQ(kinds, 2) << s.id << " at " << t.time;
+      }
+      ++ticks[s.id].first;
+      ticks[s.id].second += holds && kinds == 2;
+    }
+  }
+  ASSERT_EQ(ticks.size(), 2u);
+  for (const auto& [id, count] : ticks) {
+    ASSERT_GT(count.first, 0) << id;
+    EXPECT_GE(static_cast<double>(count.second) / count.first, 0.80)
+        << id << ": " << count.second << "/" << count.first << " ticks hold";
+  }
 }
 
 TEST(SimulationTest, NoCollisions) {
@@ -134,6 +167,8 @@ TEST(SimulationTest, BadConfigIsLocated) {
               "bad.yaml:5:22: obstacle o: outer boundary is not simple");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\nmonitoring: {targets: [v2]}\n",
               "bad.yaml:4:24: monitoring target: vehicle 'v2' is controlled");
+  ExpectError(head + "controller: {goal_speed_fraction: 1.5}\n",
+              "goal_speed_fraction must be at most 1");
   Error error;
   EXPECT_FALSE(LoadSimulationConfig("/nonexistent/convoy.yaml", &error));
   EXPECT_NE(error.message.find("cannot read"), std::string::npos);

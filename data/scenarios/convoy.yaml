@@ -19,6 +19,7 @@ controller:
   numeric_offer_test: true
   obstacle_plan_margin: 25       # plan around obstacles grown by 25 m
   goal_rate: 18                  # new formations: goals move at 18 m/s relative
+  goal_speed_fraction: 0.9       # ... or faster, up to 90 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle (small fixed-wing UAV)
   max_speed: 20
   min_speed: 10
@@ -60,6 +61,6 @@ tasks:
   - {id: relay, type: relay, between: [v1, v8], range: 1000, line_of_sight: true}
 monitoring:
   targets: [v5, v6]
-  detection_range: 900
-  range: 250
+  detection_range: 600   # a UAV's radar detects an intruder at 600 m
+  range: 400             # and its camera keeps it in view within 400 m
   line_of_sight: true

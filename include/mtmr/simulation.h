@@ -137,6 +137,12 @@ struct ControllerOptions {
   // the robots of each group of tasks sharing robots, so that a coalition
   // changes formation in step.  Default 8.  0 = off.  Must be >= 0.
   double goal_rate = 8.0;
+  // ... and faster when the vehicles can follow: the common fraction of a
+  // group may shrink further as long as no robot's goal moves faster than
+  // this fraction of its vehicle's max_speed per tick (in the world frame),
+  // so a robot whose own new task is far away is not held to goal_rate.
+  // Default 0.9.  0 = pacing at goal_rate only.  In [0, 1].
+  double goal_speed_fraction = 0.9;
   // A declined task is offered again after this many seconds.  Default 5.
   // Must be > 0.
   double reoffer_period = 5.0;
