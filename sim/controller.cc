@@ -97,6 +97,19 @@ std::vector<ConstraintReport> Evaluate(const Scenario& scenario, const Simulatio
     return e->position;
   };
   for (const Task& task : scenario.tasks) {
+    // A task over an entity the observation lacks cannot hold (a bridge may
+    // not have heard from every vehicle yet).
+    std::vector<std::string> referents = task.robots;
+    referents.insert(referents.end(), task.between.begin(), task.between.end());
+    if (!task.target.empty()) referents.push_back(task.target);
+    if (!task.at_entity.empty()) referents.push_back(task.at_entity);
+    std::string missing;
+    for (const std::string& id : referents)
+      if (state.Find(id) == nullptr && missing.empty()) missing = id;
+    if (!missing.empty()) {
+      reports.push_back(Report(task.id, "observed", -kInfinity, missing + " is not observed"));
+      continue;
+    }
     if (task.type == TaskType::kMonitor) {
       const Vec2 v = position(task.robots[0]);
       const Vec2 t = position(task.target);

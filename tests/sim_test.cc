@@ -1,6 +1,7 @@
 // The convoy simulation (docs/simulation.md, "Tests").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -125,6 +126,26 @@ TEST(SimulationTest, ControllerReadsObservedStates) {
   EXPECT_EQ(first.realize_status, "realized");
   EXPECT_EQ(controller.goals().size(), 4u);
   for (const char* id : {"v2", "v3", "v4", "v7"}) EXPECT_TRUE(controller.goals().count(id));
+}
+
+TEST(SimulationTest, ControllerToleratesAVehicleMissingFromTheObservation) {
+  // The header promises that entities missing from `observed` count as
+  // absent: a bridge that has not yet heard from v3 must not crash the tick.
+  Controller controller(Convoy());
+  KinematicWorld world(Convoy());
+  WorldState observed = world.State();
+  observed.entities.erase(
+      std::remove_if(observed.entities.begin(), observed.entities.end(),
+                     [](const EntityState& e) { return e.id == "v3"; }),
+      observed.entities.end());
+  const TickRecord& record = controller.Step(observed);
+  bool reported = false;
+  for (const ConstraintReport& r : record.holds)
+    if (r.kind == "observed") {
+      reported = true;
+      EXPECT_FALSE(r.satisfied);
+    }
+  EXPECT_TRUE(reported);
 }
 
 TEST(SimulationTest, SteeringRespectsTheModel) {
