@@ -141,7 +141,7 @@ int RunRealizeCommand(const std::string& scenario_path, bool json,
     }
   }
   if (json) {
-    out << ToJson(result, summary).dump(2) << "\n";
+    out << ToJson(result, summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     out << scenario_path << ": " << RealizeStatusName(result.status) << "\n"
         << result << "solver: " << summary.BriefReport() << "\n";

@@ -202,7 +202,8 @@ std::string CheckResult::ToJson(const Scenario& s) const {
   j["statistics"] = {{"rows", rows},
                      {"graph_nodes", graph_nodes},
                      {"graph_levels", graph_levels}};
-  return j.dump(2);
+  // Ids are bytes from the input: invalid UTF-8 is replaced, never thrown.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 namespace {

@@ -7,7 +7,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/dense_rational.h"
 #include "core/expects.h"
+#include "core/semantics.h"
 
 namespace mtmr {
 namespace internal {
@@ -242,11 +244,22 @@ class Graph {
     footprint.assign(words_, 0);
     for (int p : premises)
       for (int w = 0; w < words_; ++w) footprint[w] |= nodes_[p].footprint[w];
-    if (!environment_nodes_) {
-      bool environment_fact = true;
-      for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
-        environment_fact = environment_fact && uncontrolled_[key.refs[i]];
-      if (environment_fact) return true;
+    bool environment_fact = true;
+    for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
+      environment_fact = environment_fact && uncontrolled_[key.refs[i]];
+    if (environment_fact) {
+      // An instance over uncontrolled entities alone is an environment fact
+      // (NOTES.md), whatever derivation reached it: its footprint is empty
+      // and a duplicate of it is consistent.  It joins the graph as an
+      // environment leaf, so later derivations through it carry no task
+      // constraints it does not need.
+      if (!environment_nodes_ || node_of_.count(key)) return true;
+      Node node;
+      node.key = key;
+      node.level = level;
+      node.footprint.assign(words_, 0);
+      Append(std::move(node));
+      return true;
     }
     if (stop_at && key == *stop_at) {
       *found = true;
@@ -285,7 +298,7 @@ class Graph {
 class GraphChecker {
  public:
   GraphChecker(const Scenario& scenario, const CheckOptions& options)
-      : scenario_(scenario), options_(options) {
+      : scenario_(scenario), options_(options), robots_(scenario) {
     const Domain& domain = scenario.domain;
     for (const Robot& r : scenario.robots) Entity(r.id, false);
     for (const Target& t : scenario.targets) Entity(t.id, true);
@@ -446,6 +459,8 @@ class GraphChecker {
   // C(S) under the domain's rules (cached per leaf set).
   bool Infers(const Footprint& common, const Key& key) {
     if (IsEnvironment(key)) return true;  // Implied by the environment alone.
+    if (options_.graph_inference_test == CheckOptions::InferenceTest::kSemantic)
+      return InfersSemantically(common, key);
     auto cached = closures_.find(common);
     if (cached == closures_.end()) {
       Graph closure(rules_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
@@ -464,6 +479,29 @@ class GraphChecker {
       cached = closures_.emplace(common, std::move(keys)).first;
     }
     return cached->second.count(key) > 0;
+  }
+
+  // The row of `key` over the robots lies in the span of the rows of the
+  // leaves in `common` (environment facts have zero rows).
+  bool InfersSemantically(const Footprint& common, const Key& key) const {
+    std::vector<int> columns;
+    std::vector<SparseRow> rows;
+    for (int leaf : Members(common)) rows.push_back(RobotRow(scenario_.domain, robots_, ToInstance(leaf_keys_[leaf])));
+    const SparseRow target = RobotRow(scenario_.domain, robots_, ToInstance(key));
+    rows.push_back(target);
+    for (const SparseRow& row : rows)
+      for (const auto& entry : row)
+        if (std::find(columns.begin(), columns.end(), entry.first) == columns.end())
+          columns.push_back(entry.first);
+    auto dense = [&](const SparseRow& row) {
+      DenseRow d(columns.size());
+      for (const auto& [column, value] : row)
+        d[std::find(columns.begin(), columns.end(), column) - columns.begin()] = value;
+      return d;
+    };
+    std::vector<DenseRow> basis;
+    for (size_t i = 0; i + 1 < rows.size(); ++i) basis.push_back(dense(rows[i]));
+    return InSpan(basis, dense(target));
   }
 
   Derivation Tree(const Graph& graph, int id) const {
@@ -518,6 +556,7 @@ class GraphChecker {
   std::vector<Key> leaf_keys_;
   std::vector<Key> environment_;
   int words_ = 1;
+  RobotColumns robots_;
   std::map<Footprint, std::unordered_set<Key, KeyHash>> closures_;
 };
 

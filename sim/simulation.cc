@@ -185,7 +185,7 @@ std::string TickToJson(const TickRecord& t) {
   doc["constraints"] = holds;
   doc["all_hold"] = all;
   doc["solves"] = t.realize_solves;
-  return doc.dump();
+  return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string LogJsonl(const SimulationResult& result) {

@@ -37,12 +37,30 @@ struct CheckOptions {
   // nodes.  Default 2,000,000.
   int max_graph_nodes = 2000000;
   // Graph checker: build nodes for instances over uncontrolled entities alone
-  // (such as R(t1, t2)).  NOTES.md makes every such instance an environment
-  // fact, implied by the G(e) leaves and common to every footprint, so it can
-  // never decide a duplicate test.  Default false: they are not built (the
-  // graph stays polynomial in the robots, not the targets), and
-  // tests/symbolic_cases_test.cc checks both settings decide alike.
-  bool graph_environment_nodes = false;
+  // (such as R(t1, t2) or C2(t1, t2)).  NOTES.md makes every such instance an
+  // environment fact, common to every footprint; derivations still need them
+  // as steps (M(t1, t2, v) + C2(t1, t2) => G(v)).  Default true.  false is
+  // faster with many targets but misses such derivations: the cross-
+  // validation run found 992 disagreements in 100,000 settings with false
+  // (docs/validation.md).
+  bool graph_environment_nodes = true;
+
+  // How the graph checker decides whether the intersection of two footprints
+  // (plus the environment) infers the duplicate instance.
+  enum class InferenceTest {
+    // By the linear semantics: the instance's row lies in the span of the
+    // intersection's rows (exact rationals).  This is the paper's Def. of
+    // information inference itself, and does not depend on the rule set
+    // being complete.
+    kSemantic,
+    // By the closure C(S) of the intersection under the domain's rules, the
+    // paper's reading when the rule set is complete.
+    kRuleClosure,
+  };
+  // Default kSemantic: with the shipped two-premise rules, some
+  // intersections infer the instance only through a chain no rule of that
+  // size reaches (docs/checkers.md).
+  InferenceTest graph_inference_test = InferenceTest::kSemantic;
 
   bool IsValid(std::string* error) const;
 };

@@ -1,0 +1,58 @@
+#!/bin/sh
+# Fuzzes the scenario loader + checkers (fuzz_check) and the numeric stage
+# (fuzz_realize) with libFuzzer under ASan+UBSan, each for a bounded time.
+# Fails on any finding; the crashing input is left in build-fuzz/artifacts/
+# (add it to fuzz/corpus/<target>/ as a regression input, docs/robustness.md).
+#
+#   .ci/fuzz.sh                      # 60 s per target
+#   FUZZ_SECONDS=3600 .ci/fuzz.sh    # the long version
+#
+# Works from a fresh clone, idempotent (reuses build-fuzz and its corpus).
+set -eu
+cd "$(dirname "$0")/.."
+BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
+SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
+JOBS=${JOBS:-2}
+CXX_COMPILER=${FUZZ_CXX:-clang++-14}
+
+run() {
+  echo "+ $*"
+  "$@"
+}
+
+run cmake -S . -B "$BUILD" -G Ninja \
+  -DCMAKE_CXX_COMPILER="$CXX_COMPILER" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  -DMTMR_FUZZ=ON -DMTMR_BUILD_TESTS=OFF -DMTMR_BUILD_BENCHMARKS=OFF
+run ninja -C "$BUILD" -j"$JOBS" fuzz_check fuzz_realize
+
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+echo "+ UBSAN_OPTIONS=$UBSAN_OPTIONS ASAN_OPTIONS=$ASAN_OPTIONS"
+status=0
+for target in check realize; do
+  work="$BUILD/corpus/$target"
+  artifacts="$BUILD/artifacts/$target"
+  # Findings of an earlier run were reported then; start clean.
+  run rm -rf "$artifacts"
+  run mkdir -p "$work" "$artifacts"
+  echo "== fuzzing $target for $SECONDS_PER_TARGET s (seeds: fuzz/corpus/$target, new inputs: $work)"
+  # The fuzzer's own status is lost in the pipe; a finding leaves an artifact.
+  run "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" \
+    -rss_limit_mb=2048 -timeout=20 -max_len=8192 -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$target" \
+    2>&1 | tee "$BUILD/fuzz-$target.log" || true
+  if [ -n "$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
+      -o -name 'oom-*' -o -name 'slow-unit-*' \) -print)" ]; then
+    echo "!! $target: finding(s) in $artifacts:"
+    ls -l "$artifacts"
+    status=1
+  fi
+  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$BUILD/fuzz-$target.log" || true
+done
+if [ "$status" -ne 0 ]; then
+  echo "fuzz.sh: FINDINGS (see above); add each input to fuzz/corpus/<target>/ and fix or report"
+  exit 1
+fi
+echo "fuzz.sh: no findings"

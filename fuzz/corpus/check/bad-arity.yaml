@@ -1,0 +1,3 @@
+robots: [v1]
+tasks:
+  - constraints: ["R(v1)"]

@@ -1,0 +1,3 @@
+robots: [a, b]
+tasks:
+  - {type: centroid, robots: [a, b], at: base}

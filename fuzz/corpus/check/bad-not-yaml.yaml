@@ -1,0 +1,2 @@
+robots: [v1
+tasks: {

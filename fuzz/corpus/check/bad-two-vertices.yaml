@@ -1,0 +1,4 @@
+robots: [v1]
+obstacles:
+  - {id: w, polygon: [[0, 0], [1, 0]]}
+tasks: []

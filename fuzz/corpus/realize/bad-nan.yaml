@@ -1,0 +1,2 @@
+robots: [{id: v1, start: [.nan, 0]}]
+tasks: []

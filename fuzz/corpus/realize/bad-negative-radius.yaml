@@ -1,0 +1,2 @@
+robots: [{id: v1, radius: -1}]
+tasks: []

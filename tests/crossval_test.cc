@@ -1,0 +1,119 @@
+// The cross-validation run (validation/crossval.h, `mtmr crossval`), and the
+// replay of every setting it ever found in disagreement
+// (tests/data/crossval/*.yaml, docs/validation.md).
+#include <gtest/gtest.h>
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "mtmr/check.h"
+#include "mtmr/realize.h"
+#include "mtmr/scenario.h"
+#include "validation/crossval.h"
+
+namespace mtmr {
+namespace {
+
+std::string TempDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/mtmr_crossval_" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(Crossval, SmallRunAgreesAndIsDeterministic) {
+  validation::CrossvalOptions options;
+  options.cases = 300;
+  options.seed = 11;
+  options.out_dir = TempDir("small");
+  const validation::CrossvalReport a = validation::RunCrossval(options, nullptr);
+  EXPECT_EQ(a.cases, 300);
+  EXPECT_EQ(a.disagreements, 0) << a.Markdown();
+  EXPECT_EQ(a.numeric.runs, 300);
+  EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/agreement.csv"));
+  EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/agreement.md"));
+  options.out_dir.clear();
+  const validation::CrossvalReport b = validation::RunCrossval(options, nullptr);
+  EXPECT_EQ(a.combinations, b.combinations);
+  int64_t total = 0;
+  for (const auto& [combination, count] : a.combinations) total += count;
+  EXPECT_EQ(total, 300);
+  // Both verdicts occur (the generator is not degenerate).
+  EXPECT_GT(a.combinations.count("compatible/compatible/realized"), 0u);
+  EXPECT_GT(a.combinations.count("incompatible/incompatible/proven_infeasible") +
+                a.combinations.count("incompatible/incompatible/infeasible"),
+            0u);
+}
+
+TEST(Crossval, NumericSubsampleRunsEveryKthSetting) {
+  validation::CrossvalOptions options;
+  options.cases = 40;
+  options.numeric_every = 10;
+  const validation::CrossvalReport r = validation::RunCrossval(options, nullptr);
+  EXPECT_EQ(r.numeric.runs, 4);
+  EXPECT_NE(r.Markdown().find("every 10th setting"), std::string::npos);
+}
+
+TEST(Crossval, CommandWritesTheTables) {
+  CLI::App app;
+  int status = -1;
+  AddRegisteredCommands(app, &status);
+  const std::string dir = TempDir("command");
+  app.parse("crossval --cases 30 --robots 2:4 --out " + dir, false);
+  EXPECT_EQ(status, 0);
+  std::ifstream csv(dir + "/agreement.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "exact,graph,numeric,count");
+}
+
+TEST(Crossval, CommandRejectsABadRobotRange) {
+  CLI::App app;
+  int status = -1;
+  AddRegisteredCommands(app, &status);
+  app.parse(std::string("crossval --robots 5:2"), false);
+  EXPECT_EQ(status, 2);
+}
+
+// Every regression case: the setting the run wrote, replayed by all judges
+// that apply (the numeric judge when the file gives values).  The file's
+// first line says what the run saw; the judges must now agree.
+TEST(Crossval, RegressionCasesReplay) {
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(MTMR_CROSSVAL_DATA)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++replayed;
+    const std::string path = entry.path().string();
+    Error error;
+    const std::optional<Scenario> s = LoadScenario(path, &error);
+    ASSERT_TRUE(s.has_value()) << error;
+    CheckOptions exact, graph;
+    graph.method = CheckMethod::kGraph;
+    const CheckResult e = Check(*s, exact), g = Check(*s, graph);
+    if (entry.path().filename().string().rfind("known-disagreement", 0) == 0) {
+      // A limit of the paper's method with the shipped rule set, kept as a
+      // test so that a change in either checker shows up here
+      // (docs/validation.md, "Disagreements").
+      EXPECT_EQ(e.verdict, Verdict::kIncompatible) << path;
+      EXPECT_EQ(g.verdict, Verdict::kCompatible) << path;
+    } else {
+      EXPECT_EQ(e.verdict, g.verdict) << path;
+    }
+    bool values = false;
+    for (const Task& t : s->tasks)
+      for (const Constraint& c : t.constraints) values = values || c.value.has_value();
+    if (values) {
+      const Realization r = Realize(*s, validation::NumericJudgeOptions(), nullptr);
+      EXPECT_EQ(r.realized(), e.compatible()) << path << "\n" << r;
+    }
+  }
+  RecordProperty("replayed", replayed);
+}
+
+}  // namespace
+}  // namespace mtmr
