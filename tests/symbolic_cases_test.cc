@@ -63,13 +63,22 @@ TEST(SymbolicCases, GraphCheckerMatchesEveryKnownVerdict) {
   }
 }
 
-TEST(SymbolicCases, GraphCheckerWithEnvironmentNodesGivesTheSameVerdicts) {
-  CheckOptions options;
-  options.method = CheckMethod::kGraph;
-  options.graph_environment_nodes = true;
-  for (const Case& c : Cases()) {
-    const CheckResult r = Check(c.scenario, options);
-    EXPECT_EQ(r.compatible(), c.compatible) << "line " << c.line;
+// The shared cases are decided alike by every variant of the graph checker
+// (the cross-validation run shows where the variants differ).
+TEST(SymbolicCases, GraphCheckerVariantsGiveTheSameVerdicts) {
+  for (bool environment_nodes : {true, false}) {
+    for (auto test : {CheckOptions::InferenceTest::kSemantic,
+                      CheckOptions::InferenceTest::kRuleClosure}) {
+      CheckOptions options;
+      options.method = CheckMethod::kGraph;
+      options.graph_environment_nodes = environment_nodes;
+      options.graph_inference_test = test;
+      for (const Case& c : Cases()) {
+        const CheckResult r = Check(c.scenario, options);
+        EXPECT_EQ(r.compatible(), c.compatible)
+            << "line " << c.line << " environment_nodes " << environment_nodes;
+      }
+    }
   }
 }
 
