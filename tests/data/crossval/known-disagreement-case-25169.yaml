@@ -1,0 +1,18 @@
+# mtmr crossval --seed 1, case 25169: exact/graph/numeric = incompatible/compatible/proven_infeasible
+# Known limit of the graph method (docs/checkers.md, "A known limit"): a dependency whose
+# partial sums are no instance of the five types, so no rule chain reaches a duplicate node.
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  []
+tasks:
+  - {id: k1, type: centroid, robots: [v4, v6, v2]}
+  - {id: k3, type: relay, robot: v6, between: [v1, v2]}
+  - {id: k4, constraints: ["C3(v3, v4, v1)"]}
+  - {id: k5, type: relay, robot: v2, between: [v3, v6]}
+  - {id: k6, type: relay, robot: v6, between: [v4, v5]}
