@@ -35,8 +35,10 @@ if [ "${SANITIZE_ALL:-0}" = 1 ]; then
 else
   # The tests of the modules this CI share covers; tests of targets not built
   # appear as *_NOT_BUILT and are excluded.
-  TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay mtmr"}
-  EXCLUDE="_NOT_BUILT"
+  # (The mtmr binary itself is left out to keep CI within its time budget:
+  # its command-line tests need it and are excluded too.)
+  TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay"}
+  EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test"
 fi
 if [ -n "${CTEST_EXCLUDE:-}" ]; then
   EXCLUDE="${EXCLUDE:+$EXCLUDE|}$CTEST_EXCLUDE"

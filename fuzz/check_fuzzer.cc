@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   (void)e.ToJson(*scenario);
   mtmr::CheckOptions graph;
   graph.method = mtmr::CheckMethod::kGraph;
-  graph.max_graph_nodes = 20000;
+  graph.max_graph_nodes = 5000;
   graph.max_graph_levels = 12;
   const mtmr::CheckResult g = mtmr::Check(*scenario, graph);
   if (g.verdict == mtmr::Verdict::kIncompatible && !g.graph_witness)

@@ -6,7 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
-bash tools/build.sh -DMTMR_BUILD_TESTS=ON -DMTMR_BUILD_BENCHMARKS=ON
+# (Benchmarks are built by `bash tools/build.sh`; docs/performance.md.)
+bash tools/build.sh -DMTMR_BUILD_TESTS=ON -DMTMR_BUILD_BENCHMARKS=OFF
 (cd build && ctest --output-on-failure -j "$(nproc)")
 if [ "${MTMR_QUICK:-0}" != 1 ]; then
   [ -f .ci/sanitizers.sh ] && bash .ci/sanitizers.sh
