@@ -61,12 +61,6 @@ bool IsSubset(const Footprint& a, const Footprint& b) {
   return true;
 }
 
-bool IsEmpty(const Footprint& a) {
-  for (uint64_t w : a)
-    if (w) return false;
-  return true;
-}
-
 Footprint LeafSet(int words, int leaf) {
   Footprint f(words, 0);
   if (leaf >= 0) f[leaf / 64] |= uint64_t{1} << (leaf % 64);
