@@ -580,7 +580,11 @@ std::vector<Instance> InferenceClosure(const Domain& domain,
     for (const std::string& r : instance.referents)
       if (std::find(ids.begin(), ids.end(), r) == ids.end()) ids.push_back(r);
   }
-  for (const std::string& id : ids) scenario.robots.push_back(Robot{id});
+  for (const std::string& id : ids) {
+    Robot robot;
+    robot.id = id;
+    scenario.robots.push_back(robot);
+  }
   std::vector<Instance> closure = internal::ClosureOf(scenario, instances);
   std::sort(closure.begin(), closure.end());
   return closure;
