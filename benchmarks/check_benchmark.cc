@@ -133,7 +133,7 @@ void BM_GraphCheckGrowth(benchmark::State& state) {
   state.counters["tasks"] = static_cast<double>(s.tasks.size());
   state.counters["nodes"] = nodes;
 }
-BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Arg(18)->Arg(22)->Arg(26)->Unit(benchmark::kMillisecond);
 
 // "Would adding this task keep the setting compatible?" with about 0.9 tasks
 // per robot already held.

@@ -4,11 +4,12 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "core/dense_rational.h"
 #include "core/expects.h"
+#include "core/row_echelon.h"
 #include "core/semantics.h"
 
 namespace mtmr {
@@ -476,26 +477,22 @@ class GraphChecker {
   }
 
   // The row of `key` over the robots lies in the span of the rows of the
-  // leaves in `common` (environment facts have zero rows).
-  bool InfersSemantically(const Footprint& common, const Key& key) const {
-    std::vector<int> columns;
-    std::vector<SparseRow> rows;
-    for (int leaf : Members(common)) rows.push_back(RobotRow(scenario_.domain, robots_, ToInstance(leaf_keys_[leaf])));
+  // leaves in `common` (environment facts have zero rows).  The leaves' basis
+  // is kept per leaf set: many duplicates share one intersection.
+  bool InfersSemantically(const Footprint& common, const Key& key) {
+    std::unique_ptr<RowEchelon>& basis = semantic_bases_[common];
+    if (!basis) {
+      basis = std::make_unique<RowEchelon>(robots_.size());
+      for (int leaf : Members(common)) {
+        const SparseRow row = RobotRow(scenario_.domain, robots_, ToInstance(leaf_keys_[leaf]));
+        if (!row.empty()) basis->Insert(row, leaf, nullptr, nullptr);
+      }
+    }
     const SparseRow target = RobotRow(scenario_.domain, robots_, ToInstance(key));
-    rows.push_back(target);
-    for (const SparseRow& row : rows)
-      for (const auto& entry : row)
-        if (std::find(columns.begin(), columns.end(), entry.first) == columns.end())
-          columns.push_back(entry.first);
-    auto dense = [&](const SparseRow& row) {
-      DenseRow d(columns.size());
-      for (const auto& [column, value] : row)
-        d[std::find(columns.begin(), columns.end(), column) - columns.begin()] = value;
-      return d;
-    };
-    std::vector<DenseRow> basis;
-    for (size_t i = 0; i + 1 < rows.size(); ++i) basis.push_back(dense(rows[i]));
-    return InSpan(basis, dense(target));
+    if (target.empty()) return true;
+    if (!basis->Insert(target, -1, nullptr, nullptr)) return true;  // dependent: inferred
+    basis->PopBack();
+    return false;
   }
 
   Derivation Tree(const Graph& graph, int id) const {
@@ -552,6 +549,7 @@ class GraphChecker {
   int words_ = 1;
   RobotColumns robots_;
   std::map<Footprint, std::unordered_set<Key, KeyHash>> closures_;
+  std::map<Footprint, std::unique_ptr<RowEchelon>> semantic_bases_;
 };
 
 }  // namespace
