@@ -79,27 +79,13 @@ void PutElement(const FieldInfo& field, const Value& value, size_t i, std::strin
   }
 }
 
-size_t ElementCount(const FieldInfo& field, const Value& value) {
-  switch (field.kind) {
-    case FieldKind::kReal32:
-      return value.real32s.size();
-    case FieldKind::kReal64:
-      return value.real64s.size();
-    case FieldKind::kString:
-      return value.strings.size();
-    case FieldKind::kStruct:
-      return value.objects.size();
-    default:
-      return value.integers.size();
-  }
-}
 
 void AppendFields(const Object& object, std::string* out) {
   const std::vector<const FieldInfo*>& infos = AllFields(object.type);
   for (size_t i = 0; i < infos.size(); ++i) {
     const FieldInfo& field = *infos[i];
     const Value& value = object.fields[i];
-    const size_t count = ElementCount(field, value);
+    const size_t count = ElementCount(value, field.kind);
     if (field.is_array) PutUnsigned(count, 2, out);
     for (size_t j = 0; j < count; ++j) PutElement(field, value, j, out);
   }

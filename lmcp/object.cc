@@ -35,22 +35,6 @@ const FieldInfo& Info(const Object& object, std::string_view name, int* index) {
   return *AllFields(object.type)[*index];
 }
 
-// The number of elements the value holds in the vector its kind uses.
-size_t ElementCount(const Value& value, FieldKind kind) {
-  if (IsIntegerKind(kind)) return value.integers.size();
-  switch (kind) {
-    case FieldKind::kReal32:
-      return value.real32s.size();
-    case FieldKind::kReal64:
-      return value.real64s.size();
-    case FieldKind::kString:
-      return value.strings.size();
-    case FieldKind::kStruct:
-      return value.objects.size();
-    default:
-      return 0;
-  }
-}
 
 size_t TotalElements(const Value& value) {
   return value.integers.size() + value.real32s.size() + value.real64s.size() +
@@ -99,6 +83,22 @@ void PrintElement(std::ostream& os, const Value& value, const FieldInfo& field, 
 }
 
 }  // namespace
+
+size_t ElementCount(const Value& value, FieldKind kind) {
+  if (IsIntegerKind(kind)) return value.integers.size();
+  switch (kind) {
+    case FieldKind::kReal32:
+      return value.real32s.size();
+    case FieldKind::kReal64:
+      return value.real64s.size();
+    case FieldKind::kString:
+      return value.strings.size();
+    case FieldKind::kStruct:
+      return value.objects.size();
+    default:
+      return 0;
+  }
+}
 
 const char* Object::TypeName() const {
   const StructInfo* info = FindStruct(type);

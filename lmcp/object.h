@@ -76,6 +76,9 @@ struct Object {
   void SetObjects(std::string_view name, std::vector<Object> values);
 };
 
+// The number of elements `value` holds in the vector that `kind` uses.
+size_t ElementCount(const Value& value, FieldKind kind);
+
 // Exact equality (reals compared bitwise, so NaNs with the same bits agree).
 bool operator==(const Value& a, const Value& b);
 bool operator!=(const Value& a, const Value& b);

@@ -57,20 +57,6 @@ std::string PrimitiveText(const FieldInfo& field, const Value& value, size_t i) 
   }
 }
 
-size_t Count(const FieldInfo& field, const Value& value) {
-  switch (field.kind) {
-    case FieldKind::kReal32:
-      return value.real32s.size();
-    case FieldKind::kReal64:
-      return value.real64s.size();
-    case FieldKind::kString:
-      return value.strings.size();
-    case FieldKind::kStruct:
-      return value.objects.size();
-    default:
-      return value.integers.size();
-  }
-}
 
 // --- Reading -----------------------------------------------------------------
 
@@ -453,7 +439,7 @@ void AppendObjectXml(const Object& object, int indent, const std::string& attrib
   for (size_t i = 0; i < infos.size(); ++i) {
     const FieldInfo& field = *infos[i];
     const Value& value = object.fields[i];
-    const size_t count = Count(field, value);
+    const size_t count = ElementCount(value, field.kind);
     if (field.kind == FieldKind::kStruct && !field.is_array) {
       if (value.objects.empty() || value.objects[0].is_null()) continue;
       Indent(indent + 2, out);
