@@ -17,6 +17,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "mtmr/info.h"
 #include "validation/crossval.h"
 
 namespace mtmr {
@@ -52,6 +53,8 @@ void AddCrossval(CLI::App& app, int* status) {
     int numeric_every = 1;
     int max_graph_nodes = 200000;
     bool no_numeric = false;
+    std::string domain;
+    std::string inference = "semantic";
     std::string out;
   };
   auto a = std::make_shared<Arguments>();
@@ -70,6 +73,12 @@ void AddCrossval(CLI::App& app, int* status) {
   command->add_option("--graph-max-nodes", a->max_graph_nodes,
                       "graph checker node limit (default 200000)")
       ->check(CLI::Range(1, 100000000));
+  command->add_option("--domain", a->domain,
+                      "rules for the graph checker: a domain file with the uav types "
+                      "(default: the builtin uav domain)");
+  command->add_option("--inference", a->inference,
+                      "graph checker's intersection test: semantic (default) or rules")
+      ->check(CLI::IsMember({"semantic", "rules"}));
   command->add_option("--out", a->out, "write agreement.csv, agreement.md, disagreements/ here");
   command->callback([a, status] {
     validation::CrossvalOptions options;
@@ -88,6 +97,23 @@ void AddCrossval(CLI::App& app, int* status) {
     options.numeric_every = a->numeric_every;
     options.judge.run_numeric = !a->no_numeric;
     options.judge.max_graph_nodes = a->max_graph_nodes;
+    options.judge.inference = a->inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
+                                                      : CheckOptions::InferenceTest::kSemantic;
+    if (!a->domain.empty()) {
+      Error error;
+      std::optional<Domain> domain = LoadDomain(a->domain, &error);
+      if (!domain) {
+        std::cerr << error << "\n";
+        *status = 2;
+        return;
+      }
+      if (!(domain->types == BuiltinUavDomain().types)) {
+        std::cerr << a->domain << ": the domain's types must be the uav domain's\n";
+        *status = 2;
+        return;
+      }
+      options.judge.graph_domain = std::move(*domain);
+    }
     options.out_dir = a->out;
     options.command = "mtmr crossval --cases " + std::to_string(a->cases) + " --seed " +
                       std::to_string(a->seed) + " --robots " + a->robots + " --targets " +
@@ -99,6 +125,9 @@ void AddCrossval(CLI::App& app, int* status) {
                       (a->max_graph_nodes != 200000
                            ? " --graph-max-nodes " + std::to_string(a->max_graph_nodes)
                            : std::string()) +
+                      (a->domain.empty() ? std::string() : " --domain " + a->domain) +
+                      (a->inference != "semantic" ? " --inference " + a->inference
+                                                  : std::string()) +
                       (a->out.empty() ? std::string() : " --out " + a->out);
     std::string error;
     const validation::CrossvalReport report = validation::RunCrossval(

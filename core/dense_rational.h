@@ -18,6 +18,15 @@ int Rank(std::vector<DenseRow> rows);
 // True when v lies in the span of rows (v and rows of one length).
 bool InSpan(const std::vector<DenseRow>& rows, const DenseRow& v);
 
+// A basis of the vectors orthogonal to every row (the null space of the
+// matrix whose rows are `rows`), each scaled to coprime integers.  `columns`
+// is the rows' length (needed when rows is empty).  v lies in the span of
+// rows exactly when v is orthogonal to every vector returned.
+std::vector<std::vector<long>> IntegerComplement(std::vector<DenseRow> rows, int columns);
+
+// `row` scaled to coprime integers (same span).
+std::vector<long> IntegerRow(const DenseRow& row);
+
 }  // namespace internal
 }  // namespace mtmr
 

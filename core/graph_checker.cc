@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/expects.h"
+#include "core/rule_index.h"
 #include "core/row_echelon.h"
 #include "core/semantics.h"
 
 namespace mtmr {
 namespace internal {
 namespace {
-
-constexpr int kMaxArity = 4;
 
 // An instance over entity numbers.
 struct Key {
@@ -33,27 +33,22 @@ struct KeyHash {
   }
 };
 
-struct CompiledPattern {
-  int type;
-  std::vector<int> vars;
-};
-
-struct CompiledRule {
-  std::vector<CompiledPattern> premises;
-  CompiledPattern conclusion;
-  int variables = 0;
-};
-
 // A set of leaf numbers as a bitset of a fixed number of 64-bit words.
 using Footprint = std::vector<uint64_t>;
 
+// One derivation of an instance: a leaf, or a rule applied to earlier
+// derivations.  An instance keeps every derivation whose footprint is
+// minimal (no other derivation of it uses a subset of its leaves): keeping
+// only the first one would make the verdict depend on the order in which
+// tasks, constraints and rules are enumerated (docs/checkers.md).
 struct Node {
   Key key;
   int level = 0;
   Footprint footprint;
   int rule = -1;               // -1: leaf
-  std::vector<int> premises;   // node ids
+  std::vector<int> premises;   // node ids, in the rule's premise order
   int leaf = -1;               // leaf number, or -1 for an environment leaf
+  bool dominated = false;      // a later derivation of key uses fewer leaves
 };
 
 bool IsSubset(const Footprint& a, const Footprint& b) {
@@ -76,254 +71,258 @@ std::vector<int> Members(const Footprint& f) {
   return out;
 }
 
-// The graph over one set of leaves.  In checking mode (the main graph) a
-// duplicate instance is tested by the footprint intersection; in closure mode
-// (deciding whether a set of leaves infers an instance) duplicates are simply
-// not added.
+// The graph over one set of leaves.  In checking mode (the main graph) a new
+// derivation of an instance that is already present is tested against each
+// of its minimal derivations; in closure mode (no callback) only the first
+// derivation of each instance is kept.
 class Graph {
  public:
+  // A second derivation whose footprint is not a superset of an existing
+  // one's: `existing` is that node, `footprint` the new one.  Return false
+  // to stop (the footprints' intersection does not infer the instance).
+  using OnDuplicate =
+      std::function<bool(int existing, const Footprint& footprint, int rule,
+                         const std::vector<int>& premises, int leaf)>;
+
   // uncontrolled[e]: entity e is fixed by the world.  Unless
   // environment_nodes, instances over uncontrolled entities alone are
   // environment facts (NOTES.md) and are not built as nodes.
-  Graph(const std::vector<CompiledRule>& rules, int types, const std::vector<bool>& uncontrolled,
-        bool environment_nodes, int leaves)
-      : rules_(rules), types_(types), entities_(static_cast<int>(uncontrolled.size())),
+  Graph(const RuleIndex& index, int types, const std::vector<bool>& uncontrolled,
+        bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes)
+      : index_(index), entities_(static_cast<int>(uncontrolled.size())),
         words_(std::max(1, (leaves + 63) / 64)),
         uncontrolled_(uncontrolled),
         environment_nodes_(environment_nodes),
-        rules_by_type_(types),
+        on_duplicate_(std::move(on_duplicate)),
+        max_nodes_(max_nodes),
         by_type_(types),
         by_slot_(static_cast<size_t>(types) * kMaxArity * uncontrolled.size()) {
-    for (size_t r = 0; r < rules_.size(); ++r)
-      for (size_t p = 0; p < rules_[r].premises.size(); ++p)
-        rules_by_type_[rules_[r].premises[p].type].emplace_back(static_cast<int>(r),
-                                                                static_cast<int>(p));
+    binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
   }
 
-  // Adds a leaf; returns the existing node id if the key is already present.
-  int AddLeaf(const Key& key, int leaf, bool* duplicate) {
-    auto it = node_of_.find(key);
-    if (it != node_of_.end()) {
-      *duplicate = true;
-      return it->second;
-    }
-    *duplicate = false;
-    Node node;
-    node.key = key;
-    node.leaf = leaf;
-    node.footprint = LeafSet(words_, leaf);
-    return Append(std::move(node));
+  // Adds a task leaf (leaf >= 0) or an environment leaf (leaf == -1).
+  // Returns false if the duplicate test stopped the graph.
+  bool AddLeaf(const Key& key, int leaf) {
+    path_.clear();
+    return Derive(key, LeafSet(words_, leaf), -1, leaf, 0);
   }
-
-  // A rule application found while building a level.  Return false to stop.
-  using OnDuplicate = std::function<bool(int existing, const Footprint& footprint, int rule,
-                                         const std::vector<int>& premises)>;
 
   // Builds level `level` from the nodes of the previous level.  Returns false
-  // if on_duplicate stopped it.  *added receives the number of new nodes.
-  bool BuildLevel(int level, const OnDuplicate& on_duplicate, int* added,
-                  const Key* stop_at, bool* found) {
+  // if the duplicate test or the node limit stopped it; *added receives the
+  // number of new nodes.
+  bool BuildLevel(int level, int* added) {
     const int delta_begin = level_begin_;
     const int delta_end = static_cast<int>(nodes_.size());
     level_begin_ = delta_end;
-    std::vector<int> binding;
-    std::vector<int> premises;
+    level_ = level;
+    delta_begin_ = delta_begin;
+    delta_end_ = delta_end;
     bool go_on = true;
     for (int n = delta_begin; n < delta_end && go_on; ++n) {
-      const Key delta = nodes_[n].key;  // nodes_ grows below: copy.
-      for (const auto& [r, p] : rules_by_type_[delta.type]) {
-        const CompiledRule& rule = rules_[r];
-        binding.assign(rule.variables, -1);
-        premises.assign(rule.premises.size(), -1);
-        if (!Bind(rule.premises[p], delta, &binding)) continue;
-        premises[p] = n;
-        go_on = Join(rule, r, p, 0, delta_begin, delta_end, level, &binding, &premises,
-                     on_duplicate, stop_at, found);
-        if (!go_on) break;
-      }
+      if (nodes_[n].dominated) continue;
+      const Key& key = nodes_[n].key;
+      const int root = index_.roots[key.type];
+      if (root < 0) continue;
+      const TrieNode& trie = index_.nodes[root];
+      for (int i = 0; i < trie.bound_after; ++i) binding_[i] = key.refs[i];
+      path_.assign(1, n);
+      go_on = Walk(root);
     }
     *added = static_cast<int>(nodes_.size()) - delta_end;
-    return go_on;
+    return go_on && !stopped_;
   }
 
   const std::vector<Node>& nodes() const { return nodes_; }
-  int Find(const Key& key) const {
-    auto it = node_of_.find(key);
-    return it == node_of_.end() ? -1 : it->second;
-  }
   size_t size() const { return nodes_.size(); }
+  bool limit_reached() const { return limit_reached_; }
+  // Live derivations of `key` (empty when it is not in the graph).
+  const std::vector<int>& DerivationsOf(const Key& key) const {
+    static const std::vector<int> kNone;
+    auto it = live_.find(key);
+    return it == live_.end() ? kNone : it->second;
+  }
 
  private:
-  int Append(Node node) {
-    const int id = static_cast<int>(nodes_.size());
-    node_of_.emplace(node.key, id);
-    by_type_[node.key.type].push_back(id);
-    for (int pos = 0; pos < kMaxArity && node.key.refs[pos] >= 0; ++pos)
-      by_slot_[Slot(node.key.type, pos, node.key.refs[pos])].push_back(id);
-    nodes_.push_back(std::move(node));
-    return id;
-  }
-
   size_t Slot(int type, int pos, int entity) const {
     return (static_cast<size_t>(type) * kMaxArity + pos) * entities_ + entity;
   }
 
-  // Binds the pattern's variables to the key's referents; distinct variables
-  // must take distinct entities.
-  static bool Bind(const CompiledPattern& pattern, const Key& key, std::vector<int>* binding) {
-    if (pattern.type != key.type) return false;
-    for (size_t i = 0; i < pattern.vars.size(); ++i) {
+  // Matches the children of trie node `at`, then concludes its rules.
+  bool Walk(int at) {
+    const TrieNode& trie = index_.nodes[at];
+    if (!trie.conclusions.empty() && !Conclude(trie)) return false;
+    for (int child : trie.children) {
+      const TrieNode& next = index_.nodes[child];
+      const JoinStep& step = next.step;
+      const PlanPattern& pattern = step.pattern;
+      // The most selective index among the already bound positions.
+      const std::vector<int>* candidates = &by_type_[pattern.type];
+      for (int i = 0; i < pattern.arity; ++i) {
+        const int v = pattern.vars[i];
+        if (v >= step.bound_before) continue;
+        const std::vector<int>* slot = &by_slot_[Slot(pattern.type, i, binding_[v])];
+        if (slot->size() < candidates->size()) candidates = slot;
+      }
+      const int limit = step.older_only ? delta_begin_ : delta_end_;
+      // Appending nodes may reallocate the list: index it, never iterate it.
+      for (size_t c = 0; c < candidates->size(); ++c) {
+        const int id = (*candidates)[c];
+        if (id >= limit) break;  // Lists are in id order.
+        const Node& node = nodes_[id];
+        if (node.dominated) continue;
+        if (!Match(pattern, step.bound_before, node.key)) continue;
+        path_.push_back(id);
+        const bool go_on = Walk(child);
+        path_.pop_back();
+        if (!go_on) return false;
+      }
+    }
+    return true;
+  }
+
+  // Whether `key` matches `pattern`: bound variables agree, fresh ones take
+  // entities no bound variable has (distinct variables, distinct entities).
+  // Binds the fresh variables.
+  bool Match(const PlanPattern& pattern, int bound_before, const Key& key) {
+    for (int i = 0; i < pattern.arity; ++i) {
       const int v = pattern.vars[i];
       const int e = key.refs[i];
-      if ((*binding)[v] >= 0) {
-        if ((*binding)[v] != e) return false;
+      if (v < bound_before) {
+        if (binding_[v] != e) return false;
       } else {
-        for (int b : *binding)
-          if (b == e) return false;
-        (*binding)[v] = e;
+        for (int b = 0; b < bound_before; ++b)
+          if (binding_[b] == e) return false;
+        binding_[v] = e;
       }
     }
     return true;
   }
 
-  bool Join(const CompiledRule& rule, int r, int delta_premise, size_t q, int delta_begin,
-            int delta_end, int level, std::vector<int>* binding, std::vector<int>* premises,
-            const OnDuplicate& on_duplicate, const Key* stop_at, bool* found) {
-    if (q == rule.premises.size()) return Conclude(rule, r, level, *binding, *premises,
-                                                   on_duplicate, stop_at, found);
-    if (static_cast<int>(q) == delta_premise)
-      return Join(rule, r, delta_premise, q + 1, delta_begin, delta_end, level, binding,
-                  premises, on_duplicate, stop_at, found);
-    const CompiledPattern& pattern = rule.premises[q];
-    // Premises before the delta premise come from older levels only, so each
-    // application is enumerated once.
-    const int limit = static_cast<int>(q) < delta_premise ? delta_begin : delta_end;
-    const std::vector<int>* candidates = &by_type_[pattern.type];
-    // The most selective index among the already bound positions.
-    for (size_t i = 0; i < pattern.vars.size(); ++i) {
-      const int e = (*binding)[pattern.vars[i]];
-      if (e < 0) continue;
-      const std::vector<int>* slot = &by_slot_[Slot(pattern.type, static_cast<int>(i), e)];
-      if (slot->size() < candidates->size()) candidates = slot;
-    }
-    // Variables this premise binds afresh, to unbind after each candidate.
-    std::array<int, kMaxArity> fresh{};
-    int fresh_count = 0;
-    for (int v : pattern.vars)
-      if ((*binding)[v] < 0) fresh[fresh_count++] = v;
-    // Appending nodes may reallocate the list: index it, never iterate it.
-    for (size_t i = 0; i < candidates->size(); ++i) {
-      const int c = (*candidates)[i];
-      if (c >= limit) break;  // Lists are in id order.
-      const bool bound = Bind(pattern, nodes_[c].key, binding);
-      bool go_on = true;
-      if (bound) {
-        (*premises)[q] = c;
-        go_on = Join(rule, r, delta_premise, q + 1, delta_begin, delta_end, level, binding,
-                     premises, on_duplicate, stop_at, found);
-      }
-      for (int k = 0; k < fresh_count; ++k) (*binding)[fresh[k]] = -1;
-      if (!go_on) return false;
-    }
-    return true;
-  }
-
-  bool Conclude(const CompiledRule& rule, int r, int level, const std::vector<int>& binding,
-                const std::vector<int>& premises, const OnDuplicate& on_duplicate,
-                const Key* stop_at, bool* found) {
-    Key key;
-    key.type = rule.conclusion.type;
-    for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
-      key.refs[i] = binding[rule.conclusion.vars[i]];
+  bool Conclude(const TrieNode& trie) {
     Footprint& footprint = scratch_;  // Reused: most applications add no node.
     footprint.assign(words_, 0);
-    for (int p : premises)
+    for (int p : path_)
       for (int w = 0; w < words_; ++w) footprint[w] |= nodes_[p].footprint[w];
+    for (const PlanConclusion& c : trie.conclusions) {
+      Key key;
+      key.type = c.pattern.type;
+      for (int i = 0; i < c.pattern.arity; ++i) key.refs[i] = binding_[c.pattern.vars[i]];
+      if (!Derive(key, footprint, c.rule, -1, &c)) return false;
+    }
+    return true;
+  }
+
+  // A derivation of `key` with `footprint`: by rule `rule` from the nodes on
+  // the current path (c gives their order), or the leaf `leaf` (rule -1).
+  bool Derive(const Key& key, const Footprint& footprint, int rule, int leaf,
+              const PlanConclusion* c) {
     bool environment_fact = true;
-    for (size_t i = 0; i < rule.conclusion.vars.size(); ++i)
+    for (int i = 0; i < kMaxArity && key.refs[i] >= 0; ++i)
       environment_fact = environment_fact && uncontrolled_[key.refs[i]];
+    std::vector<int>& live = live_[key];
     if (environment_fact) {
       // An instance over uncontrolled entities alone is an environment fact
       // (NOTES.md), whatever derivation reached it: its footprint is empty
       // and a duplicate of it is consistent.  It joins the graph as an
       // environment leaf, so later derivations through it carry no task
       // constraints it does not need.
-      if (!environment_nodes_ || node_of_.count(key)) return true;
+      if ((!environment_nodes_ && rule >= 0) || !live.empty()) return true;
       Node node;
       node.key = key;
-      node.level = level;
+      node.level = level_;
       node.footprint.assign(words_, 0);
-      Append(std::move(node));
-      return true;
+      return Append(std::move(node), &live);
     }
-    if (stop_at && key == *stop_at) {
-      *found = true;
-      return false;
+    if (!on_duplicate_ && !live.empty()) return true;  // Closure mode.
+    for (int id : live)
+      if (IsSubset(nodes_[id].footprint, footprint)) return true;  // Nothing new.
+    std::vector<int> premises;
+    if (c) {
+      premises.resize(c->premise_at.size());
+      for (size_t k = 0; k < premises.size(); ++k) premises[k] = path_[c->premise_at[k]];
     }
-    auto it = node_of_.find(key);
-    if (it != node_of_.end()) {
-      if (!on_duplicate) return true;
-      return on_duplicate(it->second, footprint, r, premises);
+    if (on_duplicate_) {
+      for (int id : live) {
+        if (IsSubset(footprint, nodes_[id].footprint)) continue;  // The new one is smaller.
+        if (!on_duplicate_(id, footprint, rule, premises, leaf)) {
+          stopped_ = true;
+          return false;
+        }
+      }
     }
+    // The new derivation is minimal; it dominates every one it is a subset of.
+    size_t kept = 0;
+    for (int id : live) {
+      if (IsSubset(footprint, nodes_[id].footprint)) {
+        nodes_[id].dominated = true;
+      } else {
+        live[kept++] = id;
+      }
+    }
+    live.resize(kept);
     Node node;
     node.key = key;
-    node.level = level;
+    node.level = rule < 0 ? 0 : level_;
     node.footprint = footprint;
-    node.rule = r;
-    node.premises = premises;
-    Append(std::move(node));
+    node.rule = rule;
+    node.premises = std::move(premises);
+    node.leaf = leaf;
+    return Append(std::move(node), &live);
+  }
+
+  bool Append(Node node, std::vector<int>* live) {
+    if (static_cast<int>(nodes_.size()) >= max_nodes_) {
+      limit_reached_ = true;
+      stopped_ = true;
+      return false;
+    }
+    const int id = static_cast<int>(nodes_.size());
+    live->push_back(id);
+    by_type_[node.key.type].push_back(id);
+    for (int pos = 0; pos < kMaxArity && node.key.refs[pos] >= 0; ++pos)
+      by_slot_[Slot(node.key.type, pos, node.key.refs[pos])].push_back(id);
+    nodes_.push_back(std::move(node));
     return true;
   }
 
-  const std::vector<CompiledRule>& rules_;
-  int types_;
+  const RuleIndex& index_;
   int entities_;
   int words_;
-  Footprint scratch_;
   const std::vector<bool>& uncontrolled_;
   bool environment_nodes_;
-  std::vector<std::vector<std::pair<int, int>>> rules_by_type_;  // (rule, premise)
+  OnDuplicate on_duplicate_;
+  int max_nodes_;
   std::vector<std::vector<int>> by_type_;
   std::vector<std::vector<int>> by_slot_;
-  std::unordered_map<Key, int, KeyHash> node_of_;
+  std::unordered_map<Key, std::vector<int>, KeyHash> live_;
   std::vector<Node> nodes_;
   int level_begin_ = 0;
+  // The level being built.
+  int level_ = 0;
+  int delta_begin_ = 0;
+  int delta_end_ = 0;
+  std::vector<int> binding_;  // plan variable -> entity
+  std::vector<int> path_;     // node ids matched so far, newest premise first
+  Footprint scratch_;
+  bool stopped_ = false;
+  bool limit_reached_ = false;
 };
 
 class GraphChecker {
  public:
   GraphChecker(const Scenario& scenario, const CheckOptions& options)
-      : scenario_(scenario), options_(options), robots_(scenario) {
-    const Domain& domain = scenario.domain;
+      : scenario_(scenario), options_(options), robots_(scenario),
+        index_(IndexOf(scenario.domain)) {
     for (const Robot& r : scenario.robots) Entity(r.id, false);
     for (const Target& t : scenario.targets) Entity(t.id, true);
-    for (const Rule& rule : domain.rules) {
-      CompiledRule compiled;
-      std::map<std::string, int> vars;
-      auto compile = [&](const Instance& instance) {
-        CompiledPattern p{domain.FindType(instance.type), {}};
-        Expects(p.type >= 0, "rule over an unknown type");
-        for (const std::string& v : instance.referents)
-          p.vars.push_back(vars.emplace(v, static_cast<int>(vars.size())).first->second);
-        return p;
-      };
-      for (const Instance& premise : rule.premises) compiled.premises.push_back(compile(premise));
-      compiled.conclusion = compile(rule.conclusion);
-      compiled.variables = static_cast<int>(vars.size());
-      rules_.push_back(std::move(compiled));
-    }
-    g_type_ = domain.FindType("G");
+    g_type_ = scenario.domain.FindType("G");
   }
 
   void Run(CheckResult* result) {
     const int types = static_cast<int>(scenario_.domain.types.size());
-    int task_leaves = 0;
-    for (const Task& task : scenario_.tasks)
-      for (const Constraint& c : task.constraints)
-        if (!IsEnvironment(ToKey(c.instance))) ++task_leaves;
-    words_ = std::max(1, (task_leaves + 63) / 64);
-    Graph graph(rules_, types, uncontrolled_, options_.graph_environment_nodes, task_leaves);
-    // Level 0: the task constraints, and the environment facts.
+    // Leaves: the task-chosen constraints, numbered in task order; and the
+    // environment facts: G(e) for every uncontrolled entity a task refers to,
+    // and the instances over uncontrolled entities alone that tasks list.
     for (size_t t = 0; t < scenario_.tasks.size(); ++t) {
       const Task& task = scenario_.tasks[t];
       for (size_t c = 0; c < task.constraints.size(); ++c) {
@@ -334,65 +333,63 @@ class GraphChecker {
           AddEnvironment(key);
           continue;
         }
-        const int leaf = static_cast<int>(leaves_.size());
         leaves_.push_back({static_cast<int>(t), static_cast<int>(c)});
         leaf_keys_.push_back(key);
-        bool duplicate = false;
-        const int existing = graph.AddLeaf(key, leaf, &duplicate);
-        const Footprint mine = LeafSet(words_, leaf);
-        if (duplicate && !Consistent(graph.nodes()[existing].footprint, mine, key)) {
-          Report(graph, existing, mine, -1, {}, leaf, 0, result);
-          return;
-        }
       }
     }
-    for (const Key& key : environment_) {
-      bool duplicate = false;
-      graph.AddLeaf(key, -1, &duplicate);
-    }
     int level = 0;
-    bool stopped = false;
-    while (true) {
+    Graph graph(
+        *index_, types, uncontrolled_, options_.graph_environment_nodes,
+        static_cast<int>(leaves_.size()),
+        [&](int existing, const Footprint& footprint, int rule, const std::vector<int>& premises,
+            int leaf) {
+          if (Consistent(graph_->nodes()[existing].footprint, footprint,
+                         graph_->nodes()[existing].key))
+            return true;
+          Report(*graph_, existing, footprint, rule, premises, leaf, level, result);
+          return false;
+        },
+        options_.max_graph_nodes);
+    graph_ = &graph;
+    // Level 0.  The environment comes first; the order of leaves does not
+    // change the verdict (every minimal derivation is kept), only which
+    // witness is found first.
+    bool go_on = true;
+    for (const Key& key : environment_) go_on = go_on && graph.AddLeaf(key, -1);
+    for (size_t leaf = 0; leaf < leaves_.size() && go_on; ++leaf)
+      go_on = graph.AddLeaf(leaf_keys_[leaf], static_cast<int>(leaf));
+    while (go_on) {
       ++level;
-      if (level > options_.max_graph_levels ||
-          static_cast<int>(graph.size()) > options_.max_graph_nodes) {
+      if (level > options_.max_graph_levels) {
         result->verdict = Verdict::kLimitReached;
         break;
       }
       int added = 0;
-      bool found = false;
-      const bool go_on = graph.BuildLevel(
-          level,
-          [&](int existing, const Footprint& footprint, int rule, const std::vector<int>& premises) {
-            const Footprint& old = graph.nodes()[existing].footprint;
-            if (Consistent(old, footprint, graph.nodes()[existing].key)) return true;
-            Report(graph, existing, footprint, rule, premises, -1, level, result);
-            stopped = true;
-            return false;
-          },
-          &added, nullptr, &found);
-      if (!go_on || stopped) break;
-      if (added == 0) {
+      go_on = graph.BuildLevel(level, &added);
+      if (go_on && added == 0) {
         result->verdict = Verdict::kCompatible;
         break;
       }
     }
+    if (graph.limit_reached()) {
+      result->verdict = Verdict::kLimitReached;
+      result->graph_witness.reset();
+    }
+    graph_ = nullptr;
     result->graph_levels = level;
     result->graph_nodes = static_cast<int>(graph.size());
   }
 
- public:
   // C(S) for instances over the scenario's entities (no environment).
   std::vector<Instance> Closure(const std::vector<Instance>& instances) {
     const int types = static_cast<int>(scenario_.domain.types.size());
-    Graph graph(rules_, types, uncontrolled_, true, static_cast<int>(instances.size()));
-    bool duplicate = false;
+    Graph graph(*index_, types, uncontrolled_, true, static_cast<int>(instances.size()), nullptr,
+                std::numeric_limits<int>::max());
     for (size_t i = 0; i < instances.size(); ++i)
-      graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i), &duplicate);
+      graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i));
     for (int level = 1;; ++level) {
       int added = 0;
-      bool found = false;
-      graph.BuildLevel(level, nullptr, &added, nullptr, &found);
+      graph.BuildLevel(level, &added);
       if (added == 0) break;
     }
     std::vector<Instance> out;
@@ -458,16 +455,14 @@ class GraphChecker {
       return InfersSemantically(common, key);
     auto cached = closures_.find(common);
     if (cached == closures_.end()) {
-      Graph closure(rules_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
-                    options_.graph_environment_nodes, static_cast<int>(leaves_.size()));
-      bool duplicate = false;
-      for (int leaf : Members(common)) closure.AddLeaf(leaf_keys_[leaf], leaf, &duplicate);
-      for (const Key& e : environment_) closure.AddLeaf(e, -1, &duplicate);
+      Graph closure(*index_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
+                    options_.graph_environment_nodes, static_cast<int>(leaves_.size()), nullptr,
+                    options_.max_graph_nodes);
+      for (const Key& e : environment_) closure.AddLeaf(e, -1);
+      for (int leaf : Members(common)) closure.AddLeaf(leaf_keys_[leaf], leaf);
       for (int level = 1; level <= options_.max_graph_levels; ++level) {
         int added = 0;
-        bool found = false;
-        closure.BuildLevel(level, nullptr, &added, nullptr, &found);
-        if (added == 0) break;
+        if (!closure.BuildLevel(level, &added) || added == 0) break;
       }
       std::unordered_set<Key, KeyHash> keys;
       for (const Node& n : closure.nodes()) keys.insert(n.key);
@@ -538,7 +533,9 @@ class GraphChecker {
 
   const Scenario& scenario_;
   const CheckOptions& options_;
-  std::vector<CompiledRule> rules_;
+  RobotColumns robots_;
+  std::shared_ptr<const RuleIndex> index_;
+  Graph* graph_ = nullptr;  // The main graph, while Run builds it.
   int g_type_ = -1;
   std::unordered_map<std::string, int> entity_of_;
   std::vector<std::string> entity_names_;
@@ -546,8 +543,6 @@ class GraphChecker {
   std::vector<ConstraintRef> leaves_;
   std::vector<Key> leaf_keys_;
   std::vector<Key> environment_;
-  int words_ = 1;
-  RobotColumns robots_;
   std::map<Footprint, std::unordered_set<Key, KeyHash>> closures_;
   std::map<Footprint, std::unique_ptr<RowEchelon>> semantic_bases_;
 };

@@ -375,6 +375,15 @@ const char* const kVariableNames[] = {"X", "Y", "Z", "W", "V", "U", "S", "Q"};
 
 }  // namespace
 
+bool Orthogonal(const std::vector<std::vector<long>>& complement, const std::vector<long>& row) {
+  for (const std::vector<long>& y : complement) {
+    long dot = 0;
+    for (size_t i = 0; i < row.size(); ++i) dot += y[i] * row[i];
+    if (dot != 0) return false;
+  }
+  return true;
+}
+
 std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
                               const DeriveRulesOptions& options) {
   std::set<CanonicalRule> found;
@@ -388,28 +397,36 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
       for (auto& vars : tuples) all.push_back({static_cast<int>(t), vars});
     }
     std::vector<internal::DenseRow> rows;
-    for (const Pattern& p : all) rows.push_back(PatternRow(types, p, n));
-    // Enumerate premise sets as increasing index combinations.
+    std::vector<std::vector<long>> integer_rows;
+    for (const Pattern& p : all) {
+      rows.push_back(PatternRow(types, p, n));
+      integer_rows.push_back(internal::IntegerRow(rows.back()));
+    }
+    // Premise sets as increasing index combinations of independent rows (a
+    // dependent set has a premise the others already determine, so neither
+    // it nor any superset is minimal).  A conclusion lies in the premises'
+    // span and in no span of all premises but one.
     std::vector<int> pick;
+    std::vector<internal::DenseRow> premise_rows;
     std::function<void(int)> extend = [&](int from) {
       if (!pick.empty()) {
         std::vector<bool> used(n, false);
         for (int i : pick)
           for (int v : all[i].vars) used[v] = true;
-        const bool all_used = std::all_of(used.begin(), used.end(), [](bool b) { return b; });
-        std::vector<internal::DenseRow> premise_rows;
-        for (int i : pick) premise_rows.push_back(rows[i]);
-        if (all_used && internal::Rank(premise_rows) == static_cast<int>(pick.size())) {
+        if (std::all_of(used.begin(), used.end(), [](bool b) { return b; })) {
+          const auto span = internal::IntegerComplement(premise_rows, n);
+          std::vector<std::vector<std::vector<long>>> spans_without;
+          for (size_t drop = 0; drop < pick.size(); ++drop) {
+            std::vector<internal::DenseRow> without = premise_rows;
+            without.erase(without.begin() + drop);
+            spans_without.push_back(internal::IntegerComplement(std::move(without), n));
+          }
           for (size_t c = 0; c < all.size(); ++c) {
             if (std::find(pick.begin(), pick.end(), static_cast<int>(c)) != pick.end()) continue;
-            if (!std::all_of(all[c].vars.begin(), all[c].vars.end(), [&](int v) { return used[v]; })) continue;
-            if (!internal::InSpan(premise_rows, rows[c])) continue;
+            if (!Orthogonal(span, integer_rows[c])) continue;
             bool minimal = true;
-            for (size_t drop = 0; drop < pick.size() && minimal; ++drop) {
-              std::vector<internal::DenseRow> without = premise_rows;
-              without.erase(without.begin() + drop);
-              if (internal::InSpan(without, rows[c])) minimal = false;
-            }
+            for (const auto& without : spans_without)
+              if (Orthogonal(without, integer_rows[c])) minimal = false;
             if (!minimal) continue;
             std::vector<Pattern> premises;
             for (int i : pick) premises.push_back(all[i]);
@@ -419,9 +436,13 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
       }
       if (static_cast<int>(pick.size()) == options.max_premises) return;
       for (size_t i = from; i < all.size(); ++i) {
-        pick.push_back(static_cast<int>(i));
-        extend(static_cast<int>(i) + 1);
-        pick.pop_back();
+        premise_rows.push_back(rows[i]);
+        if (internal::Rank(premise_rows) == static_cast<int>(premise_rows.size())) {
+          pick.push_back(static_cast<int>(i));
+          extend(static_cast<int>(i) + 1);
+          pick.pop_back();
+        }
+        premise_rows.pop_back();
       }
     };
     extend(0);
@@ -445,6 +466,20 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
     rules.push_back(rule);
   }
   return rules;
+}
+
+std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
+                              const std::vector<Rule>& rules) {
+  Domain kept;
+  kept.types = types;
+  std::vector<Rule> out;
+  for (const Rule& rule : rules) {
+    const std::vector<Instance> closure = InferenceClosure(kept, rule.premises);
+    if (std::binary_search(closure.begin(), closure.end(), rule.conclusion)) continue;
+    kept.rules.push_back(rule);
+    out.push_back(rule);
+  }
+  return out;
 }
 
 }  // namespace mtmr

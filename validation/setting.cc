@@ -311,7 +311,16 @@ Judgement JudgeSetting(const Scenario& scenario, const Scenario& numeric,
   graph.method = CheckMethod::kGraph;
   graph.max_graph_nodes = options.max_graph_nodes;
   graph.max_graph_levels = options.max_graph_levels;
-  const CheckResult g = Check(scenario, graph);
+  graph.graph_inference_test = options.inference;
+  CheckResult g;
+  if (options.graph_domain) {
+    Scenario with_rules = scenario;
+    with_rules.domain = *options.graph_domain;
+    t1 = Clock::now();
+    g = Check(with_rules, graph);
+  } else {
+    g = Check(scenario, graph);
+  }
   Clock::time_point t2 = Clock::now();
   j.graph = g.verdict;
   j.graph_nodes = g.graph_nodes;

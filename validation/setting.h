@@ -12,6 +12,7 @@
 #define MTMR_VALIDATION_SETTING_H_
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -133,6 +134,11 @@ struct JudgeOptions {
   int max_graph_nodes = 200000;
   int max_graph_levels = 64;
   bool run_numeric = true;
+  // The graph checker's test of a footprint intersection.  Default kSemantic.
+  CheckOptions::InferenceTest inference = CheckOptions::InferenceTest::kSemantic;
+  // The graph checker's rules: the scenario's domain (the builtin uav domain)
+  // when unset, else this domain (same types).  A copy shares its rules.
+  std::optional<Domain> graph_domain;
 };
 
 // Runs the exact and graph checkers on `scenario` and, when asked, Realize on

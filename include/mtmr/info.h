@@ -9,6 +9,7 @@
 #define MTMR_INFO_H_
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -75,11 +76,40 @@ struct Rule {
 bool operator==(const Rule& a, const Rule& b);
 std::ostream& operator<<(std::ostream& os, const Rule& rule);
 
+namespace internal {
+struct RuleListState;  // Shared storage and the graph checker's compiled index.
+}  // namespace internal
+
+// The rules of a domain: a list that copies share until one of them changes
+// it (a derived rule set of 20,000 rules is copied into every scenario that
+// uses it, at the cost of a pointer).  Reads like a const std::vector<Rule>.
+class RuleList {
+ public:
+  RuleList();
+  RuleList(std::vector<Rule> rules);  // NOLINT: implicit, as a vector would be.
+  size_t size() const;
+  bool empty() const { return size() == 0; }
+  const Rule& operator[](size_t i) const;
+  std::vector<Rule>::const_iterator begin() const;
+  std::vector<Rule>::const_iterator end() const;
+  const std::vector<Rule>& rules() const;
+  // Appends a rule; copies the list first if another domain shares it.
+  void push_back(Rule rule);
+
+  // For the graph checker: the shared state (compiled index cache).
+  const std::shared_ptr<internal::RuleListState>& state() const { return state_; }
+
+ private:
+  std::shared_ptr<internal::RuleListState> state_;
+};
+bool operator==(const RuleList& a, const RuleList& b);
+std::ostream& operator<<(std::ostream& os, const RuleList& rules);
+
 // A domain: the information types and the inference rules over them.
 struct Domain {
   std::string name;
   std::vector<InfoType> types;
-  std::vector<Rule> rules;
+  RuleList rules;
 
   // Index of the type called `name`, or -1.
   int FindType(const std::string& name) const;
@@ -117,10 +147,21 @@ struct DeriveRulesOptions {
 };
 
 // Every valid minimal rule over `types` within the limits, one per class of
-// variable renaming and premise order, sorted deterministically.  This is how
-// the shipped uav rule set is produced (`mtmr rules derive`).
+// variable renaming and premise order, sorted deterministically (fewer
+// premises first).  `mtmr rules derive`.
 std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
                               const DeriveRulesOptions& options);
+
+// A basis of `rules`: each rule in turn is dropped when the rules kept before
+// it already derive its conclusion from its premises (its conclusion is in
+// their closure C(S)), and kept otherwise.  A graph over the basis reaches
+// every instance with every minimal footprint that the graph over all of
+// `rules` reaches, so the checker's verdict is the same; it only needs more
+// levels.  Keeps the order of `rules`.  This is how the shipped uav rule set
+// is produced (`mtmr rules derive --max-premises 3 --max-variables 5
+// --reduce`, docs/domains.md).
+std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
+                              const std::vector<Rule>& rules);
 
 }  // namespace mtmr
 

@@ -1,0 +1,197 @@
+#include "core/rule_index.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "core/expects.h"
+
+namespace mtmr {
+
+// ---------------------------------------------------------------- RuleList
+
+RuleList::RuleList() : state_(std::make_shared<internal::RuleListState>()) {}
+
+RuleList::RuleList(std::vector<Rule> rules) : RuleList() {
+  state_->rules = std::move(rules);
+}
+
+size_t RuleList::size() const { return state_->rules.size(); }
+const Rule& RuleList::operator[](size_t i) const { return state_->rules[i]; }
+std::vector<Rule>::const_iterator RuleList::begin() const { return state_->rules.begin(); }
+std::vector<Rule>::const_iterator RuleList::end() const { return state_->rules.end(); }
+const std::vector<Rule>& RuleList::rules() const { return state_->rules; }
+
+void RuleList::push_back(Rule rule) {
+  if (state_.use_count() > 1) {
+    auto copy = std::make_shared<internal::RuleListState>();
+    copy->rules = state_->rules;
+    state_ = std::move(copy);
+  }
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  state_->index.reset();  // The rules changed: the index is stale.
+  state_->rules.push_back(std::move(rule));
+}
+
+bool operator==(const RuleList& a, const RuleList& b) {
+  return a.state() == b.state() || a.rules() == b.rules();
+}
+
+std::ostream& operator<<(std::ostream& os, const RuleList& rules) {
+  os << "{";
+  for (size_t i = 0; i < rules.size(); ++i) os << (i ? "; " : "") << rules[i];
+  return os << "}";
+}
+
+namespace internal {
+
+bool PlanPattern::operator<(const PlanPattern& o) const {
+  return std::tie(type, arity, vars) < std::tie(o.type, o.arity, o.vars);
+}
+bool PlanPattern::operator==(const PlanPattern& o) const {
+  return type == o.type && arity == o.arity && vars == o.vars;
+}
+bool JoinStep::operator<(const JoinStep& o) const {
+  return std::tie(pattern, bound_before, older_only) <
+         std::tie(o.pattern, o.bound_before, o.older_only);
+}
+bool JoinStep::operator==(const JoinStep& o) const {
+  return pattern == o.pattern && bound_before == o.bound_before && older_only == o.older_only;
+}
+
+namespace {
+
+// A rule over its own variable numbers (first appearance order).
+struct RawPattern {
+  int type;
+  std::vector<int> vars;
+};
+
+RawPattern Compile(const Domain& domain, const Instance& instance,
+                   std::map<std::string, int>* variables) {
+  RawPattern p{domain.FindType(instance.type), {}};
+  Expects(p.type >= 0, "rule over an unknown type");
+  Expects(instance.referents.size() <= static_cast<size_t>(kMaxArity), "arity above 4");
+  for (const std::string& v : instance.referents)
+    p.vars.push_back(variables->emplace(v, static_cast<int>(variables->size())).first->second);
+  return p;
+}
+
+// `raw` over plan variables: rule variables already in `renaming` keep their
+// plan number, the others take the next numbers in position order.
+PlanPattern Rename(const RawPattern& raw, std::vector<int>* renaming, int* bound) {
+  PlanPattern out;
+  out.type = raw.type;
+  out.arity = static_cast<int>(raw.vars.size());
+  for (size_t i = 0; i < raw.vars.size(); ++i) {
+    int& plan = (*renaming)[raw.vars[i]];
+    if (plan < 0) plan = (*bound)++;
+    out.vars[i] = plan;
+  }
+  return out;
+}
+
+std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
+  auto index = std::make_shared<RuleIndex>();
+  const int types = static_cast<int>(domain.types.size());
+  index->roots.assign(types, -1);
+  index->rules = static_cast<int>(domain.rules.size());
+  // Children by step while building, for the merge.
+  std::vector<std::map<JoinStep, int>> children;
+  auto new_node = [&](const JoinStep& step, int bound_after) {
+    TrieNode node;
+    node.step = step;
+    node.bound_after = bound_after;
+    index->nodes.push_back(std::move(node));
+    children.emplace_back();
+    return static_cast<int>(index->nodes.size()) - 1;
+  };
+  for (size_t r = 0; r < domain.rules.size(); ++r) {
+    const Rule& rule = domain.rules[r];
+    std::map<std::string, int> variables;
+    std::vector<RawPattern> premises;
+    for (const Instance& premise : rule.premises)
+      premises.push_back(Compile(domain, premise, &variables));
+    const RawPattern conclusion = Compile(domain, rule.conclusion, &variables);
+    const int k = static_cast<int>(premises.size());
+    index->max_variables = std::max(index->max_variables, static_cast<int>(variables.size()));
+    for (int newest = 0; newest < k; ++newest) {
+      std::vector<int> renaming(variables.size(), -1);
+      int bound = 0;
+      const PlanPattern first = Rename(premises[newest], &renaming, &bound);
+      int& root = index->roots[first.type];
+      if (root < 0) root = new_node(JoinStep{}, first.arity);
+      int at = root;
+      std::vector<int> path{newest};
+      std::vector<bool> used(k, false);
+      used[newest] = true;
+      // Greedy join order: the premise with the most bound variables next,
+      // ties broken by the step itself (deterministic, and equal prefixes
+      // merge).
+      for (int step = 1; step < k; ++step) {
+        int best = -1;
+        int best_bound_count = -1;
+        JoinStep best_step;
+        std::vector<int> best_renaming;
+        int best_bound = 0;
+        for (int q = 0; q < k; ++q) {
+          if (used[q]) continue;
+          int bound_count = 0;
+          for (int v : premises[q].vars) bound_count += renaming[v] >= 0;
+          std::vector<int> trial = renaming;
+          int trial_bound = bound;
+          JoinStep candidate;
+          candidate.bound_before = bound;
+          candidate.pattern = Rename(premises[q], &trial, &trial_bound);
+          candidate.older_only = q < newest;
+          if (bound_count > best_bound_count ||
+              (bound_count == best_bound_count && candidate < best_step)) {
+            best = q;
+            best_bound_count = bound_count;
+            best_step = candidate;
+            best_renaming = std::move(trial);
+            best_bound = trial_bound;
+          }
+        }
+        used[best] = true;
+        path.push_back(best);
+        renaming = std::move(best_renaming);
+        bound = best_bound;
+        auto it = children[at].find(best_step);
+        if (it == children[at].end()) {
+          const int child = new_node(best_step, bound);
+          children[at].emplace(best_step, child);
+          index->nodes[at].children.push_back(child);
+          at = child;
+        } else {
+          at = it->second;
+        }
+      }
+      PlanConclusion c;
+      c.rule = static_cast<int>(r);
+      c.pattern = Rename(conclusion, &renaming, &bound);
+      Expects(bound == static_cast<int>(variables.size()), "conclusion variable in no premise");
+      c.premise_at.assign(k, -1);
+      for (int pos = 0; pos < k; ++pos) c.premise_at[path[pos]] = pos;
+      index->nodes[at].conclusions.push_back(std::move(c));
+      ++index->plans;
+    }
+  }
+  return index;
+}
+
+}  // namespace
+
+std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain) {
+  RuleListState& state = *domain.rules.state();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  if (!state.index || !(state.indexed_types == domain.types)) {
+    state.index = BuildIndex(domain);
+    state.indexed_types = domain.types;
+  }
+  return state.index;
+}
+
+}  // namespace internal
+}  // namespace mtmr

@@ -1,0 +1,85 @@
+// The graph checker's index of a domain's rules: every rule, once for each
+// premise that can be the newest one (semi-naive evaluation), as a sequence of
+// join steps; the sequences are merged into one trie so that rules with the
+// same premises (up to variable renaming) share the work of finding them.
+// A 20,000-rule domain joins in about the time of its distinct premise sets,
+// not of its rules (docs/checkers.md, "Rule sets and speed").
+#ifndef MTMR_CORE_RULE_INDEX_H_
+#define MTMR_CORE_RULE_INDEX_H_
+
+#include <array>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "mtmr/info.h"
+
+namespace mtmr {
+namespace internal {
+
+constexpr int kMaxArity = 4;
+
+// A premise or conclusion pattern over a plan's variables.  Variables are
+// numbered in the order a plan binds them.
+struct PlanPattern {
+  int type = -1;
+  int arity = 0;
+  std::array<int, kMaxArity> vars{-1, -1, -1, -1};
+  bool operator<(const PlanPattern& o) const;
+  bool operator==(const PlanPattern& o) const;
+};
+
+// One join step: find a node matching `pattern`, whose variables below
+// `bound_before` are already bound.  `older_only`: the node must come from a
+// level before the newest one (the step's premise precedes the newest premise
+// in the rule's order, so each application is enumerated once).
+struct JoinStep {
+  PlanPattern pattern;
+  int bound_before = 0;
+  bool older_only = false;
+  bool operator<(const JoinStep& o) const;
+  bool operator==(const JoinStep& o) const;
+};
+
+// A rule whose premises have all been matched at a trie node.
+struct PlanConclusion {
+  int rule = -1;          // Index into Domain::rules.
+  PlanPattern pattern;    // The conclusion over the plan's variables.
+  // premise_at[k]: the position on the trie path (0 = the newest premise) of
+  // the rule's k-th premise, so derivations list premises in the rule's order.
+  std::vector<int> premise_at;
+};
+
+struct TrieNode {
+  JoinStep step;  // Unused at the roots.
+  int bound_after = 0;
+  std::vector<int> children;
+  std::vector<PlanConclusion> conclusions;
+};
+
+struct RuleIndex {
+  std::vector<TrieNode> nodes;
+  // roots[type]: the trie node whose path starts with a newest premise of
+  // that type (its variables 0 .. arity-1 in position order); -1 if none.
+  std::vector<int> roots;
+  int max_variables = 0;
+  int rules = 0;
+  int plans = 0;  // (rule, newest premise) pairs
+};
+
+// The index of `domain`'s rules, built once per rule list and type list and
+// shared by every scenario that copies the domain.  Thread-safe.
+std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain);
+
+// Shared storage behind RuleList.
+struct RuleListState {
+  std::vector<Rule> rules;
+  std::mutex mutex;                         // Guards the two fields below.
+  std::vector<InfoType> indexed_types;      // The types `index` was built for.
+  std::shared_ptr<const RuleIndex> index;
+};
+
+}  // namespace internal
+}  // namespace mtmr
+
+#endif  // MTMR_CORE_RULE_INDEX_H_
