@@ -18,7 +18,8 @@
 namespace mtmr {
 namespace {
 
-int RunCheck(const std::string& file, const std::string& method_name, bool json) {
+int RunCheck(const std::string& file, const std::string& method_name,
+             const std::string& inference, bool json) {
   Error error;
   std::optional<Scenario> scenario = LoadScenario(file, &error);
   if (!scenario) {
@@ -27,6 +28,8 @@ int RunCheck(const std::string& file, const std::string& method_name, bool json)
   }
   CheckOptions options;
   options.method = *ParseCheckMethod(method_name);
+  options.graph_inference_test = inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
+                                                      : CheckOptions::InferenceTest::kSemantic;
   const CheckResult result = Check(*scenario, options);
   if (json) {
     std::cout << result.ToJson(*scenario) << "\n";
@@ -120,13 +123,18 @@ int main(int argc, char** argv) {
   int status = 0;
 
   CLI::App* check = app.add_subcommand("check", "decide whether a scenario's tasks are compatible");
-  std::string check_file, method = "exact";
+  std::string check_file, method = "exact", inference = "semantic";
   bool check_json = false;
   check->add_option("FILE", check_file, "scenario file (YAML)")->required();
   check->add_option("--method", method, "exact (default), graph, or both")
       ->check(CLI::IsMember({"exact", "graph", "both"}));
+  check->add_option("--inference", inference,
+                    "graph checker: does a footprint intersection infer the instance, by the "
+                    "linear semantics (semantic, default) or by its closure under the rules "
+                    "(rules, the paper's reading)")
+      ->check(CLI::IsMember({"semantic", "rules"}));
   check->add_flag("--json", check_json, "print a JSON document");
-  check->callback([&] { status = mtmr::RunCheck(check_file, method, check_json); });
+  check->callback([&] { status = mtmr::RunCheck(check_file, method, inference, check_json); });
 
   CLI::App* rules = app.add_subcommand("rules", "inspect or derive a domain's inference rules");
   rules->require_subcommand(1);
@@ -137,7 +145,7 @@ int main(int argc, char** argv) {
       "derive", "print a domain file whose rules are every valid minimal inference");
   derive->add_option("--domain", derive_domain, "domain file (default: the builtin uav domain)");
   derive->add_option("--max-premises", max_premises, "largest premise count")
-      ->check(CLI::Range(1, 3));
+      ->check(CLI::Range(1, 4));
   derive->add_option("--max-variables", max_variables, "largest variable count")
       ->check(CLI::Range(1, 6));
   derive->add_flag("--reduce", reduce,

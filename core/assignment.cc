@@ -405,7 +405,7 @@ struct Assigner::Impl {
     decision->coalition = coalition;
     for (int r : coalition) ++loads[r];
     ++accepted_rows;
-    checker.Add(task);
+    if (options.test == SettingTest::kExact) checker.Add(task);
     if (options.rule == AssignmentRule::kSynergy && options.test != SettingTest::kExact)
       setting.tasks.push_back(task);
   }
@@ -427,10 +427,11 @@ struct Assigner::Impl {
           break;
         }
       }
-    } else if (options.test != SettingTest::kCustom && accepted_rows >= team.size()) {
+    } else if (options.test == SettingTest::kExact && accepted_rows >= team.size()) {
       // Every accepted offer holds one independent robot row (one scalar
       // column per robot), so a full setting admits no further row: decline
-      // without testing.  Custom tests (slack) are always asked.
+      // without testing.  That is a fact of the exact checker's rank
+      // semantics; the graph and custom tests are always asked.
     } else {
       int tried = 0;
       for (const std::vector<int>& c : candidates) {
@@ -452,7 +453,7 @@ struct Assigner::Impl {
 
   Team team;
   AssignmentOptions options;
-  IncrementalChecker checker;
+  IncrementalChecker checker;  // The exact test's setting.
   Scenario setting;  // Accepted tasks; built for the graph and custom tests only.
   std::vector<int> loads;
   int accepted_rows = 0;  // Robot rows of the accepted tasks (one each).

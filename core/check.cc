@@ -161,8 +161,10 @@ std::string CheckResult::BriefReport(const Scenario& s) const {
     os << "  second footprint: " << footprint(w.second_footprint) << "\n";
     PrintTree(s, w.second, 0, os);
   }
-  os << "statistics: " << rows << " task-chosen constraints";
-  if (graph_verdict) os << ", graph " << graph_nodes << " nodes in " << graph_levels << " levels";
+  os << "statistics:";
+  if (exact_verdict) os << " " << rows << " task-chosen constraints";
+  if (exact_verdict && graph_verdict) os << ",";
+  if (graph_verdict) os << " graph " << graph_nodes << " nodes in " << graph_levels << " levels";
   return os.str();
 }
 
@@ -199,9 +201,12 @@ std::string CheckResult::ToJson(const Scenario& s) const {
     w["second_derivation"] = TreeJson(s, graph_witness->second);
     j["graph_witness"] = w;
   }
-  j["statistics"] = {{"rows", rows},
-                     {"graph_nodes", graph_nodes},
-                     {"graph_levels", graph_levels}};
+  j["statistics"] = nlohmann::json::object();
+  if (exact_verdict) j["statistics"]["rows"] = rows;
+  if (graph_verdict) {
+    j["statistics"]["graph_nodes"] = graph_nodes;
+    j["statistics"]["graph_levels"] = graph_levels;
+  }
   // Ids are bytes from the input: invalid UTF-8 is replaced, never thrown.
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -82,8 +82,8 @@ Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root) {
     if (premises.IsDefined()) options.max_premises = reader.Integer(premises, "max_premises");
     const YAML::Node variables = internal::YamlReader::Get(derive, "max_variables");
     if (variables.IsDefined()) options.max_variables = reader.Integer(variables, "max_variables");
-    if (options.max_premises < 1 || options.max_premises > 3)
-      reader.Fail(derive, "derive_rules.max_premises must be 1 to 3");
+    if (options.max_premises < 1 || options.max_premises > 4)
+      reader.Fail(derive, "derive_rules.max_premises must be 1 to 4");
     if (options.max_variables < 1 || options.max_variables > 6)
       reader.Fail(derive, "derive_rules.max_variables must be 1 to 6");
     for (const Rule& rule : DeriveRules(domain.types, options))

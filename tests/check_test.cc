@@ -118,15 +118,24 @@ TEST(Check, BriefReportNamesTasksAndTheWitnessInThePapersNotation) {
   EXPECT_NE(report.find("incompatible"), std::string::npos) << report;
   EXPECT_NE(report.find("conflicting tasks: watch1 watch2"), std::string::npos) << report;
   EXPECT_NE(report.find("watch1: R(v, t1)"), std::string::npos) << report;
-  EXPECT_NE(report.find("G(v)"), std::string::npos) << report;  // the duplicate instance
+  ASSERT_TRUE(r.graph_witness.has_value());
+  EXPECT_TRUE(testing::GraphWitnessHolds(s, *r.graph_witness));
+  // The duplicate instance, in the paper's notation.
+  EXPECT_NE(report.find(r.graph_witness->instance.ToString() + " is derived twice"),
+            std::string::npos)
+      << report;
 }
 
 TEST(Check, JsonHasTheVerdictAndBothWitnesses) {
   const Scenario s = testing::RawScenario({"v"}, {"t1", "t2"}, {{"R(v, t1)"}, {"R(v, t2)"}});
-  const nlohmann::json j = nlohmann::json::parse(Check(s, With(CheckMethod::kBoth)).ToJson(s));
+  const CheckResult r = Check(s, With(CheckMethod::kBoth));
+  const nlohmann::json j = nlohmann::json::parse(r.ToJson(s));
   EXPECT_EQ(j["compatible"], false);
   EXPECT_EQ(j["exact_witness"].size(), 2u);
-  EXPECT_EQ(j["graph_witness"]["instance"], "G(v)");
+  ASSERT_TRUE(r.graph_witness.has_value());
+  EXPECT_EQ(j["graph_witness"]["instance"], r.graph_witness->instance.ToString());
+  EXPECT_EQ(j["graph_witness"]["first_footprint"].size(), 1u);
+  EXPECT_EQ(j["graph_witness"]["second_footprint"].size(), 1u);
   EXPECT_EQ(j["conflicting_tasks"], nlohmann::json({"task 1", "task 2"}));
 }
 

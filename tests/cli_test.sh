@@ -54,17 +54,23 @@ expect_status 2 "no subcommand" -- "$mtmr"
 expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
 
 expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
-expect_in out "268 rules" "rule count"
-expect_status 0 "rules derive" -- "$mtmr" rules derive --domain "$src/data/domains/uav.yaml"
-# The shipped file is the derivation's output below its three header lines.
-# (The first line of each names the path it was given.)
-tail -n +5 "$src/data/domains/uav.yaml" >"$tmp/shipped"
-tail -n +2 "$tmp/out" >"$tmp/derived"
-if ! cmp -s "$tmp/derived" "$tmp/shipped"; then
-  echo "FAIL: data/domains/uav.yaml is not what 'mtmr rules derive' prints"
-  diff "$tmp/derived" "$tmp/shipped" | head
-  failures=$((failures + 1))
-fi
+expect_in out "49 rules" "rule count"
+# Each shipped domain file is the derivation's output below its three header
+# lines.  (The first line of each names the path it was given.)
+check_derived() {
+  local file=$1
+  shift
+  expect_status 0 "rules derive $*" -- "$mtmr" rules derive --domain "$src/data/domains/$file" "$@"
+  tail -n +5 "$src/data/domains/$file" >"$tmp/shipped"
+  tail -n +2 "$tmp/out" >"$tmp/derived"
+  if ! cmp -s "$tmp/derived" "$tmp/shipped"; then
+    echo "FAIL: data/domains/$file is not what 'mtmr rules derive $*' prints"
+    diff "$tmp/derived" "$tmp/shipped" | head
+    failures=$((failures + 1))
+  fi
+}
+check_derived uav.yaml --max-premises 3 --max-variables 5 --reduce
+check_derived uav-p2.yaml --reduce
 
 expect_status 0 "amase export of the convoy simulation" -- "$mtmr" amase export "$src/data/scenarios/convoy.yaml"
 expect_in out "AMASE id 1: robot v2" "simulation ids line up with amase run"

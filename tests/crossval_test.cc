@@ -82,7 +82,8 @@ TEST(Crossval, CommandRejectsABadRobotRange) {
 
 // Every regression case: the setting the run wrote, replayed by all judges
 // that apply (the numeric judge when the file gives values).  The file's
-// first line says what the run saw; the judges must now agree.
+// first line says what the run saw; the judges must now agree, with either
+// intersection test.
 TEST(Crossval, RegressionCasesReplay) {
   int replayed = 0;
   for (const auto& entry : std::filesystem::directory_iterator(MTMR_CROSSVAL_DATA)) {
@@ -92,27 +93,47 @@ TEST(Crossval, RegressionCasesReplay) {
     Error error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
     ASSERT_TRUE(s.has_value()) << error;
-    CheckOptions exact, graph;
+    CheckOptions exact, graph, rules;
     graph.method = CheckMethod::kGraph;
-    const CheckResult e = Check(*s, exact), g = Check(*s, graph);
-    if (entry.path().filename().string().rfind("known-disagreement", 0) == 0) {
-      // A limit of the paper's method with the shipped rule set, kept as a
-      // test so that a change in either checker shows up here
-      // (docs/validation.md, "Disagreements").
-      EXPECT_EQ(e.verdict, Verdict::kIncompatible) << path;
-      EXPECT_EQ(g.verdict, Verdict::kCompatible) << path;
-    } else {
-      EXPECT_EQ(e.verdict, g.verdict) << path;
-    }
+    rules.method = CheckMethod::kGraph;
+    rules.graph_inference_test = CheckOptions::InferenceTest::kRuleClosure;
+    const CheckResult e = Check(*s, exact), g = Check(*s, graph), r = Check(*s, rules);
+    EXPECT_EQ(e.verdict, g.verdict) << path;
+    EXPECT_EQ(e.verdict, r.verdict) << path << " (rule-closure intersection test)";
     bool values = false;
     for (const Task& t : s->tasks)
       for (const Constraint& c : t.constraints) values = values || c.value.has_value();
     if (values) {
-      const Realization r = Realize(*s, validation::NumericJudgeOptions(), nullptr);
-      EXPECT_EQ(r.realized(), e.compatible()) << path << "\n" << r;
+      const Realization realization = Realize(*s, validation::NumericJudgeOptions(), nullptr);
+      EXPECT_EQ(realization.realized(), e.compatible()) << path << "\n" << realization;
     }
   }
+  // Every committed case (tests/data/crossval/README.md) was found and replayed.
+  EXPECT_EQ(replayed, 16);
   RecordProperty("replayed", replayed);
+}
+
+// The cases that needed a three-premise rule: with the two-premise rules
+// alone (data/domains/uav-p2.yaml) the graph checker still misses each
+// dependency, which is why the shipped rule set has three-premise rules.
+TEST(GraphChecker, TwoPremiseRulesMissWhatThreePremiseRulesCatch) {
+  Error error;
+  const std::optional<Domain> two = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
+  ASSERT_TRUE(two.has_value()) << error;
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(MTMR_CROSSVAL_DATA)) {
+    if (entry.path().filename().string().rfind("three-premise-rule-", 0) != 0) continue;
+    ++cases;
+    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
+    ASSERT_TRUE(s.has_value()) << error;
+    CheckOptions graph;
+    graph.method = CheckMethod::kGraph;
+    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kIncompatible) << entry.path();
+    s->domain = *two;
+    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kCompatible) << entry.path();
+    EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << entry.path();
+  }
+  EXPECT_EQ(cases, 10);
 }
 
 }  // namespace

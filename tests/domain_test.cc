@@ -19,13 +19,36 @@ TEST(Domain, ShippedUavFileDeclaresThePapersTypes) {
             (std::vector<Fraction>{{1, 2}, {1, 2}, {-1, 1}}));  // M(a, b, c)
 }
 
-TEST(Domain, ShippedRulesAreExactlyTheDerivedRuleSet) {
-  // Reproducibility: `mtmr rules derive --domain data/domains/uav.yaml`
-  // regenerates the file's rule list.
+TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
+  // Reproducibility: `mtmr rules derive --reduce` regenerates the rule list
+  // of data/domains/uav-p2.yaml.  (tests/cli_test.sh checks the same for
+  // data/domains/uav.yaml, `--max-premises 3 --max-variables 5 --reduce`.)
   Error error;
-  std::optional<Domain> uav = LoadDomain(kUav, &error);
-  ASSERT_TRUE(uav) << error;
-  EXPECT_EQ(uav->rules, DeriveRules(uav->types, DeriveRulesOptions{}));
+  std::optional<Domain> two = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
+  ASSERT_TRUE(two) << error;
+  const std::vector<Rule> all = DeriveRules(two->types, DeriveRulesOptions{});
+  EXPECT_EQ(all.size(), 268u);
+  EXPECT_EQ(two->rules, ReduceRules(two->types, all));
+  EXPECT_EQ(two->rules.size(), 30u);
+}
+
+TEST(Domain, ShippedRuleBasisHasThreePremiseRules) {
+  const Domain& uav = BuiltinUavDomain();
+  EXPECT_EQ(uav.rules.size(), 49u);
+  size_t three = 0;
+  for (const Rule& r : uav.rules) three += r.premises.size() == 3;
+  EXPECT_EQ(three, 19u);
+}
+
+TEST(ReduceRules, DropsARuleTheKeptOnesDeriveAndKeepsOneTheyDoNot) {
+  const auto& types = BuiltinUavDomain().types;
+  const std::vector<Rule> rules = {Rule::Parse("R(X, Y) => R(Y, X)", nullptr).value(),
+                                   Rule::Parse("G(X) + R(X, Y) => G(Y)", nullptr).value(),
+                                   Rule::Parse("G(X) + R(Y, X) => G(Y)", nullptr).value(),
+                                   Rule::Parse("G(X) + G(Y) => R(X, Y)", nullptr).value()};
+  // G(X) + R(Y, X) => G(Y) follows from the first two; the last one does not.
+  EXPECT_EQ(ReduceRules(types, rules),
+            (std::vector<Rule>{rules[0], rules[1], rules[3]}));
 }
 
 TEST(Domain, BuiltinDomainIsTheShippedFile) {

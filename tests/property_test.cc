@@ -325,6 +325,42 @@ RC_GTEST_PROP(Property, VerdictIgnoresTaskOrder, (const SettingSpec& spec, uint6
   }
 }
 
+// The graph checker keeps every minimal derivation of each instance, so its
+// verdict does not depend on the order in which tasks, their constraints and
+// the domain's rules are enumerated, even with a rule set that is not
+// complete (the two-premise rules of data/domains/uav-p2.yaml), where
+// keeping only the first derivation made it depend on that order.
+RC_GTEST_PROP(Property, GraphVerdictIgnoresOrderOfTasksConstraintsAndRules,
+              (const SettingSpec& spec, uint64_t seed)) {
+  static const Domain two_premise = [] {
+    Error error;
+    std::optional<Domain> d = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
+    if (!d) std::abort();
+    return *d;
+  }();
+  const Scenario raw = ToRaw(BuildSetting(spec));
+  std::mt19937_64 engine(seed);
+  Scenario shuffled = raw;
+  std::shuffle(shuffled.tasks.begin(), shuffled.tasks.end(), engine);
+  for (Task& t : shuffled.tasks) std::shuffle(t.constraints.begin(), t.constraints.end(), engine);
+  shuffled = Reparse(shuffled);
+  LogSetting(raw);
+  LogSetting(shuffled, "reordered");
+  for (const Domain* domain : {&raw.domain, &two_premise}) {
+    Scenario a = raw, b = shuffled;
+    a.domain = *domain;
+    std::vector<Rule> rules = domain->rules.rules();
+    std::shuffle(rules.begin(), rules.end(), engine);
+    b.domain = *domain;
+    b.domain.rules = RuleList(std::move(rules));
+    const Verdict va = Graph(a).verdict, vb = Graph(b).verdict;
+    RC_TAG(domain == &two_premise ? "two-premise rules" : "shipped rules");
+    if (va != Verdict::kLimitReached && vb != Verdict::kLimitReached) {
+      RC_ASSERT(va == vb);
+    }
+  }
+}
+
 RC_GTEST_PROP(Property, TypedAndRawFormsAgree, (const SettingSpec& spec)) {
   const Scenario s = BuildSetting(spec);
   const Scenario raw = ToRaw(s);

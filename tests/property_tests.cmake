@@ -9,6 +9,7 @@ if(TARGET mtmr_validation)
   set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck seed under CTest")
   add_executable(property_test ${CMAKE_CURRENT_LIST_DIR}/property_test.cc)
   target_include_directories(property_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_LIST_DIR})
+  target_compile_definitions(property_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(property_test PRIVATE
     mtmr_validation rapidcheck rapidcheck_gtest GTest::gtest_main)
   gtest_discover_tests(property_test DISCOVERY_TIMEOUT 60
@@ -22,6 +23,7 @@ if(TARGET mtmr_validation)
   target_include_directories(crossval_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_LIST_DIR})
   target_link_libraries(crossval_test PRIVATE mtmr_validation CLI11::CLI11 GTest::gtest_main)
   target_compile_definitions(crossval_test PRIVATE
-    MTMR_CROSSVAL_DATA="${CMAKE_CURRENT_LIST_DIR}/data/crossval")
+    MTMR_CROSSVAL_DATA="${CMAKE_CURRENT_LIST_DIR}/data/crossval"
+    MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(crossval_test DISCOVERY_TIMEOUT 60)
 endif()

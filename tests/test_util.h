@@ -6,7 +6,10 @@
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -123,7 +126,12 @@ inline ::testing::AssertionResult DerivationValid(const Scenario& s, const Deriv
     leaves->push_back(d.leaf);
     return ::testing::AssertionSuccess();
   }
+  if (d.rule >= static_cast<int>(s.domain.rules.size()))
+    return ::testing::AssertionFailure() << "rule " << d.rule << " is not in the domain";
   const Rule& rule = s.domain.rules[d.rule];
+  // The rule itself, against the linear semantics (not trusting the loader).
+  const std::string invalid = ValidateRule(s.domain.types, rule);
+  if (!invalid.empty()) return ::testing::AssertionFailure() << invalid;
   if (rule.premises.size() != d.premises.size())
     return ::testing::AssertionFailure() << "premise count differs for " << rule;
   std::map<std::string, std::string> binding;
@@ -166,6 +174,28 @@ inline ::testing::AssertionResult GraphWitnessHolds(const Scenario& s, const Gra
   };
   if (normal(first) != w.first_footprint || normal(second) != w.second_footprint)
     return ::testing::AssertionFailure() << "footprints are not the derivations' leaves";
+  // The duplicate shows a conflict: the footprints' intersection does not
+  // infer the instance (its robot row is outside their span; environment
+  // facts have zero rows), and so the union of the footprints is dependent.
+  auto rows_of = [&](const std::vector<ConstraintRef>& refs) {
+    std::vector<std::map<std::string, mpq_class>> rows;
+    for (const ConstraintRef& r : refs)
+      rows.push_back(Row(s, s.tasks[r.task].constraints[r.constraint].instance));
+    return rows;
+  };
+  std::vector<ConstraintRef> common, all;
+  std::set_intersection(w.first_footprint.begin(), w.first_footprint.end(),
+                        w.second_footprint.begin(), w.second_footprint.end(),
+                        std::back_inserter(common));
+  std::set_union(w.first_footprint.begin(), w.first_footprint.end(),
+                 w.second_footprint.begin(), w.second_footprint.end(), std::back_inserter(all));
+  std::vector<std::map<std::string, mpq_class>> with = rows_of(common);
+  const int base = RankOf(with);
+  with.push_back(Row(s, w.instance));
+  if (RankOf(with) == base)
+    return ::testing::AssertionFailure() << "the footprints' intersection infers " << w.instance;
+  if (RankOf(rows_of(all)) == static_cast<int>(all.size()))
+    return ::testing::AssertionFailure() << "the union of the footprints is independent";
   return ::testing::AssertionSuccess();
 }
 

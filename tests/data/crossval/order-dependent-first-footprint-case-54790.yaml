@@ -1,0 +1,16 @@
+# mtmr crossval --seed 1, case 54790: exact/graph/numeric = incompatible/compatible/proven_infeasible
+# Shows: the verdict depended on enumeration order.  The 268 two-premise rules reach the
+# conflict, but the graph kept one footprint per instance (the first derivation), and
+# G(v1) was first built with a larger footprint than its smallest one.  Keeping every
+# minimal footprint per instance fixes it with two-premise rules (docs/checkers.md).
+# Crossval.RegressionCasesReplay requires the judges to agree.
+robots:
+  - {id: v1}
+  - {id: v2}
+targets:
+  - {id: t1}
+  - {id: t2}
+tasks:
+  - {id: k2, constraints: ["M(t1, t2, v2)", "G(t1)"]}
+  - {id: k3, type: centroid, robots: [v1, v2]}
+  - {id: k4, type: relay, robot: v1, between: [t1, t2]}
