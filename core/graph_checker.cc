@@ -89,14 +89,13 @@ class Graph {
   // environment facts (NOTES.md) and are not built as nodes.
   Graph(const RuleIndex& index, int types, const std::vector<bool>& uncontrolled,
         bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes)
-      : index_(index), entities_(static_cast<int>(uncontrolled.size())),
+      : index_(index),
         words_(std::max(1, (leaves + 63) / 64)),
         uncontrolled_(uncontrolled),
         environment_nodes_(environment_nodes),
         on_duplicate_(std::move(on_duplicate)),
         max_nodes_(max_nodes),
-        by_type_(types),
-        by_slot_(static_cast<size_t>(types) * kMaxArity * uncontrolled.size()) {
+        by_type_(types) {
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
   }
 
@@ -143,8 +142,13 @@ class Graph {
   }
 
  private:
-  size_t Slot(int type, int pos, int entity) const {
-    return (static_cast<size_t>(type) * kMaxArity + pos) * entities_ + entity;
+  // The index key of the nodes of `type` with these entities at the
+  // positions in `mask` (other positions -1).
+  static Key BoundKey(int type, int mask, const std::array<int, kMaxArity>& entities) {
+    Key key;
+    key.type = type * (1 << kMaxArity) + mask;
+    key.refs = entities;
+    return key;
   }
 
   // Matches the children of trie node `at`, then concludes its rules.
@@ -155,13 +159,19 @@ class Graph {
       const TrieNode& next = index_.nodes[child];
       const JoinStep& step = next.step;
       const PlanPattern& pattern = step.pattern;
-      // The most selective index among the already bound positions.
+      // The nodes whose referents at the bound positions are the bound
+      // entities, from the index of every combination of bound positions.
       const std::vector<int>* candidates = &by_type_[pattern.type];
-      for (int i = 0; i < pattern.arity; ++i) {
-        const int v = pattern.vars[i];
-        if (v >= step.bound_before) continue;
-        const std::vector<int>* slot = &by_slot_[Slot(pattern.type, i, binding_[v])];
-        if (slot->size() < candidates->size()) candidates = slot;
+      int mask = 0;
+      for (int i = 0; i < pattern.arity; ++i)
+        if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
+      if (mask != 0) {
+        std::array<int, kMaxArity> entities{-1, -1, -1, -1};
+        for (int i = 0; i < pattern.arity; ++i)
+          if (mask >> i & 1) entities[i] = binding_[pattern.vars[i]];
+        auto it = by_bound_.find(BoundKey(pattern.type, mask, entities));
+        if (it == by_bound_.end()) continue;
+        candidates = &it->second;
       }
       const int limit = step.older_only ? delta_begin_ : delta_end_;
       // Appending nodes may reallocate the list: index it, never iterate it.
@@ -279,21 +289,27 @@ class Graph {
     const int id = static_cast<int>(nodes_.size());
     live->push_back(id);
     by_type_[node.key.type].push_back(id);
-    for (int pos = 0; pos < kMaxArity && node.key.refs[pos] >= 0; ++pos)
-      by_slot_[Slot(node.key.type, pos, node.key.refs[pos])].push_back(id);
+    int arity = 0;
+    while (arity < kMaxArity && node.key.refs[arity] >= 0) ++arity;
+    for (int mask = 1; mask < (1 << arity); ++mask) {
+      std::array<int, kMaxArity> entities{-1, -1, -1, -1};
+      for (int i = 0; i < arity; ++i)
+        if (mask >> i & 1) entities[i] = node.key.refs[i];
+      by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
+    }
     nodes_.push_back(std::move(node));
     return true;
   }
 
   const RuleIndex& index_;
-  int entities_;
   int words_;
   const std::vector<bool>& uncontrolled_;
   bool environment_nodes_;
   OnDuplicate on_duplicate_;
   int max_nodes_;
   std::vector<std::vector<int>> by_type_;
-  std::vector<std::vector<int>> by_slot_;
+  // Nodes by type and the referents at any non-empty set of positions.
+  std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
   std::unordered_map<Key, std::vector<int>, KeyHash> live_;
   std::vector<Node> nodes_;
   int level_begin_ = 0;
