@@ -28,7 +28,8 @@ run cmake -S . -B "$BUILD" -G Ninja \
   -DCMAKE_BUILD_TYPE=None \
   "-DCMAKE_CXX_FLAGS=-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
-  -DMTMR_BUILD_BENCHMARKS=OFF -DMTMR_BUILD_TESTS=ON -DMTMR_PROPERTY_CASES=300
+  -DMTMR_BUILD_BENCHMARKS=OFF -DMTMR_BUILD_TESTS=ON -DMTMR_PROPERTY_CASES=300 \
+  "-DMTMR_PROPERTY_SEED=${MTMR_SEED:-1}"
 if [ "${SANITIZE_ALL:-0}" = 1 ]; then
   TARGETS=""
   EXCLUDE=""
@@ -38,7 +39,7 @@ else
   # (The mtmr binary itself is left out to keep CI within its time budget:
   # its command-line tests need it and are excluded too.)
   TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay"}
-  EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test"
+  EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test|crossval_agreement"
 fi
 if [ -n "${CTEST_EXCLUDE:-}" ]; then
   EXCLUDE="${EXCLUDE:+$EXCLUDE|}$CTEST_EXCLUDE"

@@ -5,8 +5,9 @@
 if(TARGET mtmr_validation)
   find_package(rapidcheck REQUIRED)
   set(MTMR_PROPERTY_CASES 3000 CACHE STRING "RapidCheck cases per property under CTest")
-  # A fixed seed: CI runs the same cases every time (same inputs, same result).
-  set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck seed under CTest")
+  # tools/test.sh draws a fresh seed each run and prints it; a build of its
+  # own keeps 1 (same inputs, same result).
+  set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck and crossval seed under CTest")
   add_executable(property_test ${CMAKE_CURRENT_LIST_DIR}/property_test.cc)
   target_include_directories(property_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_LIST_DIR})
   target_compile_definitions(property_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,4 +27,12 @@ if(TARGET mtmr_validation)
     MTMR_CROSSVAL_DATA="${CMAKE_CURRENT_LIST_DIR}/data/crossval"
     MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(crossval_test DISCOVERY_TIMEOUT 60)
+
+  # The graph and exact checkers agree on fresh random settings of 1 to 8
+  # robots and up to 8 tasks (the long runs: docs/validation.md).
+  set(MTMR_CROSSVAL_CASES 20000 CACHE STRING "settings of the crossval_agreement test")
+  add_test(NAME crossval_agreement
+    COMMAND $<TARGET_FILE:mtmr> crossval --cases ${MTMR_CROSSVAL_CASES}
+            --seed ${MTMR_PROPERTY_SEED} --robots 1:8 --tasks 8 --no-numeric)
+  set_tests_properties(crossval_agreement PROPERTIES TIMEOUT 600)
 endif()

@@ -42,7 +42,9 @@ struct CheckOptions {
   // as steps (M(t1, t2, v) + C2(t1, t2) => G(v)).  Default true.  false is
   // faster with many targets but misses such derivations: the cross-
   // validation run found 992 disagreements in 100,000 settings with false
-  // (docs/validation.md).
+  // (docs/validation.md).  With false and kRuleClosure the intersection test
+  // under-infers and reports false incompatibilities: the rule basis reaches
+  // many instances only through environment facts.
   bool graph_environment_nodes = true;
 
   // How the graph checker decides whether the intersection of two footprints
@@ -57,9 +59,10 @@ struct CheckOptions {
     // paper's reading when the rule set is complete.
     kRuleClosure,
   };
-  // Default kSemantic: with the shipped two-premise rules, some
-  // intersections infer the instance only through a chain no rule of that
-  // size reaches (docs/checkers.md).
+  // Default kSemantic: it does not depend on the rule set.  With the shipped
+  // rules both tests agree with the exact checker on every setting of the
+  // cross-validation runs (docs/validation.md); with two-premise rules the
+  // rule-closure test reports false incompatibilities (docs/checkers.md).
   InferenceTest graph_inference_test = InferenceTest::kSemantic;
 
   bool IsValid(std::string* error) const;

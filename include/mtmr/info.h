@@ -115,8 +115,9 @@ struct Domain {
   int FindType(const std::string& name) const;
 };
 
-// The paper's UAV domain (G, R, C2, C3, M) with its complete rule set: the same
-// content as data/domains/uav.yaml, compiled in.
+// The paper's UAV domain (G, R, C2, C3, M) with its rule basis (49 rules, the
+// basis of every valid minimal rule with at most 3 premises over at most 5
+// variables): the same content as data/domains/uav.yaml, compiled in.
 const Domain& BuiltinUavDomain();
 
 // Loads a domain file (format: docs/domains.md).  Every rule is checked against
@@ -138,11 +139,12 @@ std::vector<Instance> InferenceClosure(const Domain& domain,
 
 // Options for DeriveRules.
 struct DeriveRulesOptions {
-  // Largest number of premises of a derived rule.  Default 2: with the UAV
-  // types, chains of two-premise rules reach every linear consequence the
-  // checkers need (docs/domains.md).
+  // Largest number of premises of a derived rule, 1 to 4.  Default 2.  Chains
+  // of two-premise rules do not reach every dependency of the uav types; the
+  // shipped uav rules are the basis of the rules with 3 premises over 5
+  // variables (docs/checkers.md, "Which rule set the method needs").
   int max_premises = 2;
-  // Largest number of distinct variables in a rule.  Default 4.
+  // Largest number of distinct variables in a rule, 1 to 8.  Default 4.
   int max_variables = 4;
 };
 
