@@ -65,7 +65,7 @@ std::optional<Domain> DomainOrBuiltin(const std::string& domain_file) {
 
 // Prints a domain file with the complete derived rule list.
 int RunRulesDerive(const std::string& domain_file, int max_premises, int max_variables,
-                   bool reduce) {
+                   int max_size, bool reduce) {
   const std::optional<Domain> loaded = DomainOrBuiltin(domain_file);
   if (!loaded) return 2;
   const Domain& domain = *loaded;
@@ -73,6 +73,7 @@ int RunRulesDerive(const std::string& domain_file, int max_premises, int max_var
   DeriveRulesOptions options;
   options.max_premises = max_premises;
   options.max_variables = max_variables;
+  options.max_size = max_size;
   std::vector<Rule> rules = DeriveRules(domain.types, options);
   const size_t derived = rules.size();
   if (reduce) rules = ReduceRules(domain.types, rules);
@@ -81,10 +82,13 @@ int RunRulesDerive(const std::string& domain_file, int max_premises, int max_var
   if (!domain_file.empty()) os << " --domain " << domain_file;
   if (max_premises != 2) os << " --max-premises " << max_premises;
   if (max_variables != 4) os << " --max-variables " << max_variables;
+  if (max_size > 0) os << " --max-size " << max_size;
   if (reduce) os << " --reduce";
   os << "` from the types of " << source << ":\n"
      << "# every valid, minimal inference with at most " << max_premises << " premises over at most "
-     << max_variables << " variables\n# under the linear semantics (docs/domains.md)";
+     << max_variables << " variables";
+  if (max_size > 0) os << ",\n# at most " << max_size << " premises and variables together";
+  os << "\n# under the linear semantics (docs/domains.md)";
   if (reduce)
     os << ",\n# less each rule that the rules before it already derive (" << derived
        << " rules reduced to " << rules.size() << ")";
@@ -140,6 +144,7 @@ int main(int argc, char** argv) {
   rules->require_subcommand(1);
   std::string derive_domain;
   int max_premises = 2, max_variables = 4;
+  int max_size = 0;
   bool reduce = false;
   CLI::App* derive = rules->add_subcommand(
       "derive", "print a domain file whose rules are every valid minimal inference");
@@ -148,10 +153,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4));
   derive->add_option("--max-variables", max_variables, "largest variable count")
       ->check(CLI::Range(1, 6));
+  derive->add_option("--max-size", max_size,
+                     "largest premise count plus variable count (default: no bound)")
+      ->check(CLI::Range(0, 12));
   derive->add_flag("--reduce", reduce,
                    "drop each rule that the rules before it already derive (same verdicts)");
   derive->callback([&] {
-    status = mtmr::RunRulesDerive(derive_domain, max_premises, max_variables, reduce);
+    status = mtmr::RunRulesDerive(derive_domain, max_premises, max_variables, max_size, reduce);
   });
   std::string list_domain;
   CLI::App* list = rules->add_subcommand("list", "load a domain (validating every rule) and list its rules");

@@ -406,6 +406,10 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
     // dependent set has a premise the others already determine, so neither
     // it nor any superset is minimal).  A conclusion lies in the premises'
     // span and in no span of all premises but one.
+    const int max_premises =
+        options.max_size > 0 ? std::min(options.max_premises, options.max_size - n)
+                             : options.max_premises;
+    if (max_premises < 1) continue;
     std::vector<int> pick;
     std::vector<internal::DenseRow> premise_rows;
     std::function<void(int)> extend = [&](int from) {
@@ -434,7 +438,7 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
           }
         }
       }
-      if (static_cast<int>(pick.size()) == options.max_premises) return;
+      if (static_cast<int>(pick.size()) == max_premises) return;
       for (size_t i = from; i < all.size(); ++i) {
         premise_rows.push_back(rows[i]);
         if (internal::Rank(premise_rows) == static_cast<int>(premise_rows.size())) {

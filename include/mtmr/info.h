@@ -146,6 +146,10 @@ struct DeriveRulesOptions {
   int max_premises = 2;
   // Largest number of distinct variables in a rule, 1 to 8.  Default 4.
   int max_variables = 4;
+  // Largest number of premises plus variables; 0 (the default) for no bound.
+  // With max_premises 4, max_variables 5 and max_size 8: rules of up to 3
+  // premises over 5 variables and of 4 premises over 4.
+  int max_size = 0;
 };
 
 // Every valid minimal rule over `types` within the limits, one per class of
