@@ -11,6 +11,9 @@ endif()
 
 option(MTMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MTMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The static libraries go into the Python extension (python/) and into
+# consumers' shared objects, so all code is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Every dependency comes from a Debian 12 package (see README.md).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -22,17 +25,34 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_package(CGAL REQUIRED)
 find_package(Ceres REQUIRED)
 
+# The Python package (python/, docs/python.md) is built for Debian's own
+# interpreter, not the first python3 on PATH (this image puts a pyenv one
+# there): Python3_EXECUTABLE defaults to /usr/bin/python3.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+    "The Python interpreter the mtmr package is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  option(MTMR_BUILD_PYTHON "Build the Python package mtmr (pybind11)" ON)
+else()
+  option(MTMR_BUILD_PYTHON "Build the Python package mtmr (pybind11)" OFF)
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(geometry)
 add_subdirectory(core)
 # Optional modules, each a folder with its own CMakeLists.txt, in dependency order.
-foreach(module realize render experiments sim lmcp validation fuzz)
+foreach(module realize render experiments sim lmcp validation fuzz python)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()
 add_subdirectory(apps)
+# The CMake package: headers, libraries, mtmrConfig.cmake (cmake/).
+include(cmake/install.cmake)
 
 if(MTMR_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 # Every core/*.cc belongs to the library (new components just add a file).
 file(GLOB MTMR_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(mtmr_core STATIC ${MTMR_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_domains.cc)
-target_include_directories(mtmr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_include_directories(mtmr_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_core
   PUBLIC PkgConfig::GMPXX
   PRIVATE mtmr_geometry yaml-cpp nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 # generation, the Fig. 1 / Fig. 2 configurations, the runner, CSV and plots.
 # The assignment rules themselves live in mtmr_core (core/assignment.cc).
 add_library(mtmr_experiments STATIC experiments.cc)
-target_include_directories(mtmr_experiments PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_include_directories(mtmr_experiments PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_experiments PUBLIC mtmr_core)
 target_compile_definitions(mtmr_experiments PRIVATE
   MTMR_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot.py")

@@ -8,7 +8,7 @@ add_library(mtmr_lmcp STATIC
   schema.cc
   tcp.cc
   xml.cc)
-target_include_directories(mtmr_lmcp PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(mtmr_lmcp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_lmcp PUBLIC mtmr_core)
 
 # The bridge (lmcp/bridge.h, `mtmr amase run`) drives AMASE with the

@@ -2,7 +2,7 @@
 # stay private; the public header speaks only mtmr types.
 add_library(mtmr_realize STATIC realize.cc model.cc)
 target_include_directories(mtmr_realize
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtmr_realize
   PUBLIC mtmr_core

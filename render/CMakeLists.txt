@@ -1,5 +1,5 @@
 # mtmr_render: SVG pictures of realizations.  No Ceres or CGAL here.
 add_library(mtmr_render STATIC svg.cc)
 target_include_directories(mtmr_render
-  PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_render PUBLIC mtmr_realize mtmr_core)

@@ -2,7 +2,7 @@
 # format, the kinematic world, the controller (tasks, assignment, realize,
 # goals), the log and the pictures.
 add_library(mtmr_sim STATIC config.cc world.cc controller.cc simulation.cc outputs.cc)
-target_include_directories(mtmr_sim PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_include_directories(mtmr_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_sim
   PUBLIC mtmr_realize mtmr_core
   PRIVATE mtmr_geometry yaml-cpp nlohmann_json::nlohmann_json)

@@ -99,6 +99,39 @@ std::string CrossvalReport::Markdown() const {
   return md.str();
 }
 
+Judgement JudgeCrossvalCase(const CrossvalOptions& options, int64_t index, Scenario* setting,
+                            Scenario* numeric) {
+  const int every = std::max(1, options.numeric_every);
+  Scenario drawn = CrossvalSetting(options.seed, index, options.draw);
+  JudgeOptions judge = options.judge;
+  judge.run_numeric = options.judge.run_numeric && index % every == 0;
+  Scenario numeric_setting;
+  if (judge.run_numeric) numeric_setting = CrossvalNumericSetting(drawn, options.seed, index);
+  const Judgement j = JudgeSetting(drawn, numeric_setting, judge);
+  if (setting) *setting = std::move(drawn);
+  if (numeric) *numeric = std::move(numeric_setting);
+  return j;
+}
+
+void AddCrossvalCase(int64_t index, const Judgement& j, CrossvalReport* report) {
+  ++report->cases;
+  ++report->combinations[j.Combination()];
+  report->exact.Add(j.exact_seconds);
+  report->graph.Add(j.graph_seconds);
+  if (j.numeric_run) report->numeric.Add(j.numeric_seconds);
+  if (j.Undecided()) ++report->undecided;
+  if (j.Disagrees()) {
+    ++report->disagreements;
+    report->disagreeing_cases.push_back(index);
+  }
+}
+
+std::string DisagreementFileText(uint64_t seed, int64_t index, const Judgement& judgement,
+                                 const Scenario& scenario) {
+  return "# mtmr crossval --seed " + std::to_string(seed) + ", case " + std::to_string(index) +
+         ": exact/graph/numeric = " + judgement.Combination() + "\n" + ScenarioToYaml(scenario);
+}
+
 CrossvalReport RunCrossval(const CrossvalOptions& options, std::ostream* progress,
                            std::string* error) {
   using Clock = std::chrono::steady_clock;
@@ -119,32 +152,18 @@ CrossvalReport RunCrossval(const CrossvalOptions& options, std::ostream* progres
       if (entry.path().extension() == ".yaml") std::filesystem::remove(entry.path(), ec);
     }
   }
-  const int every = std::max(1, options.numeric_every);
   for (int64_t i = 0; i < options.cases; ++i) {
-    const Scenario setting = CrossvalSetting(options.seed, i, options.draw);
-    JudgeOptions judge = options.judge;
-    judge.run_numeric = options.judge.run_numeric && i % every == 0;
-    Scenario numeric;
-    if (judge.run_numeric) numeric = CrossvalNumericSetting(setting, options.seed, i);
-    const Judgement j = JudgeSetting(setting, numeric, judge);
-    ++report.cases;
-    ++report.combinations[j.Combination()];
-    report.exact.Add(j.exact_seconds);
-    report.graph.Add(j.graph_seconds);
-    if (j.numeric_run) report.numeric.Add(j.numeric_seconds);
-    if (j.Undecided()) ++report.undecided;
+    Scenario setting, numeric;
+    const Judgement j = JudgeCrossvalCase(options, i, &setting, &numeric);
+    AddCrossvalCase(i, j, &report);
     if (j.Disagrees()) {
-      ++report.disagreements;
-      report.disagreeing_cases.push_back(i);
       if (!disagreement_dir.empty()) {
-        const std::string head = "# mtmr crossval --seed " + std::to_string(options.seed) +
-                                 ", case " + std::to_string(i) + ": exact/graph/numeric = " +
-                                 j.Combination() + "\n";
         const std::string base = disagreement_dir + "/case-" + std::to_string(i);
-        if (WriteFile(base + ".yaml", head + ScenarioToYaml(setting), error))
+        if (WriteFile(base + ".yaml", DisagreementFileText(options.seed, i, j, setting), error))
           report.files.push_back(base + ".yaml");
         if (j.numeric_run &&
-            WriteFile(base + "-numeric.yaml", head + ScenarioToYaml(numeric), error))
+            WriteFile(base + "-numeric.yaml", DisagreementFileText(options.seed, i, j, numeric),
+                      error))
           report.files.push_back(base + "-numeric.yaml");
       }
     }

@@ -64,6 +64,20 @@ struct CrossvalReport {
 Scenario CrossvalSetting(uint64_t seed, int64_t index, const DrawOptions& draw);
 Scenario CrossvalNumericSetting(const Scenario& setting, uint64_t seed, int64_t index);
 
+// Judges case `index` of the run `options` describes, exactly as RunCrossval
+// does (the numeric judge only on every options.numeric_every-th case).
+// Cases are independent, so a run may be split over processes and machines
+// (python/mtmr/crossval.py) and merged with AddCrossvalCase.  `setting` and
+// `numeric` (may be null) receive the case's scenarios.
+Judgement JudgeCrossvalCase(const CrossvalOptions& options, int64_t index,
+                            Scenario* setting = nullptr, Scenario* numeric = nullptr);
+// Counts case `index`'s judgement into `report` as RunCrossval does.
+void AddCrossvalCase(int64_t index, const Judgement& judgement, CrossvalReport* report);
+// The text of disagreements/case-N.yaml (N = index) for `scenario`: a comment
+// line naming the seed, the case and the combination, then its YAML.
+std::string DisagreementFileText(uint64_t seed, int64_t index, const Judgement& judgement,
+                                 const Scenario& scenario);
+
 // Runs the cross-validation.  `progress` (may be null) receives a
 // carriage-return progress line now and then.  Returns the report; files are
 // written when options.out_dir is set (errors go to *error, if not null).

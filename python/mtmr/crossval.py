@@ -1,0 +1,200 @@
+"""Cross-validation of the three judges on a dask.distributed cluster.
+
+    python3 -m mtmr.crossval --cases N --seed S [--workers K | --scheduler tcp://HOST:PORT]
+                             [--robots MIN:MAX] [--targets T] [--tasks K]
+                             [--numeric-every k] [--no-numeric] [--graph-max-nodes n]
+                             [--chunk C] [--out DIR]
+
+The same run as ``mtmr crossval`` (docs/validation.md), its cases spread over
+a Dask cluster: an existing one (``--scheduler``, started with dask-scheduler
+and dask-worker) or a LocalCluster of ``--workers`` processes.  Case i is
+drawn from (seed, i) alone and judged by the C++ code of ``mtmr crossval``
+(validation::JudgeCrossvalCase), and the results are merged in case order, so
+OUT/agreement.csv and OUT/disagreements/ are byte for byte those of ``mtmr
+crossval`` with the same options, whatever the number of workers or the chunk
+size.  OUT/agreement.md also has timings, which differ from run to run.
+
+Exit status 0 when every judge agrees, 1 on any disagreement, 2 on bad
+arguments or when an output cannot be written (as ``mtmr crossval``).
+"""
+
+import argparse
+import math
+import os
+import pathlib
+import sys
+import time
+
+from . import _mtmr
+
+__all__ = ["crossval_options", "run_cases", "run", "main"]
+
+
+def crossval_options(cases, seed=1, min_robots=1, max_robots=6, max_targets=3, max_tasks=6,
+                     numeric_every=1, run_numeric=True, max_graph_nodes=200000, command=""):
+    """The options of a run as a plain dict (what travels to the workers)."""
+    return {"cases": int(cases), "seed": int(seed), "min_robots": int(min_robots),
+            "max_robots": int(max_robots), "max_targets": int(max_targets),
+            "max_tasks": int(max_tasks), "numeric_every": int(numeric_every),
+            "run_numeric": bool(run_numeric), "max_graph_nodes": int(max_graph_nodes),
+            "command": command}
+
+
+def run_cases(options, begin, end):
+    """Judges cases [begin, end) of the run `options` (on a worker).
+
+    Returns one tuple per case: (index, exact, graph, numeric_run, numeric,
+    exact_s, graph_s, numeric_s, graph_nodes, disagreement files {name: text}).
+    Releases the GIL while it runs.
+    """
+    return _mtmr._crossval_cases(options, begin, end)
+
+
+def _chunks(cases, chunk):
+    return [(b, min(cases, b + chunk)) for b in range(0, cases, chunk)]
+
+
+def run(options, client=None, chunk=None):
+    """Runs every case, on `client` (a dask.distributed.Client) or in-process.
+
+    Returns (rows sorted by case, csv text, markdown text, disagreements,
+    undecided).  The csv does not depend on the client or the chunk size.
+    """
+    start = time.monotonic()
+    cases = options["cases"]
+    if chunk is None:
+        workers = len(client.scheduler_info()["workers"]) if client is not None else 1
+        chunk = max(1, math.ceil(cases / (8 * max(1, workers))))
+    pieces = _chunks(cases, chunk)
+    if client is None:
+        results = [run_cases(options, b, e) for b, e in pieces]
+    else:
+        futures = client.map(run_cases, [options] * len(pieces), [b for b, _ in pieces],
+                             [e for _, e in pieces], pure=False)
+        results = client.gather(futures)
+    rows = sorted((row for piece in results for row in piece), key=lambda r: r[0])
+    assert [r[0] for r in rows] == list(range(cases)), "a chunk is missing"
+    csv, md, disagreements, undecided = _mtmr._crossval_report(
+        options, rows, time.monotonic() - start)
+    return rows, csv, md, disagreements, undecided
+
+
+def _write(path, text):
+    path.write_bytes(text.encode())
+
+
+def _parse_range(text):
+    lo, _, hi = text.partition(":")
+    lo = int(lo)
+    hi = int(hi) if hi else lo
+    if not 1 <= lo <= hi <= 64:
+        raise ValueError
+    return lo, hi
+
+
+def _parser():
+    p = argparse.ArgumentParser(
+        prog="python3 -m mtmr.crossval",
+        description="cross-validate the exact, graph and numeric judges on random settings, "
+                    "on a dask.distributed cluster")
+    p.add_argument("--cases", type=int, default=1000, help="number of settings (default 1000)")
+    p.add_argument("--seed", type=int, default=1, help="seed of the draw (default 1)")
+    p.add_argument("--robots", default="1:6", help="robot count range MIN:MAX (default 1:6)")
+    p.add_argument("--targets", type=int, default=3, help="largest target count (default 3)")
+    p.add_argument("--tasks", type=int, default=6, help="largest task count (default 6)")
+    p.add_argument("--numeric-every", type=int, default=1,
+                   help="run the numeric judge on every k-th setting only (default 1)")
+    p.add_argument("--no-numeric", action="store_true", help="skip the numeric judge")
+    p.add_argument("--graph-max-nodes", type=int, default=200000,
+                   help="graph checker node limit (default 200000)")
+    p.add_argument("--out", default="", help="write agreement.csv, agreement.md, disagreements/ here")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a running dask scheduler, tcp://HOST:PORT")
+    where.add_argument("--workers", type=int, default=None,
+                       help="worker processes of a LocalCluster (default: the cores)")
+    p.add_argument("--chunk", type=int, default=None,
+                   help="cases per task (default: about 8 tasks per worker)")
+    return p
+
+
+def _command(args):
+    """The command line recorded in agreement.md, in mtmr crossval's form."""
+    c = (f"python3 -m mtmr.crossval --cases {args.cases} --seed {args.seed} --robots {args.robots}"
+         f" --targets {args.targets} --tasks {args.tasks}")
+    if args.numeric_every > 1:
+        c += f" --numeric-every {args.numeric_every}"
+    if args.no_numeric:
+        c += " --no-numeric"
+    if args.graph_max_nodes != 200000:
+        c += f" --graph-max-nodes {args.graph_max_nodes}"
+    if args.out:
+        c += f" --out {args.out}"
+    return c
+
+
+def main(argv=None):
+    args = _parser().parse_args(argv)
+    try:
+        min_robots, max_robots = _parse_range(args.robots)
+    except ValueError:
+        print(f"crossval: --robots must be MIN:MAX with 1 <= MIN <= MAX <= 64, not "
+              f"'{args.robots}'", file=sys.stderr)
+        return 2
+    if not (1 <= args.cases and 0 <= args.targets <= 50 and 1 <= args.tasks <= 100
+            and 1 <= args.numeric_every and 1 <= args.graph_max_nodes
+            and (args.workers is None or args.workers >= 1)
+            and (args.chunk is None or args.chunk >= 1)):
+        print("crossval: an option is out of range (see --help)", file=sys.stderr)
+        return 2
+    options = crossval_options(args.cases, args.seed, min_robots, max_robots, args.targets,
+                               args.tasks, args.numeric_every, not args.no_numeric,
+                               args.graph_max_nodes, _command(args))
+    out = pathlib.Path(args.out) if args.out else None
+    if out is not None:
+        try:
+            (out / "disagreements").mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            print(f"crossval: cannot create {out / 'disagreements'}: {e}", file=sys.stderr)
+            return 2
+
+    import dask.config
+    from dask.distributed import Client, LocalCluster
+    dask.config.set({"distributed.worker.daemon": False, "logging.distributed": "error"})
+    if args.scheduler:
+        client = Client(args.scheduler)
+        cluster = None
+    else:
+        cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1,
+                               threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        rows, csv, md, disagreements, _ = run(options, client, args.chunk)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+    files = []
+    if out is not None:
+        try:
+            # As mtmr crossval: a rerun replaces the previous run's disagreements.
+            for old in (out / "disagreements").glob("*.yaml"):
+                old.unlink()
+            for row in rows:
+                for name, text in sorted(row[9].items(), key=lambda f: f[0].endswith("-numeric.yaml")):
+                    path = out / "disagreements" / name
+                    _write(path, text)
+                    files.append(str(path))
+            _write(out / "agreement.csv", csv)
+            _write(out / "agreement.md", md)
+        except OSError as e:
+            print(f"crossval: cannot write {e.filename}: {e.strerror}", file=sys.stderr)
+            return 2
+    sys.stdout.write(md)
+    for f in files:
+        print("wrote", f)
+    return 0 if disagreements == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,672 @@
+// mtmr._mtmr: the pybind11 extension behind the Python package mtmr
+// (python/mtmr/__init__.py, docs/python.md).  It is a thin layer over the
+// public C++ API: each function converts plain Python values (str, float,
+// dict, list) to the C++ structs, runs the call with the GIL released, and
+// returns plain values that python/mtmr/ wraps in documented classes.
+//
+// Bad input raises mtmr.ScenarioError (python/mtmr/_errors.py) with the
+// located message of mtmr::Error, the same text the command line prints.
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mtmr/assignment.h"
+#include "mtmr/check.h"
+#include "mtmr/error.h"
+#include "mtmr/incremental.h"
+#include "mtmr/realize.h"
+#include "mtmr/scenario.h"
+#include "mtmr/simulation.h"
+#include "validation/crossval.h"
+#include "validation/setting.h"
+
+namespace py = pybind11;
+
+namespace mtmr {
+namespace {
+
+// Thrown for bad input; translated into mtmr.ScenarioError.
+struct InputError {
+  Error error;
+};
+
+[[noreturn]] void ThrowInput(const Error& error) { throw InputError{error}; }
+
+[[noreturn]] void ThrowValue(const std::string& message) { throw py::value_error(message); }
+
+Scenario ParseOrThrow(const std::string& text, const std::string& file) {
+  Error error;
+  std::optional<Scenario> scenario;
+  {
+    py::gil_scoped_release release;
+    scenario = ParseScenario(text, file, &error);
+  }
+  if (!scenario) ThrowInput(error);
+  return std::move(*scenario);
+}
+
+Scenario LoadOrThrow(const std::string& path) {
+  Error error;
+  std::optional<Scenario> scenario;
+  {
+    py::gil_scoped_release release;
+    scenario = LoadScenario(path, &error);
+  }
+  if (!scenario) ThrowInput(error);
+  return std::move(*scenario);
+}
+
+py::tuple Pair(Vec2 v) { return py::make_tuple(v.x, v.y); }
+
+Vec2 ToVec2(py::handle value, const std::string& what) {
+  py::sequence s = py::reinterpret_borrow<py::sequence>(value);
+  if (py::len(s) != 2) ThrowValue(what + ": expected 2 coordinates");
+  const Vec2 v{s[0].cast<double>(), s[1].cast<double>()};
+  if (!std::isfinite(v.x) || !std::isfinite(v.y)) ThrowValue(what + ": coordinates must be finite");
+  return v;
+}
+
+std::map<std::string, Vec2> ToPositions(const py::dict& positions, const std::string& what) {
+  std::map<std::string, Vec2> out;
+  for (auto [key, value] : positions) {
+    const std::string id = key.cast<std::string>();
+    out[id] = ToVec2(value, what + "[" + id + "]");
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- scenario
+
+std::vector<std::string> RobotIds(const Scenario& s) {
+  std::vector<std::string> ids;
+  for (const Robot& r : s.robots) ids.push_back(r.id);
+  return ids;
+}
+
+std::vector<std::string> TargetIds(const Scenario& s) {
+  std::vector<std::string> ids;
+  for (const Target& t : s.targets) ids.push_back(t.id);
+  return ids;
+}
+
+// A copy of `s` with new target positions and robot starts.
+Scenario Moved(const Scenario& s, const py::dict& targets, const py::dict& robots) {
+  Scenario moved = s;
+  for (const auto& [id, p] : ToPositions(targets, "targets")) {
+    const int i = moved.FindTarget(id);
+    if (i < 0) ThrowValue("targets: no target '" + id + "' in the scenario");
+    moved.targets[i].position = p;
+  }
+  for (const auto& [id, p] : ToPositions(robots, "robots")) {
+    const int i = moved.FindRobot(id);
+    if (i < 0) ThrowValue("robots: no robot '" + id + "' in the scenario");
+    moved.robots[i].start = p;
+  }
+  return moved;
+}
+
+std::vector<std::string> ConstraintTexts(const Task& task) {
+  std::vector<std::string> texts;
+  for (const Constraint& c : task.constraints) texts.push_back(c.instance.ToString());
+  return texts;
+}
+
+// ------------------------------------------------------------------- check
+
+CheckOptions MakeCheckOptions(const std::string& method, int max_graph_levels,
+                              int max_graph_nodes, bool graph_environment_nodes,
+                              const std::string& graph_inference_test) {
+  CheckOptions options;
+  const std::optional<CheckMethod> parsed = ParseCheckMethod(method);
+  if (!parsed) ThrowValue("method must be 'exact', 'graph' or 'both', not '" + method + "'");
+  options.method = *parsed;
+  options.max_graph_levels = max_graph_levels;
+  options.max_graph_nodes = max_graph_nodes;
+  options.graph_environment_nodes = graph_environment_nodes;
+  if (graph_inference_test == "semantic") {
+    options.graph_inference_test = CheckOptions::InferenceTest::kSemantic;
+  } else if (graph_inference_test == "rule_closure") {
+    options.graph_inference_test = CheckOptions::InferenceTest::kRuleClosure;
+  } else {
+    ThrowValue("graph_inference_test must be 'semantic' or 'rule_closure', not '" +
+               graph_inference_test + "'");
+  }
+  std::string problem;
+  if (!options.IsValid(&problem)) ThrowValue(problem);
+  return options;
+}
+
+// (the JSON document of `mtmr check --json`, the brief report)
+py::tuple RunCheck(const Scenario& scenario, const std::string& method, int max_graph_levels,
+                   int max_graph_nodes, bool graph_environment_nodes,
+                   const std::string& graph_inference_test) {
+  const CheckOptions options = MakeCheckOptions(method, max_graph_levels, max_graph_nodes,
+                                                graph_environment_nodes, graph_inference_test);
+  std::string json, brief;
+  {
+    py::gil_scoped_release release;
+    const CheckResult result = Check(scenario, options);
+    json = result.ToJson(scenario);
+    brief = result.BriefReport(scenario);
+  }
+  return py::make_tuple(json, brief);
+}
+
+// The bare C++ call, for the overhead benchmark (benchmarks/python/).
+double TimeCheck(const Scenario& scenario, int repetitions) {
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  bool compatible = true;
+  for (int i = 0; i < repetitions; ++i) compatible &= Check(scenario, CheckOptions{}).compatible();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return compatible ? seconds : seconds;  // (compatible read so the call is kept)
+}
+
+// ------------------------------------------------------------- incremental
+
+// The checker with the scenario whose domain and entities it refers to.
+class PyIncrementalChecker {
+ public:
+  explicit PyIncrementalChecker(const Scenario& scenario)
+      : scenario_(std::make_unique<Scenario>(scenario)), checker_(*scenario_) {}
+
+  bool CanAdd(const Task& task) {
+    Validate(task);
+    py::gil_scoped_release release;
+    return checker_.CanAdd(task);
+  }
+  int Add(const Task& task) {
+    Validate(task);
+    py::gil_scoped_release release;
+    const int handle = checker_.Add(task);
+    handles_.push_back(handle);
+    return handle;
+  }
+  void Remove(int handle) {
+    auto it = std::find(handles_.begin(), handles_.end(), handle);
+    if (it == handles_.end()) ThrowValue("no task with handle " + std::to_string(handle) + " is held");
+    handles_.erase(it);
+    py::gil_scoped_release release;
+    checker_.Remove(handle);
+  }
+  bool compatible() const { return checker_.compatible(); }
+  int size() const { return checker_.size(); }
+  const Scenario& scenario() const { return *scenario_; }
+
+ private:
+  // IncrementalChecker asserts well-formed instances over known entities: a
+  // task from another scenario is checked here and refused with ValueError.
+  void Validate(const Task& task) const {
+    for (const Constraint& c : task.constraints) {
+      const InfoType* type = nullptr;
+      for (const InfoType& t : scenario_->domain.types) {
+        if (t.name == c.instance.type) type = &t;
+      }
+      if (!type || type->arity() != static_cast<int>(c.instance.referents.size())) {
+        ThrowValue("task '" + task.id + "': " + c.instance.ToString() +
+                   " is not an instance of the scenario's domain");
+      }
+      for (const std::string& id : c.instance.referents) {
+        if (scenario_->FindRobot(id) < 0 && scenario_->FindTarget(id) < 0) {
+          ThrowValue("task '" + task.id + "': '" + id + "' is not a robot or target of the scenario");
+        }
+      }
+    }
+  }
+
+  std::unique_ptr<Scenario> scenario_;  // Owns the domain the checker refers to.
+  IncrementalChecker checker_;
+  std::vector<int> handles_;
+};
+
+// ----------------------------------------------------------------- realize
+
+RealizeOptions MakeRealizeOptions(const py::dict& fields) {
+  RealizeOptions o;
+  for (auto [key, value] : fields) {
+    const std::string name = key.cast<std::string>();
+    if (name == "movement_weight") o.movement_weight = value.cast<double>();
+    else if (name == "feasibility_tolerance") o.feasibility_tolerance = value.cast<double>();
+    else if (name == "value_tolerance") o.value_tolerance = value.cast<double>();
+    else if (name == "solve_margin") o.solve_margin = value.cast<double>();
+    else if (name == "default_centroid_tolerance") o.default_centroid_tolerance = value.cast<double>();
+    else if (name == "max_starts") o.max_starts = value.cast<int>();
+    else if (name == "movement_iterations") o.movement_iterations = value.cast<int>();
+    else if (name == "max_iterations") o.max_iterations = value.cast<int>();
+    else if (name == "separation_cutoff") o.separation_cutoff = value.cast<double>();
+    else if (name == "max_pair_rounds") o.max_pair_rounds = value.cast<int>();
+    else if (name == "dense_robot_limit") o.dense_robot_limit = value.cast<int>();
+    else if (name == "num_threads") o.num_threads = value.cast<int>();
+    else if (name == "max_seconds") o.max_seconds = value.cast<double>();
+    else if (name == "symbolic_cross_check") o.symbolic_cross_check = value.cast<bool>();
+    else if (name == "initial_positions") {
+      if (!value.is_none()) {
+        o.initial_positions =
+            ToPositions(py::reinterpret_borrow<py::dict>(value), "initial_positions");
+      }
+    } else {
+      throw py::type_error("realize() got an unexpected option '" + name + "'");
+    }
+  }
+  std::string problem;
+  if (!o.IsValid(&problem)) ThrowValue(problem);
+  return o;
+}
+
+py::dict RealizeOptionDefaults() {
+  const RealizeOptions o;
+  py::dict d;
+  d["movement_weight"] = o.movement_weight;
+  d["feasibility_tolerance"] = o.feasibility_tolerance;
+  d["value_tolerance"] = o.value_tolerance;
+  d["solve_margin"] = o.solve_margin;
+  d["default_centroid_tolerance"] = o.default_centroid_tolerance;
+  d["max_starts"] = o.max_starts;
+  d["movement_iterations"] = o.movement_iterations;
+  d["max_iterations"] = o.max_iterations;
+  d["separation_cutoff"] = o.separation_cutoff;
+  d["max_pair_rounds"] = o.max_pair_rounds;
+  d["dense_robot_limit"] = o.dense_robot_limit;
+  d["num_threads"] = o.num_threads;
+  d["max_seconds"] = o.max_seconds;
+  d["symbolic_cross_check"] = o.symbolic_cross_check;
+  return d;
+}
+
+py::dict RealizationDict(const Realization& r, const RealizeSummary& summary) {
+  py::dict d;
+  d["status"] = RealizeStatusName(r.status);
+  d["realized"] = r.realized();
+  d["reason"] = r.reason;
+  py::dict positions;
+  for (const auto& [id, p] : r.positions) positions[py::str(id)] = Pair(p);
+  d["positions"] = positions;
+  py::list constraints;
+  for (const ConstraintReport& c : r.constraints) {
+    constraints.append(py::make_tuple(c.task, c.kind, c.margin, c.satisfied, c.detail));
+  }
+  d["constraints"] = constraints;
+  d["violated"] = r.ViolatedConstraints();
+  d["symbolic"] = r.symbolic ? py::object(py::str(VerdictName(*r.symbolic))) : py::object(py::none());
+  d["cross_check"] = CrossCheckName(r.cross_check);
+  d["cross_check_detail"] = r.cross_check_detail;
+  py::dict s;
+  s["starts_tried"] = summary.starts_tried;
+  s["solves"] = summary.solves;
+  s["iterations"] = summary.iterations;
+  s["residual_blocks"] = summary.residual_blocks;
+  s["separation_pairs"] = summary.separation_pairs;
+  s["initial_cost"] = summary.initial_cost;
+  s["final_cost"] = summary.final_cost;
+  s["seconds"] = summary.seconds;
+  s["linear_solver"] = summary.linear_solver;
+  s["termination_message"] = summary.termination_message;
+  d["summary"] = s;
+  return d;
+}
+
+py::dict RunRealize(const Scenario& scenario, const py::dict& fields) {
+  const RealizeOptions options = MakeRealizeOptions(fields);
+  Realization r;
+  RealizeSummary summary;
+  {
+    py::gil_scoped_release release;
+    r = Realize(scenario, options, &summary);
+  }
+  if (r.status == RealizeStatus::kInvalidInput) ThrowInput(r.error);
+  return RealizationDict(r, summary);
+}
+
+// The bare C++ call, for the overhead benchmark: seconds for `repetitions`.
+double TimeRealize(const Scenario& scenario, const py::dict& fields, int repetitions) {
+  const RealizeOptions options = MakeRealizeOptions(fields);
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < repetitions; ++i) Realize(scenario, options, nullptr);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// -------------------------------------------------------------- assignment
+
+TaskOffer ToOffer(const py::dict& d) {
+  TaskOffer offer;
+  offer.id = d["id"].cast<std::string>();
+  const std::string kind = d["kind"].cast<std::string>();
+  if (kind == "monitoring") offer.kind = OfferKind::kMonitoring;
+  else if (kind == "centroid") offer.kind = OfferKind::kCentroid;
+  else ThrowValue("offer '" + offer.id + "': kind must be 'monitoring' or 'centroid', not '" + kind + "'");
+  offer.coalition_size = d.contains("coalition_size") ? d["coalition_size"].cast<int>()
+                                                      : (offer.kind == OfferKind::kMonitoring ? 1 : 2);
+  if (d.contains("target") && !d["target"].is_none()) offer.target = d["target"].cast<std::string>();
+  if (d.contains("range") && !d["range"].is_none()) offer.range = d["range"].cast<double>();
+  if (d.contains("line_of_sight")) offer.line_of_sight = d["line_of_sight"].cast<bool>();
+  if (d.contains("at") && !d["at"].is_none()) offer.at_point = ToVec2(d["at"], "offer " + offer.id + ": at");
+  if (d.contains("tolerance") && !d["tolerance"].is_none()) offer.tolerance = d["tolerance"].cast<double>();
+  std::string problem;
+  if (!offer.IsValid(&problem)) ThrowValue("offer '" + offer.id + "': " + problem);
+  return offer;
+}
+
+py::dict RunAssign(const std::vector<std::string>& robots, const std::vector<std::string>& targets,
+                   const py::list& offer_dicts, const std::string& rule, const std::string& test,
+                   const std::string& preference, int max_candidates, int64_t max_optimal_nodes,
+                   const py::object& custom_test) {
+  Team team = MakeTeam(robots);
+  for (const std::string& id : targets) team.targets.push_back(Target{id, std::nullopt, {}});
+  std::vector<TaskOffer> offers;
+  for (py::handle d : offer_dicts) offers.push_back(ToOffer(py::reinterpret_borrow<py::dict>(d)));
+  AddTargets(offers, &team);
+  std::string problem;
+  if (!team.IsValid(&problem)) ThrowValue(problem);
+  {
+    std::vector<std::string> ids;
+    for (const TaskOffer& o : offers) {
+      if (std::find(ids.begin(), ids.end(), o.id) != ids.end()) ThrowValue("offer id '" + o.id + "' is used twice");
+      ids.push_back(o.id);
+    }
+  }
+  AssignmentOptions options;
+  const std::optional<AssignmentRule> parsed_rule = ParseAssignmentRule(rule);
+  if (!parsed_rule) ThrowValue("rule must be 'baseline', 'synergy' or 'optimal', not '" + rule + "'");
+  options.rule = *parsed_rule;
+  if (test == "exact") options.test = SettingTest::kExact;
+  else if (test == "graph") options.test = SettingTest::kGraph;
+  else if (test == "custom") options.test = SettingTest::kCustom;
+  else ThrowValue("test must be 'exact', 'graph' or 'custom', not '" + test + "'");
+  const std::optional<CoalitionPreference> parsed_preference = ParseCoalitionPreference(preference);
+  if (!parsed_preference) ThrowValue("unknown preference '" + preference + "'");
+  options.preference = *parsed_preference;
+  options.max_candidates = max_candidates;
+  options.max_optimal_nodes = max_optimal_nodes;
+  if (options.test == SettingTest::kCustom) {
+    if (custom_test.is_none()) ThrowValue("test='custom' needs custom_test, a callable");
+    py::object callable = custom_test;
+    // Called with the GIL released around it: take it back for the call.
+    options.custom_test = [callable](const Scenario& setting) {
+      py::gil_scoped_acquire acquire;
+      return callable(setting).cast<bool>();
+    };
+  }
+  if (!options.IsValid(&problem)) ThrowValue(problem);
+  AssignmentResult result;
+  AssignmentSummary summary;
+  {
+    py::gil_scoped_release release;
+    result = Assign(team, offers, options, &summary);
+  }
+  py::dict d;
+  py::list decisions;
+  for (const OfferDecision& decision : result.decisions) {
+    std::vector<std::string> coalition;
+    for (int i : decision.coalition) coalition.push_back(team.robots[i].id);
+    py::dict one;
+    one["offer"] = offers[decision.offer].id;
+    one["accepted"] = decision.accepted;
+    one["coalition"] = coalition;
+    decisions.append(one);
+  }
+  d["decisions"] = decisions;
+  d["assigned"] = result.assigned();
+  d["loads"] = result.Loads(team.size());
+  d["setting_tests"] = summary.setting_tests;
+  d["proven_optimal"] = summary.proven_optimal;
+  d["setting"] = MakeSetting(team, offers, result);
+  return d;
+}
+
+// -------------------------------------------------------------- simulation
+
+py::dict RunSimulate(const std::string& path, double seconds, const std::string& out_dir) {
+  Error error;
+  std::optional<sim::SimulationConfig> config;
+  {
+    py::gil_scoped_release release;
+    config = sim::LoadSimulationConfig(path, &error);
+  }
+  if (!config) ThrowInput(error);
+  sim::SimulationOptions options;
+  options.seconds = seconds;
+  std::string problem;
+  if (!options.IsValid(&problem)) ThrowValue(problem);
+  sim::SimulationResult result;
+  std::vector<std::string> notes;
+  bool written = true;
+  {
+    py::gil_scoped_release release;
+    result = sim::RunSimulation(*config, options);
+    if (!out_dir.empty()) {
+      written = sim::WriteOutputs(*config, result, out_dir, sim::OutputOptions{}, &notes, &problem);
+    }
+  }
+  if (!written) throw py::value_error(out_dir + ": " + problem);
+  py::dict d;
+  std::vector<std::string> ticks;
+  for (const sim::TickRecord& t : result.ticks) ticks.push_back(sim::TickToJson(t));
+  d["ticks"] = ticks;
+  const sim::SimulationMetrics& m = result.metrics;
+  py::dict metrics;
+  metrics["ticks"] = m.ticks;
+  metrics["intruder_ticks"] = m.intruder_ticks;
+  metrics["multitask_ticks"] = m.multitask_ticks;
+  metrics["multitaskers"] = m.multitaskers;
+  metrics["escort_ticks"] = m.escort_ticks;
+  metrics["escort_hold_ticks"] = m.escort_hold_ticks;
+  metrics["relay_ticks"] = m.relay_ticks;
+  metrics["relay_hold_ticks"] = m.relay_hold_ticks;
+  metrics["min_separation_margin"] = m.min_separation_margin;
+  metrics["not_realized_ticks"] = m.not_realized_ticks;
+  metrics["multitask_fraction"] = m.multitask_fraction();
+  metrics["escort_fraction"] = m.escort_fraction();
+  metrics["relay_fraction"] = m.relay_fraction();
+  d["metrics"] = metrics;
+  d["notes"] = notes;
+  return d;
+}
+
+// ---------------------------------------------------------------- crossval
+
+validation::CrossvalOptions MakeCrossvalOptions(const py::dict& d) {
+  validation::CrossvalOptions o;
+  o.cases = d["cases"].cast<int64_t>();
+  o.seed = d["seed"].cast<uint64_t>();
+  o.draw.min_robots = d["min_robots"].cast<int>();
+  o.draw.max_robots = d["max_robots"].cast<int>();
+  o.draw.max_targets = d["max_targets"].cast<int>();
+  o.draw.max_tasks = d["max_tasks"].cast<int>();
+  o.numeric_every = d["numeric_every"].cast<int>();
+  o.judge.run_numeric = d["run_numeric"].cast<bool>();
+  o.judge.max_graph_nodes = d["max_graph_nodes"].cast<int>();
+  o.command = d["command"].cast<std::string>();
+  if (o.cases < 1 || o.draw.min_robots < 1 || o.draw.min_robots > o.draw.max_robots ||
+      o.draw.max_robots > 64 || o.draw.max_targets < 0 || o.draw.max_tasks < 1 ||
+      o.numeric_every < 1 || o.judge.max_graph_nodes < 1) {
+    ThrowValue("invalid cross-validation options");
+  }
+  return o;
+}
+
+// One tuple per case of [begin, end): (index, exact, graph, numeric_run,
+// numeric, exact_s, graph_s, numeric_s, graph_nodes, files), the verdicts as
+// ints and files the disagreement files {name: text} (empty when agreeing).
+py::list CrossvalCases(const py::dict& fields, int64_t begin, int64_t end) {
+  const validation::CrossvalOptions options = MakeCrossvalOptions(fields);
+  struct Row {
+    int64_t index;
+    validation::Judgement j;
+    std::vector<std::pair<std::string, std::string>> files;
+  };
+  std::vector<Row> rows;
+  {
+    py::gil_scoped_release release;
+    for (int64_t i = begin; i < end; ++i) {
+      Scenario setting, numeric;
+      Row row{i, validation::JudgeCrossvalCase(options, i, &setting, &numeric), {}};
+      if (row.j.Disagrees()) {
+        const std::string base = "case-" + std::to_string(i);
+        row.files.emplace_back(base + ".yaml",
+                               validation::DisagreementFileText(options.seed, i, row.j, setting));
+        if (row.j.numeric_run) {
+          row.files.emplace_back(base + "-numeric.yaml",
+                                 validation::DisagreementFileText(options.seed, i, row.j, numeric));
+        }
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  py::list out;
+  for (const Row& r : rows) {
+    py::dict files;
+    for (const auto& [name, text] : r.files) files[py::str(name)] = text;
+    out.append(py::make_tuple(r.index, static_cast<int>(r.j.exact), static_cast<int>(r.j.graph),
+                              r.j.numeric_run, static_cast<int>(r.j.numeric), r.j.exact_seconds,
+                              r.j.graph_seconds, r.j.numeric_seconds, r.j.graph_nodes, files));
+  }
+  return out;
+}
+
+// (agreement.csv, agreement.md, disagreements, undecided) of the cases, merged
+// in index order exactly as RunCrossval merges them.
+py::tuple CrossvalReportTexts(const py::dict& fields, const py::list& cases, double wall_seconds) {
+  validation::CrossvalReport report;
+  report.options = MakeCrossvalOptions(fields);
+  for (py::handle h : cases) {
+    const py::tuple t = py::reinterpret_borrow<py::tuple>(h);
+    validation::Judgement j;
+    j.exact = static_cast<Verdict>(t[1].cast<int>());
+    j.graph = static_cast<Verdict>(t[2].cast<int>());
+    j.numeric_run = t[3].cast<bool>();
+    j.numeric = static_cast<RealizeStatus>(t[4].cast<int>());
+    j.exact_seconds = t[5].cast<double>();
+    j.graph_seconds = t[6].cast<double>();
+    j.numeric_seconds = t[7].cast<double>();
+    j.graph_nodes = t[8].cast<int>();
+    validation::AddCrossvalCase(t[0].cast<int64_t>(), j, &report);
+  }
+  report.wall_seconds = wall_seconds;
+  return py::make_tuple(report.Csv(), report.Markdown(), report.disagreements, report.undecided);
+}
+
+}  // namespace
+}  // namespace mtmr
+
+PYBIND11_MODULE(_mtmr, m) {
+  using namespace mtmr;
+  m.doc() = "The C++ core of the mtmr package (use the package mtmr, not this module).";
+
+  // Bad input -> mtmr.ScenarioError(message, file, line, column).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object cls = py::module_::import("mtmr._errors").attr("ScenarioError");
+      py::object exception = cls(e.error.ToString(), e.error.message, e.error.location.file,
+                                 e.error.location.line, e.error.location.column);
+      PyErr_SetObject(cls.ptr(), exception.ptr());
+    }
+  });
+
+  py::class_<Task>(m, "Task", "One task of a scenario and its coalition (read-only).")
+      .def_readonly("id", &Task::id, "The task's id (given, or \"task N\").")
+      .def_property_readonly("type", [](const Task& t) { return std::string(TaskTypeName(t.type)); },
+                             "\"monitor\", \"centroid\", \"relay\" or \"raw\".")
+      .def_property_readonly("constraints", &ConstraintTexts,
+                             "Its information instances in the paper's notation, e.g. \"R(v1, t1)\".")
+      .def_property_readonly("robots", [](const Task& t) { return t.robots; },
+                             "Typed tasks: the robots (monitor, relay: the one robot; centroid: the coalition).")
+      .def_property_readonly("line", [](const Task& t) { return t.location.line; },
+                             "Line of the task in its file (0 when unknown).")
+      .def("__repr__", [](const Task& t) {
+        std::string s = "Task(id=" + py::repr(py::str(t.id)).cast<std::string>() + ", type='" +
+                        TaskTypeName(t.type) + "', constraints=[";
+        for (size_t i = 0; i < t.constraints.size(); ++i) {
+          s += (i ? ", '" : "'") + t.constraints[i].instance.ToString() + "'";
+        }
+        return s + "])";
+      });
+
+  py::class_<Scenario>(m, "Scenario")
+      .def_static("_parse", &ParseOrThrow, py::arg("text"), py::arg("file"))
+      .def_static("_load", &LoadOrThrow, py::arg("path"))
+      .def_readonly("file", &Scenario::file)
+      .def_property_readonly("robot_ids", &RobotIds)
+      .def_property_readonly("target_ids", &TargetIds)
+      .def_property_readonly("tasks", [](const Scenario& s) { return s.tasks; })
+      .def_property_readonly("obstacle_ids", [](const Scenario& s) {
+        std::vector<std::string> ids;
+        for (const Obstacle& o : s.obstacles) ids.push_back(o.id);
+        return ids;
+      })
+      .def_property_readonly("robot_starts", [](const Scenario& s) {
+        py::dict d;
+        for (const Robot& r : s.robots) {
+          if (r.start) d[py::str(r.id)] = Pair(*r.start);
+        }
+        return d;
+      })
+      .def_property_readonly("target_positions", [](const Scenario& s) {
+        py::dict d;
+        for (const Target& t : s.targets) {
+          if (t.position) d[py::str(t.id)] = Pair(*t.position);
+        }
+        return d;
+      })
+      .def("_to_yaml", &ScenarioToYaml)
+      .def("_moved", &Moved, py::arg("targets"), py::arg("robots"))
+      .def("__copy__", [](const Scenario& s) { return Scenario(s); })
+      .def("__deepcopy__", [](const Scenario& s, py::dict) { return Scenario(s); });
+
+  m.def("_check", &RunCheck, py::arg("scenario"), py::arg("method"), py::arg("max_graph_levels"),
+        py::arg("max_graph_nodes"), py::arg("graph_environment_nodes"),
+        py::arg("graph_inference_test"));
+  m.def("_check_option_defaults", [] {
+    const CheckOptions o;
+    py::dict d;
+    d["method"] = CheckMethodName(o.method);
+    d["max_graph_levels"] = o.max_graph_levels;
+    d["max_graph_nodes"] = o.max_graph_nodes;
+    d["graph_environment_nodes"] = o.graph_environment_nodes;
+    d["graph_inference_test"] =
+        o.graph_inference_test == CheckOptions::InferenceTest::kSemantic ? "semantic" : "rule_closure";
+    return d;
+  });
+  m.def("_time_check", &TimeCheck, py::arg("scenario"), py::arg("repetitions"));
+
+  py::class_<PyIncrementalChecker>(m, "_IncrementalChecker")
+      .def(py::init<const Scenario&>(), py::arg("scenario"))
+      .def("can_add", &PyIncrementalChecker::CanAdd, py::arg("task"))
+      .def("add", &PyIncrementalChecker::Add, py::arg("task"))
+      .def("remove", &PyIncrementalChecker::Remove, py::arg("handle"))
+      .def_property_readonly("compatible", &PyIncrementalChecker::compatible)
+      .def("__len__", &PyIncrementalChecker::size)
+      .def_property_readonly("scenario", &PyIncrementalChecker::scenario,
+                             py::return_value_policy::copy);
+
+  m.def("_realize", &RunRealize, py::arg("scenario"), py::arg("options"));
+  m.def("_realize_option_defaults", &RealizeOptionDefaults);
+  m.def("_time_realize", &TimeRealize, py::arg("scenario"), py::arg("options"),
+        py::arg("repetitions"));
+  m.def("_assign", &RunAssign, py::arg("robots"), py::arg("targets"), py::arg("offers"),
+        py::arg("rule"), py::arg("test"), py::arg("preference"), py::arg("max_candidates"),
+        py::arg("max_optimal_nodes"), py::arg("custom_test"));
+  m.def("_simulate", &RunSimulate, py::arg("path"), py::arg("seconds"), py::arg("out_dir"));
+  m.def("_crossval_cases", &CrossvalCases, py::arg("options"), py::arg("begin"), py::arg("end"));
+  m.def("_crossval_report", &CrossvalReportTexts, py::arg("options"), py::arg("cases"),
+        py::arg("wall_seconds"));
+  m.def("_verdict_names", [] {
+    return std::vector<std::string>{VerdictName(Verdict::kCompatible),
+                                    VerdictName(Verdict::kIncompatible),
+                                    VerdictName(Verdict::kLimitReached)};
+  });
+}
