@@ -2,14 +2,15 @@
 # mtmr._mtmr plus the pure-Python modules of python/mtmr/, assembled in
 # build/python/mtmr so that `PYTHONPATH=build/python /usr/bin/python3 -c
 # "import mtmr"` works in the build tree.  `cmake --install` puts the package
-# into MTMR_PYTHON_INSTALL_DIR under the prefix: lib/python3/dist-packages,
-# which Debian's python3 searches for the prefix /usr/local (the default).
+# into MTMR_PYTHON_INSTALL_DIR under the prefix: lib/python3.X/dist-packages,
+# which Debian's python3.X searches for the prefix /usr/local (the default).
 if(NOT MTMR_BUILD_PYTHON OR NOT TARGET mtmr_validation OR NOT TARGET mtmr_sim)
   return()
 endif()
 
 set(MTMR_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
-set(MTMR_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+set(MTMR_PYTHON_INSTALL_DIR
+    lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
     "Where the Python package mtmr is installed, relative to the prefix")
 
 pybind11_add_module(mtmr_python MODULE mtmr_module.cc)

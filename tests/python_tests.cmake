@@ -16,6 +16,6 @@ if(TARGET mtmr_python)
   endforeach()
   add_test(NAME python_install_test
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.sh ${PROJECT_BINARY_DIR}
-            ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
+            ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE} ${MTMR_PYTHON_INSTALL_DIR})
   set_tests_properties(python_install_test PROPERTIES TIMEOUT 300)
 endif()

@@ -136,7 +136,7 @@ class CheckResult:
 
     Attributes:
         compatible: True when the tasks' constraints can all hold together.
-        verdict: "compatible", "incompatible" or "limit_reached" (graph).
+        verdict: "compatible", "incompatible" or "limit reached" (graph).
         method: "exact", "graph" or "both".
         conflicting_tasks: ids of the tasks in the witness, in file order.
         witness: the deciding witness, or None when compatible.  Exact: a
@@ -305,14 +305,17 @@ class Realization:
         return self.realized
 
     def to_dict(self) -> dict:
-        """Plain values (positions as [x, y] lists), JSON-serialisable."""
+        """Plain values (positions as [x, y] lists), JSON-serialisable.
+
+        Deterministic: the summary leaves out the wall time ("seconds").
+        """
         return {
             "status": self.status, "realized": self.realized, "reason": self.reason,
             "positions": {k: [float(p[0]), float(p[1])] for k, p in self.positions.items()},
             "constraints": [c.to_dict() for c in self.constraints],
             "violated": list(self.violated), "symbolic": self.symbolic,
             "cross_check": self.cross_check, "cross_check_detail": self.cross_check_detail,
-            "summary": dict(self.summary),
+            "summary": {k: v for k, v in self.summary.items() if k != "seconds"},
         }
 
     def __repr__(self) -> str:

@@ -1,0 +1,154 @@
+"""realize(): the CLI's positions and reports; realized answers re-check."""
+import ast
+import inspect
+import math
+import pathlib
+
+import hypothesis
+import hypothesis.strategies as st
+import numpy as np
+import pytest
+
+import mtmr
+from mtmr import _mtmr
+from mtmr.verify import all_hold, verify
+from conftest import PLAIN_SCENARIOS, SOURCE_DIR, cli_json, run_cli
+
+
+def cli_like(r):
+    """Realization -> the fields of `mtmr realize --json`."""
+    d = r.to_dict()
+    return {
+        "status": d["status"], "realized": d["realized"], "reason": d["reason"],
+        "positions": d["positions"],
+        "constraints": [{"task": c["task"], "kind": c["kind"], "satisfied": c["holds"],
+                         "margin": c["margin"], "detail": c["detail"]} for c in d["constraints"]],
+        "violated": d["violated"],
+        "symbolic": {"verdict": d["symbolic"], "cross_check": d["cross_check"],
+                     "detail": d["cross_check_detail"]},
+        "summary": {k: d["summary"][k] for k in
+                    ("starts_tried", "solves", "iterations", "final_cost", "linear_solver")},
+    }
+
+
+def from_cli(doc):
+    doc = dict(doc)
+    doc["symbolic"] = {k: v for k, v in doc["symbolic"].items() if k != "compatible"}
+    return doc
+
+
+@pytest.mark.parametrize("path", PLAIN_SCENARIOS, ids=lambda p: p.name)
+def test_realize_gives_the_cli_positions_and_reports(path):
+    status, _, err = run_cli("realize", path, "--json")
+    if status == 2:   # fig1.yaml gives no positions: the same error both ways
+        with pytest.raises(mtmr.ScenarioError) as info:
+            mtmr.realize(mtmr.load_scenario(path))
+        assert str(info.value) == err.strip() and info.value.line > 0
+        return
+    r = mtmr.realize(mtmr.load_scenario(path))
+    assert cli_like(r) == from_cli(cli_json("realize", path, "--json"))
+    for p in r.positions.values():
+        assert isinstance(p, np.ndarray) and p.shape == (2,)
+
+
+def test_fig1_obstacle_is_realized_and_re_checks_independently():
+    s = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1_obstacle.yaml")
+    r = mtmr.realize(s, max_starts=4)
+    assert r.realized and r.status == "realized" and bool(r)
+    assert r.violated == [] and all(c.holds for c in r.constraints)
+    assert {c.kind for c in r.constraints} >= {"centroid", "range", "sight", "clearance"}
+    assert all_hold(s, r.positions)
+    # The independent re-check sees the same margins where both define one.
+    ours = {(c.task, c.kind): c.margin for c in verify(s, r.positions) if c.task}
+    for c in r.constraints:
+        if (c.task, c.kind) in ours and c.kind != "sight":
+            assert ours[(c.task, c.kind)] == pytest.approx(c.margin, abs=1e-6)
+    assert "realized" in repr(r)
+
+
+def test_realize_defaults_are_the_cpp_defaults_in_code_and_stubs():
+    defaults = _mtmr._realize_option_defaults()
+    signature = inspect.signature(mtmr.realize)
+    for name, value in defaults.items():
+        assert signature.parameters[name].default == value, name
+        assert signature.parameters[name].kind == inspect.Parameter.KEYWORD_ONLY
+    stub = ast.parse((pathlib.Path(mtmr.__file__).parent / "__init__.pyi").read_text())
+    function = next(n for n in stub.body if isinstance(n, ast.FunctionDef) and n.name == "realize")
+    stub_defaults = {a.arg: ast.literal_eval(d) for a, d in
+                     zip(function.args.kwonlyargs, function.args.kw_defaults) if d is not None}
+    assert {k: stub_defaults[k] for k in defaults} == defaults
+
+
+def test_realize_rejects_out_of_range_options():
+    s = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1.yaml")
+    with pytest.raises(ValueError, match="max_starts"):
+        mtmr.realize(s, max_starts=0)
+    with pytest.raises(ValueError):
+        mtmr.realize(s, movement_weight=-1.0)
+    with pytest.raises(TypeError):
+        mtmr.realize(s, max_start=3)
+
+
+def test_realize_needs_positions_and_says_so_as_a_scenario_error():
+    s = mtmr.Scenario.from_yaml(
+        "robots: [v1]\ntargets: [t1]\ntasks:\n  - {type: monitor, robot: v1, target: t1, range: 5}\n",
+        "nopos.yaml")
+    with pytest.raises(mtmr.ScenarioError) as info:
+        mtmr.realize(s)
+    assert info.value.file == "nopos.yaml" and "t1" in str(info.value)
+
+
+def test_warm_start_from_the_last_positions_stays_realized_and_close():
+    s = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1_obstacle.yaml")
+    first = mtmr.realize(s)
+    moved = s.moved(targets={"t1": (152.0, 101.0)}, robots=first.positions)
+    second = mtmr.realize(moved, initial_positions=first.positions)
+    assert second.realized and all_hold(moved, second.positions)
+    assert max(np.linalg.norm(second.positions[k] - first.positions[k]) for k in first.positions) < 10
+    assert mtmr.realize(moved, initial_positions=first.positions).to_dict() == second.to_dict()
+
+
+def test_infeasible_setting_is_reported_not_raised():
+    s = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [0, 0]}],
+        "targets": [{"id": "a", "position": [0, 0]}, {"id": "b", "position": [100, 0]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 1},
+                  {"type": "monitor", "robot": "v1", "target": "b", "range": 1}]})
+    r = mtmr.realize(s)
+    assert not r.realized and r.status in ("infeasible", "proven_infeasible") and r.reason
+    assert r.violated or r.status == "proven_infeasible"
+
+
+# A small random world: groups of three robots, each holding a centroid near
+# a target that one of them monitors.
+@st.composite
+def worlds(draw):
+    groups = draw(st.integers(1, 3))
+    robots, targets, tasks = [], [], []
+    for g in range(groups):
+        tx, ty = draw(st.integers(20, 80)), draw(st.integers(20, 80))
+        targets.append({"id": f"t{g}", "position": [tx, ty]})
+        ids = [f"v{3 * g + k}" for k in range(3)]
+        for k, rid in enumerate(ids):
+            robots.append({"id": rid, "start": [draw(st.integers(0, 100)), draw(st.integers(0, 100))]})
+        tasks.append({"id": f"c{g}", "type": "centroid", "robots": ids,
+                      "at": [tx + draw(st.integers(-5, 5)), ty + draw(st.integers(-5, 5))],
+                      "tolerance": 1.0})
+        tasks.append({"id": f"m{g}", "type": "monitor", "robot": ids[0], "target": f"t{g}",
+                      "range": draw(st.sampled_from([5.0, 10.0, 20.0])), "line_of_sight": False})
+    return {"workspace": {"min": [0, 0], "max": [100, 100]}, "robots": robots,
+            "targets": targets, "tasks": tasks}
+
+
+@hypothesis.given(world=worlds())
+@hypothesis.settings(max_examples=25)
+def test_a_realized_answer_re_checks_and_matches_the_cli(tmp_path_factory, world):
+    s = mtmr.Scenario.from_dict(world)
+    r = mtmr.realize(s)
+    if r.realized:
+        assert all_hold(s, r.positions), [c for c in verify(s, r.positions) if not c.holds]
+    path = tmp_path_factory.mktemp("w") / "world.yaml"
+    path.write_text(s.to_yaml())
+    assert cli_like(mtmr.realize(mtmr.load_scenario(path))) == from_cli(
+        cli_json("realize", path, "--json"))
+    assert mtmr.check(mtmr.load_scenario(path)).to_dict() == cli_json("check", path, "--json")
