@@ -385,8 +385,12 @@ py::dict RunAssign(const std::vector<std::string>& robots, const std::vector<std
   else if (test == "graph") options.test = SettingTest::kGraph;
   else if (test == "custom") options.test = SettingTest::kCustom;
   else ThrowValue("test must be 'exact', 'graph' or 'custom', not '" + test + "'");
-  const std::optional<CoalitionPreference> parsed_preference = ParseCoalitionPreference(preference);
-  if (!parsed_preference) ThrowValue("unknown preference '" + preference + "'");
+  std::string dashed = preference;  // Python spells "least_loaded", the C++ API "least-loaded".
+  std::replace(dashed.begin(), dashed.end(), '_', '-');
+  const std::optional<CoalitionPreference> parsed_preference = ParseCoalitionPreference(dashed);
+  if (!parsed_preference) {
+    ThrowValue("preference must be 'least_loaded' or 'lowest_index', not '" + preference + "'");
+  }
   options.preference = *parsed_preference;
   options.max_candidates = max_candidates;
   options.max_optimal_nodes = max_optimal_nodes;

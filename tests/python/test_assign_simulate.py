@@ -1,0 +1,72 @@
+"""assign() and simulate() from Python."""
+import pytest
+
+import mtmr
+from conftest import SOURCE_DIR, run_cli
+
+
+def test_synergy_lets_a_robot_monitor_and_join_a_centroid():
+    offers = [mtmr.centroid_offer("c1", 3), mtmr.monitoring_offer("m1", "t1")]
+    synergy = mtmr.assign(["v1", "v2", "v3"], offers)
+    assert synergy.assigned == 2
+    assert [d["accepted"] for d in synergy.decisions] == [True, True]
+    assert synergy.decisions[0]["coalition"] == ["v1", "v2", "v3"]
+    assert sum(synergy.loads.values()) == 4
+    assert mtmr.check(synergy.setting).compatible
+    baseline = mtmr.assign(["v1", "v2", "v3"], offers, rule="baseline")
+    assert baseline.assigned == 1 and not baseline.decisions[1]["accepted"]
+    assert "assigned=2" in repr(synergy) and synergy.to_dict()["assigned"] == 2
+
+
+def test_synergy_declines_what_would_make_the_setting_incompatible():
+    offers = [mtmr.monitoring_offer("m1", "t1"), mtmr.monitoring_offer("m2", "t2")]
+    result = mtmr.assign(["v1"], offers)
+    assert [d["accepted"] for d in result.decisions] == [True, False]
+    optimal = mtmr.assign(["v1"], offers, rule="optimal")
+    assert optimal.assigned == 1 and optimal.proven_optimal
+
+
+def test_a_custom_test_decides_with_the_candidate_setting():
+    seen = []
+
+    def only_two_tasks(setting):
+        seen.append(len(setting.tasks))
+        return len(setting.tasks) <= 2
+
+    offers = [mtmr.centroid_offer(f"c{i}", 2) for i in range(4)]
+    result = mtmr.assign(["v1", "v2", "v3", "v4"], offers, test="custom",
+                         custom_test=only_two_tasks)
+    assert result.assigned == 2 and seen and max(seen) >= 3
+
+
+def test_bad_offers_and_options_raise_value_error():
+    with pytest.raises(ValueError):
+        mtmr.assign(["v1"], [mtmr.centroid_offer("c1", 5)])
+    with pytest.raises(ValueError):
+        mtmr.assign(["v1"], [{"id": "x", "kind": "patrol"}])
+    with pytest.raises(ValueError):
+        mtmr.assign(["v1"], [mtmr.monitoring_offer("m", "t1")], rule="greedy")
+    with pytest.raises(ValueError):
+        mtmr.assign(["v1"], [mtmr.monitoring_offer("m", "t1")] * 2)
+    with pytest.raises(ValueError):
+        mtmr.assign(["v1"], [mtmr.centroid_offer("c", 2)], test="custom")
+
+
+def test_simulate_writes_the_cli_log(tmp_path):
+    convoy = SOURCE_DIR / "data" / "scenarios" / "convoy.yaml"
+    run_cli("simulate", convoy, "--seconds", "15", "--out", tmp_path / "cli", check_status=0)
+    result = mtmr.simulate(convoy, seconds=15)
+    assert result.log_jsonl() == (tmp_path / "cli" / "log.jsonl").read_text()
+    assert result.metrics["ticks"] == len(result.ticks) > 0
+    assert result.ticks[0]["tick"] == 0
+    assert "ticks=" in repr(result)
+
+
+def test_simulate_reports_bad_files_with_their_location(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("time_step: -1\n")
+    status, _, err = run_cli("simulate", bad)
+    assert status == 2
+    with pytest.raises(mtmr.ScenarioError) as info:
+        mtmr.simulate(bad)
+    assert str(info.value) == err.strip()
