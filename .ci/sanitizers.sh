@@ -28,17 +28,20 @@ run cmake -S . -B "$BUILD" -G Ninja \
   -DCMAKE_BUILD_TYPE=None \
   "-DCMAKE_CXX_FLAGS=-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
-  -DMTMR_BUILD_BENCHMARKS=OFF -DMTMR_BUILD_TESTS=ON -DMTMR_PROPERTY_CASES=300
+  -DMTMR_BUILD_BENCHMARKS=OFF -DMTMR_BUILD_TESTS=ON -DMTMR_PROPERTY_CASES=300 \
+  -DMTMR_BUILD_PYTHON=OFF
 if [ "${SANITIZE_ALL:-0}" = 1 ]; then
   TARGETS=""
-  EXCLUDE=""
+  # consumer_test links the installed (sanitized) libraries into a plain build.
+  EXCLUDE="consumer_test"
 else
   # The tests of the modules this CI share covers; tests of targets not built
   # appear as *_NOT_BUILT and are excluded.
   # (The mtmr binary itself is left out to keep CI within its time budget:
   # its command-line tests need it and are excluded too.)
   TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay"}
-  EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test"
+  # (consumer_test installs every target, which this share does not build.)
+  EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test|consumer_test"
 fi
 if [ -n "${CTEST_EXCLUDE:-}" ]; then
   EXCLUDE="${EXCLUDE:+$EXCLUDE|}$CTEST_EXCLUDE"

@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev libceres-dev libcgal-dev libgmp-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   librapidcheck-dev python3-matplotlib clang libclang-rt-14-dev
+  python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-yaml
+  python3-pytest python3-hypothesis python3-distributed python3-scipy python3-shapely
 )
 missing=()
 for p in "${packages[@]}"; do
