@@ -17,7 +17,7 @@ simulate, the cross-validation cases) release the GIL, so threads run them in
 parallel.
 """
 
-import dataclasses as _dataclasses
+import functools as _functools
 import json as _json
 import typing as _typing
 
@@ -248,9 +248,8 @@ class IncrementalChecker:
 _REALIZE_DEFAULTS = _mtmr._realize_option_defaults()
 
 
-@_dataclasses.dataclass(frozen=True)
-class ConstraintReport:
-    """One re-checked constraint of a Realization.
+class ConstraintReport(_typing.NamedTuple):
+    """One re-checked constraint of a Realization (a named tuple).
 
     task: the task id ("" for clearance, separation and workspace, which
     every robot has); kind: "range", "sight", "centroid", "relay_range",
@@ -266,7 +265,7 @@ class ConstraintReport:
     detail: str
 
     def to_dict(self) -> dict:
-        return _dataclasses.asdict(self)
+        return dict(self._asdict())
 
 
 class Realization:
@@ -293,8 +292,11 @@ class Realization:
         self.realized = bool(document["realized"])
         self.status = document["status"]
         self.reason = document["reason"]
-        self.positions = {k: _np.array(v, dtype=float) for k, v in document["positions"].items()}
-        self.constraints = [ConstraintReport(*c) for c in document["constraints"]]
+        positions = document["positions"]
+        # One (n, 2) array; each robot's entry is a row of it, shape (2,).
+        rows = _np.array(list(positions.values()), dtype=float).reshape(-1, 2)
+        self.positions = dict(zip(positions, rows))
+        self._constraints = document["constraints"]
         self.violated = list(document["violated"])
         self.symbolic = document["symbolic"]
         self.cross_check = document["cross_check"]
@@ -303,6 +305,12 @@ class Realization:
 
     def __bool__(self) -> bool:
         return self.realized
+
+    @_functools.cached_property
+    def constraints(self):
+        """[ConstraintReport] (made on first use)."""
+        make = ConstraintReport._make
+        return [make(c) for c in self._constraints]
 
     def to_dict(self) -> dict:
         """Plain values (positions as [x, y] lists), JSON-serialisable.

@@ -2,7 +2,7 @@
 # so that editors complete the API.  tests/python/test_stubs.py checks that
 # every public name is here and that the defaults equal the C++ ones.
 import os
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -92,13 +92,12 @@ class IncrementalChecker:
     def __len__(self) -> int: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
-class ConstraintReport:
+class ConstraintReport(NamedTuple):
     task: str
     kind: str
     margin: float
     holds: bool
     detail: str
-    def __init__(self, task: str, kind: str, margin: float, holds: bool, detail: str) -> None: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
 class Realization:
