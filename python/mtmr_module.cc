@@ -67,6 +67,9 @@ Scenario LoadOrThrow(const std::string& path) {
   return std::move(*scenario);
 }
 
+// Written by the timing functions so that the compiler keeps the calls.
+volatile int internal_sink = 0;
+
 py::tuple Pair(Vec2 v) { return py::make_tuple(v.x, v.y); }
 
 Vec2 ToVec2(py::handle value, const std::string& what) {
@@ -163,15 +166,16 @@ py::tuple RunCheck(const Scenario& scenario, const std::string& method, int max_
   return py::make_tuple(json, brief);
 }
 
-// The bare C++ call, for the overhead benchmark (benchmarks/python/).
+// The bare C++ call, for the overhead benchmark (benchmarks/python/):
+// seconds for `repetitions` calls of Check() with the default options.
 double TimeCheck(const Scenario& scenario, int repetitions) {
   py::gil_scoped_release release;
   const auto start = std::chrono::steady_clock::now();
-  bool compatible = true;
-  for (int i = 0; i < repetitions; ++i) compatible &= Check(scenario, CheckOptions{}).compatible();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return compatible ? seconds : seconds;  // (compatible read so the call is kept)
+  for (int i = 0; i < repetitions; ++i) {
+    const CheckResult result = Check(scenario, CheckOptions{});
+    internal_sink = internal_sink + (result.compatible() ? 1 : 0);  // keeps the call
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // ------------------------------------------------------------- incremental
@@ -293,11 +297,6 @@ py::dict RealizationDict(const Realization& r, const RealizeSummary& summary) {
   py::dict positions;
   for (const auto& [id, p] : r.positions) positions[py::str(id)] = Pair(p);
   d["positions"] = positions;
-  py::list constraints;
-  for (const ConstraintReport& c : r.constraints) {
-    constraints.append(py::make_tuple(c.task, c.kind, c.margin, c.satisfied, c.detail));
-  }
-  d["constraints"] = constraints;
   d["violated"] = r.ViolatedConstraints();
   d["symbolic"] = r.symbolic ? py::object(py::str(VerdictName(*r.symbolic))) : py::object(py::none());
   d["cross_check"] = CrossCheckName(r.cross_check);
@@ -317,7 +316,22 @@ py::dict RealizationDict(const Realization& r, const RealizeSummary& summary) {
   return d;
 }
 
-py::dict RunRealize(const Scenario& scenario, const py::dict& fields) {
+// The per-constraint reports of one Realization, converted to Python tuples
+// (task, kind, margin, satisfied, detail) only when asked for.
+struct ConstraintReports {
+  std::vector<ConstraintReport> reports;
+
+  py::list Tuples() const {
+    py::list out;
+    for (const ConstraintReport& c : reports) {
+      out.append(py::make_tuple(c.task, c.kind, c.margin, c.satisfied, c.detail));
+    }
+    return out;
+  }
+};
+
+// (the result's fields as a dict, its ConstraintReports)
+py::tuple RunRealize(const Scenario& scenario, const py::dict& fields) {
   const RealizeOptions options = MakeRealizeOptions(fields);
   Realization r;
   RealizeSummary summary;
@@ -326,7 +340,8 @@ py::dict RunRealize(const Scenario& scenario, const py::dict& fields) {
     r = Realize(scenario, options, &summary);
   }
   if (r.status == RealizeStatus::kInvalidInput) ThrowInput(r.error);
-  return RealizationDict(r, summary);
+  py::dict d = RealizationDict(r, summary);
+  return py::make_tuple(d, ConstraintReports{std::move(r.constraints)});
 }
 
 // The bare C++ call, for the overhead benchmark: seconds for `repetitions`.
@@ -657,6 +672,9 @@ PYBIND11_MODULE(_mtmr, m) {
       .def_property_readonly("scenario", &PyIncrementalChecker::scenario,
                              py::return_value_policy::copy);
 
+  py::class_<ConstraintReports>(m, "_ConstraintReports")
+      .def("tuples", &ConstraintReports::Tuples)
+      .def("__len__", [](const ConstraintReports& c) { return c.reports.size(); });
   m.def("_realize", &RunRealize, py::arg("scenario"), py::arg("options"));
   m.def("_realize_option_defaults", &RealizeOptionDefaults);
   m.def("_time_realize", &TimeRealize, py::arg("scenario"), py::arg("options"),

@@ -288,7 +288,7 @@ class Realization:
             seconds, linear_solver, termination_message).
     """
 
-    def __init__(self, document: dict):
+    def __init__(self, document: dict, reports):
         self.realized = bool(document["realized"])
         self.status = document["status"]
         self.reason = document["reason"]
@@ -296,7 +296,7 @@ class Realization:
         # One (n, 2) array; each robot's entry is a row of it, shape (2,).
         rows = _np.array(list(positions.values()), dtype=float).reshape(-1, 2)
         self.positions = dict(zip(positions, rows))
-        self._constraints = document["constraints"]
+        self._reports = reports  # converted on first use of .constraints
         self.violated = list(document["violated"])
         self.symbolic = document["symbolic"]
         self.cross_check = document["cross_check"]
@@ -310,7 +310,7 @@ class Realization:
     def constraints(self):
         """[ConstraintReport] (made on first use)."""
         make = ConstraintReport._make
-        return [make(c) for c in self._constraints]
+        return [make(c) for c in self._reports.tuples()]
 
     def to_dict(self) -> dict:
         """Plain values (positions as [x, y] lists), JSON-serialisable.
@@ -328,7 +328,7 @@ class Realization:
 
     def __repr__(self) -> str:
         return (f"Realization(status={self.status!r}, robots={len(self.positions)}, "
-                f"constraints={len(self.constraints)}, violated={self.violated!r})")
+                f"constraints={len(self._reports)}, violated={self.violated!r})")
 
 
 def realize(scenario: Scenario, *,
@@ -368,7 +368,7 @@ def realize(scenario: Scenario, *,
     if initial_positions:
         options["initial_positions"] = {k: (float(v[0]), float(v[1]))
                                         for k, v in initial_positions.items()}
-    return Realization(_mtmr._realize(scenario, options))
+    return Realization(*_mtmr._realize(scenario, options))
 
 
 # -------------------------------------------------------------- assignment
