@@ -618,29 +618,30 @@ PYBIND11_MODULE(_mtmr, m) {
   py::class_<Scenario>(m, "Scenario")
       .def_static("_parse", &ParseOrThrow, py::arg("text"), py::arg("file"))
       .def_static("_load", &LoadOrThrow, py::arg("path"))
-      .def_readonly("file", &Scenario::file)
-      .def_property_readonly("robot_ids", &RobotIds)
-      .def_property_readonly("target_ids", &TargetIds)
-      .def_property_readonly("tasks", [](const Scenario& s) { return s.tasks; })
+      .def_readonly("file", &Scenario::file, "Where it was loaded from (\"<string>\", \"<dict>\" otherwise).")
+      .def_property_readonly("robot_ids", &RobotIds, "Ids of the robots (controlled entities), in file order.")
+      .def_property_readonly("target_ids", &TargetIds, "Ids of the targets (uncontrolled entities), in file order.")
+      .def_property_readonly("tasks", [](const Scenario& s) { return s.tasks; },
+                             "The tasks, in file order (Task objects).")
       .def_property_readonly("obstacle_ids", [](const Scenario& s) {
         std::vector<std::string> ids;
         for (const Obstacle& o : s.obstacles) ids.push_back(o.id);
         return ids;
-      })
+      }, "Ids of the obstacles.")
       .def_property_readonly("robot_starts", [](const Scenario& s) {
         py::dict d;
         for (const Robot& r : s.robots) {
           if (r.start) d[py::str(r.id)] = Pair(*r.start);
         }
         return d;
-      })
+      }, "{robot id: (x, y)} of the robots that have a start.")
       .def_property_readonly("target_positions", [](const Scenario& s) {
         py::dict d;
         for (const Target& t : s.targets) {
           if (t.position) d[py::str(t.id)] = Pair(*t.position);
         }
         return d;
-      })
+      }, "{target id: (x, y)} of the targets that have a position.")
       .def("_to_yaml", &ScenarioToYaml)
       .def("_moved", &Moved, py::arg("targets"), py::arg("robots"))
       .def("__copy__", [](const Scenario& s) { return Scenario(s); })

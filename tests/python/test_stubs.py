@@ -41,3 +41,11 @@ def test_scenario_methods_in_the_stub_exist():
     for item in scenario.body:
         if isinstance(item, ast.FunctionDef):
             assert hasattr(mtmr.Scenario, item.name), item.name
+
+
+def test_scenario_and_task_members_are_documented():
+    for cls in (mtmr.Scenario, mtmr.Task):
+        stub = next(n for n in STUB.body if isinstance(n, ast.ClassDef) and n.name == cls.__name__)
+        for item in stub.body:
+            if isinstance(item, ast.FunctionDef) and not item.name.startswith("_"):
+                assert inspect.getdoc(getattr(cls, item.name)), (cls.__name__, item.name)
