@@ -60,9 +60,14 @@ def _from_dict(data: dict, file: str = "<dict>") -> Scenario:
     """A scenario from a dict of the YAML file's structure.
 
     The dict is written as JSON (a subset of YAML), one key a line, and
-    parsed: error locations are lines of that JSON text.
+    parsed: error locations are lines of that JSON text.  numpy arrays and
+    scalars are accepted as values.
     """
-    return Scenario._parse(_json.dumps(data, indent=1), file)
+    def plain(value):
+        if hasattr(value, "tolist"):  # numpy arrays and scalars
+            return value.tolist()
+        raise TypeError(f"{type(value).__name__} is not a scenario value")
+    return Scenario._parse(_json.dumps(data, indent=1, default=plain), file)
 
 
 def _to_yaml(self) -> str:

@@ -98,3 +98,11 @@ def test_scenario_error_pickles_with_its_location():
     except mtmr.ScenarioError as e:
         again = pickle.loads(pickle.dumps(e))
         assert (str(again), again.file, again.line, again.column) == (str(e), e.file, e.line, e.column)
+
+
+def test_from_dict_takes_numpy_values():
+    import numpy as np
+    s = mtmr.Scenario.from_dict({"robots": [{"id": "v1", "start": np.array([1.0, 2.0])}],
+                                 "targets": [{"id": "t1", "position": (np.float64(3), 4)}],
+                                 "tasks": [{"type": "monitor", "robot": "v1", "target": "t1"}]})
+    assert s.robot_starts["v1"] == (1.0, 2.0) and s.target_positions["t1"] == (3.0, 4.0)
