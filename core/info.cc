@@ -375,6 +375,23 @@ const char* const kVariableNames[] = {"X", "Y", "Z", "W", "V", "U", "S", "Q"};
 
 }  // namespace
 
+// Whether no renaming of the variables turns the patterns all[pick] (sorted,
+// as `all` is) into a lexicographically smaller sorted list.
+bool SmallestUnderRenaming(const std::vector<Pattern>& all, const std::vector<int>& pick, int n) {
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::vector<Pattern> original, renamed;
+  for (int i : pick) original.push_back(all[i]);
+  while (std::next_permutation(perm.begin(), perm.end())) {
+    renamed = original;
+    for (Pattern& p : renamed)
+      for (int& v : p.vars) v = perm[v];
+    std::sort(renamed.begin(), renamed.end());
+    if (renamed < original) return false;
+  }
+  return true;
+}
+
 bool Orthogonal(const std::vector<std::vector<long>>& complement, const std::vector<long>& row) {
   for (const std::vector<long>& y : complement) {
     long dot = 0;
@@ -417,7 +434,10 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
         std::vector<bool> used(n, false);
         for (int i : pick)
           for (int v : all[i].vars) used[v] = true;
-        if (std::all_of(used.begin(), used.end(), [](bool b) { return b; })) {
+        // Every variable used, and the pick the smallest of its renamings
+        // (each rule is found once per class, from its smallest pick).
+        if (std::all_of(used.begin(), used.end(), [](bool b) { return b; }) &&
+            SmallestUnderRenaming(all, pick, n)) {
           const auto span = internal::IntegerComplement(premise_rows, n);
           std::vector<std::vector<std::vector<long>>> spans_without;
           for (size_t drop = 0; drop < pick.size(); ++drop) {
@@ -477,11 +497,19 @@ std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
   Domain kept;
   kept.types = types;
   std::vector<Rule> out;
+  // Rules with the same premises are adjacent in DeriveRules' order: their
+  // closure is computed once, and again only after a rule is kept.
+  std::vector<Instance> closure;
+  const std::vector<Instance>* closure_of = nullptr;
   for (const Rule& rule : rules) {
-    const std::vector<Instance> closure = InferenceClosure(kept, rule.premises);
+    if (!closure_of || *closure_of != rule.premises) {
+      closure = InferenceClosure(kept, rule.premises);
+      closure_of = &rule.premises;
+    }
     if (std::binary_search(closure.begin(), closure.end(), rule.conclusion)) continue;
     kept.rules.push_back(rule);
     out.push_back(rule);
+    closure_of = nullptr;
   }
   return out;
 }

@@ -508,6 +508,24 @@ validation::CrossvalOptions MakeCrossvalOptions(const py::dict& d) {
   o.judge.run_numeric = d["run_numeric"].cast<bool>();
   o.judge.max_graph_nodes = d["max_graph_nodes"].cast<int>();
   o.command = d["command"].cast<std::string>();
+  const std::string inference = d.contains("inference") ? d["inference"].cast<std::string>()
+                                                        : std::string("semantic");
+  if (inference != "semantic" && inference != "rules")
+    ThrowValue("inference must be 'semantic' or 'rules'");
+  o.judge.inference = inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
+                                           : CheckOptions::InferenceTest::kSemantic;
+  const std::string domain_yaml =
+      d.contains("domain_yaml") ? d["domain_yaml"].cast<std::string>() : std::string();
+  if (!domain_yaml.empty()) {
+    const std::string name = d.contains("domain_name") ? d["domain_name"].cast<std::string>()
+                                                       : std::string("<domain>");
+    Error error;
+    std::optional<Domain> domain = ParseDomain(domain_yaml, name, &error);
+    if (!domain) ThrowValue(error.ToString());
+    if (!(domain->types == BuiltinUavDomain().types))
+      ThrowValue(name + ": the domain's types must be the uav domain's");
+    o.judge.graph_domain = std::move(*domain);
+  }
   if (o.cases < 1 || o.draw.min_robots < 1 || o.draw.min_robots > o.draw.max_robots ||
       o.draw.max_robots > 64 || o.draw.max_targets < 0 || o.draw.max_tasks < 1 ||
       o.numeric_every < 1 || o.judge.max_graph_nodes < 1) {
@@ -685,6 +703,9 @@ PYBIND11_MODULE(_mtmr, m) {
         py::arg("max_optimal_nodes"), py::arg("custom_test"));
   m.def("_simulate", &RunSimulate, py::arg("path"), py::arg("seconds"), py::arg("out_dir"));
   m.def("_crossval_cases", &CrossvalCases, py::arg("options"), py::arg("begin"), py::arg("end"));
+  m.def(
+      "_crossval_check_options", [](const py::dict& d) { MakeCrossvalOptions(d); },
+      py::arg("options"), "Raises ValueError (with a location) when the options are invalid.");
   m.def("_crossval_report", &CrossvalReportTexts, py::arg("options"), py::arg("cases"),
         py::arg("wall_seconds"));
   m.def("_verdict_names", [] {

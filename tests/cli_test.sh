@@ -54,7 +54,7 @@ expect_status 2 "no subcommand" -- "$mtmr"
 expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
 
 expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
-expect_in out "49 rules" "rule count"
+expect_in out "58 rules" "rule count"
 # Each shipped domain file is the derivation's output below its three header
 # lines.  (The first line of each names the path it was given.)
 check_derived() {
@@ -69,7 +69,8 @@ check_derived() {
     failures=$((failures + 1))
   fi
 }
-check_derived uav.yaml --max-premises 3 --max-variables 5 --reduce
+check_derived uav.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
+check_derived uav-p3.yaml --max-premises 3 --max-variables 5 --reduce
 check_derived uav-p2.yaml --reduce
 
 expect_status 0 "amase export of the convoy simulation" -- "$mtmr" amase export "$src/data/scenarios/convoy.yaml"

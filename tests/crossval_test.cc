@@ -109,31 +109,44 @@ TEST(Crossval, RegressionCasesReplay) {
     }
   }
   // Every committed case (tests/data/crossval/README.md) was found and replayed.
-  EXPECT_EQ(replayed, 16);
+  EXPECT_EQ(replayed, 17);
   RecordProperty("replayed", replayed);
 }
 
-// The cases that needed a three-premise rule: with the two-premise rules
-// alone (data/domains/uav-p2.yaml) the graph checker still misses each
-// dependency, which is why the shipped rule set has three-premise rules.
-TEST(GraphChecker, TwoPremiseRulesMissWhatThreePremiseRulesCatch) {
+// The cases that needed a deeper rule: with bounded rule sets
+// (data/domains/uav-p2.yaml, two premises; uav-p3.yaml, three premises over
+// five variables) the graph checker still misses each dependency, which is
+// why the shipped basis has three- and four-premise rules.
+TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
   Error error;
   const std::optional<Domain> two = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
   ASSERT_TRUE(two.has_value()) << error;
-  int cases = 0;
+  const std::optional<Domain> three =
+      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p3.yaml", &error);
+  ASSERT_TRUE(three.has_value()) << error;
+  int three_premise = 0, four_premise = 0;
   for (const auto& entry : std::filesystem::directory_iterator(MTMR_CROSSVAL_DATA)) {
-    if (entry.path().filename().string().rfind("three-premise-rule-", 0) != 0) continue;
-    ++cases;
+    const std::string name = entry.path().filename().string();
+    const bool needs_three = name.rfind("three-premise-rule-", 0) == 0;
+    const bool needs_four = name.rfind("four-premise-rule-", 0) == 0;
+    if (!needs_three && !needs_four) continue;
+    three_premise += needs_three;
+    four_premise += needs_four;
     std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
     ASSERT_TRUE(s.has_value()) << error;
     CheckOptions graph;
     graph.method = CheckMethod::kGraph;
-    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kIncompatible) << entry.path();
+    EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
+    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kIncompatible) << name;
     s->domain = *two;
-    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kCompatible) << entry.path();
-    EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << entry.path();
+    EXPECT_EQ(Check(*s, graph).verdict, Verdict::kCompatible) << name << " (two premises)";
+    s->domain = *three;
+    EXPECT_EQ(Check(*s, graph).verdict,
+              needs_four ? Verdict::kCompatible : Verdict::kIncompatible)
+        << name << " (three premises)";
   }
-  EXPECT_EQ(cases, 10);
+  EXPECT_EQ(three_premise, 10);
+  EXPECT_EQ(four_premise, 1);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ TEST(Domain, ShippedUavFileDeclaresThePapersTypes) {
 TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
   // Reproducibility: `mtmr rules derive --reduce` regenerates the rule list
   // of data/domains/uav-p2.yaml.  (tests/cli_test.sh checks the same for
-  // data/domains/uav.yaml, `--max-premises 3 --max-variables 5 --reduce`.)
+  // data/domains/uav.yaml, `--max-premises 4 --max-variables 5 --max-size 8
+  // --reduce`, and uav-p3.yaml.)
   Error error;
   std::optional<Domain> two = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
   ASSERT_TRUE(two) << error;
@@ -32,12 +33,18 @@ TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
   EXPECT_EQ(two->rules.size(), 30u);
 }
 
-TEST(Domain, ShippedRuleBasisHasThreePremiseRules) {
+TEST(Domain, ShippedRuleBasisHasThreeAndFourPremiseRules) {
   const Domain& uav = BuiltinUavDomain();
-  EXPECT_EQ(uav.rules.size(), 49u);
-  size_t three = 0;
-  for (const Rule& r : uav.rules) three += r.premises.size() == 3;
+  EXPECT_EQ(uav.rules.size(), 58u);
+  size_t three = 0, four = 0;
+  for (const Rule& r : uav.rules) {
+    three += r.premises.size() == 3;
+    four += r.premises.size() == 4;
+  }
   EXPECT_EQ(three, 19u);
+  EXPECT_EQ(four, 9u);
+  // A basis: no rule follows from the ones before it.
+  EXPECT_EQ(ReduceRules(uav.types, uav.rules.rules()), uav.rules.rules());
 }
 
 TEST(ReduceRules, DropsARuleTheKeptOnesDeriveAndKeepsOneTheyDoNot) {

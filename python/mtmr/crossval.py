@@ -31,13 +31,21 @@ __all__ = ["crossval_options", "run_cases", "run", "main"]
 
 
 def crossval_options(cases, seed=1, min_robots=1, max_robots=6, max_targets=3, max_tasks=6,
-                     numeric_every=1, run_numeric=True, max_graph_nodes=200000, command=""):
-    """The options of a run as a plain dict (what travels to the workers)."""
+                     numeric_every=1, run_numeric=True, max_graph_nodes=200000, command="",
+                     inference="semantic", domain_yaml="", domain_name=""):
+    """The options of a run as a plain dict (what travels to the workers).
+
+    inference: the graph checker's intersection test, "semantic" or "rules".
+    domain_yaml: the text of a domain file whose rules the graph checker uses
+    ("" for the builtin uav domain); the text travels, so workers on other
+    machines need no copy of the file.  domain_name names it in errors.
+    """
     return {"cases": int(cases), "seed": int(seed), "min_robots": int(min_robots),
             "max_robots": int(max_robots), "max_targets": int(max_targets),
             "max_tasks": int(max_tasks), "numeric_every": int(numeric_every),
             "run_numeric": bool(run_numeric), "max_graph_nodes": int(max_graph_nodes),
-            "command": command}
+            "command": command, "inference": str(inference), "domain_yaml": str(domain_yaml),
+            "domain_name": str(domain_name)}
 
 
 def run_cases(options, begin, end):
@@ -107,6 +115,11 @@ def _parser():
     p.add_argument("--no-numeric", action="store_true", help="skip the numeric judge")
     p.add_argument("--graph-max-nodes", type=int, default=200000,
                    help="graph checker node limit (default 200000)")
+    p.add_argument("--domain", default="",
+                   help="rules for the graph checker: a domain file with the uav types "
+                        "(default: the builtin uav domain)")
+    p.add_argument("--inference", default="semantic", choices=["semantic", "rules"],
+                   help="graph checker's intersection test (default semantic)")
     p.add_argument("--out", default="", help="write agreement.csv, agreement.md, disagreements/ here")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running dask scheduler, tcp://HOST:PORT")
@@ -127,6 +140,10 @@ def _command(args):
         c += " --no-numeric"
     if args.graph_max_nodes != 200000:
         c += f" --graph-max-nodes {args.graph_max_nodes}"
+    if args.domain:
+        c += f" --domain {args.domain}"
+    if args.inference != "semantic":
+        c += f" --inference {args.inference}"
     if args.out:
         c += f" --out {args.out}"
     return c
@@ -146,9 +163,22 @@ def main(argv=None):
             and (args.chunk is None or args.chunk >= 1)):
         print("crossval: an option is out of range (see --help)", file=sys.stderr)
         return 2
+    domain_yaml = ""
+    if args.domain:
+        try:
+            domain_yaml = pathlib.Path(args.domain).read_text()
+        except OSError:
+            print(f"{args.domain}:0:0: cannot read domain file", file=sys.stderr)
+            return 2
     options = crossval_options(args.cases, args.seed, min_robots, max_robots, args.targets,
                                args.tasks, args.numeric_every, not args.no_numeric,
-                               args.graph_max_nodes, _command(args))
+                               args.graph_max_nodes, _command(args), args.inference,
+                               domain_yaml, args.domain)
+    try:
+        _mtmr._crossval_check_options(options)
+    except ValueError as e:
+        print(str(e), file=sys.stderr)
+        return 2
     out = pathlib.Path(args.out) if args.out else None
     if out is not None:
         try:

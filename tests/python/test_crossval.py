@@ -14,8 +14,13 @@ def run_module(*args):
                           capture_output=True, text=True, env=dict(os.environ))
 
 
-@pytest.mark.parametrize("extra", [[], ["--graph-max-nodes", "40", "--numeric-every", "3"]],
-                         ids=["defaults", "limits"])
+TWO_PREMISE = os.path.join(os.path.dirname(__file__), "..", "..", "data", "domains", "uav-p2.yaml")
+
+
+@pytest.mark.parametrize("extra", [[], ["--graph-max-nodes", "40", "--numeric-every", "3"],
+                                   ["--no-numeric", "--inference", "rules",
+                                    "--domain", TWO_PREMISE]],
+                         ids=["defaults", "limits", "two-premise-rules"])
 def test_two_dask_workers_write_the_cli_agreement_csv(tmp_path, extra):
     args = ["--cases", 300, "--seed", 11, "--robots", "1:5", *extra]
     cli_status, _, cli_err = run_cli("crossval", *args, "--out", tmp_path / "cli")
@@ -28,7 +33,7 @@ def test_two_dask_workers_write_the_cli_agreement_csv(tmp_path, extra):
     assert "| exact | graph | numeric | count | agree |" in done.stdout
     assert (tmp_path / "dask" / "agreement.md").read_text().startswith(
         "Command: `python3 -m mtmr.crossval --cases 300 --seed 11")
-    if extra:
+    if "--graph-max-nodes" in extra:
         assert b"limit reached" in cli_csv   # the limits case does exercise undecided rows
 
 
@@ -46,3 +51,5 @@ def test_bad_arguments_exit_with_status_2():
     assert run_module("--cases", 0).returncode == 2
     both = run_module("--workers", 2, "--scheduler", "tcp://127.0.0.1:1")
     assert both.returncode == 2   # argparse: not allowed together
+    missing = run_module("--domain", "/nonexistent/domain.yaml")
+    assert missing.returncode == 2 and "/nonexistent/domain.yaml:0:0:" in missing.stderr

@@ -1,9 +1,9 @@
 # mtmr crossval --seed 1, case 50104: exact/graph/numeric = incompatible/compatible/proven_infeasible
 # Shows: two-premise rules are not enough.  The robot rows of the constraints are dependent,
 # but no chain of two-premise rules reaches a duplicate instance.  A three-premise rule does
-# (the shipped uav basis, derived with --max-premises 3 --max-variables 5): docs/checkers.md.
-# Crossval.RegressionCasesReplay requires the judges to agree; GraphChecker.
-# TwoPremiseRulesMissWhatThreePremiseRulesCatch shows the two-premise rules still miss it.
+# (the shipped uav basis has 19): docs/checkers.md.  Crossval.RegressionCasesReplay requires
+# the judges to agree; GraphChecker.BoundedRuleSetsMissWhatTheShippedRulesCatch shows the
+# two-premise rules (data/domains/uav-p2.yaml) still miss it.
 robots:
   - {id: v1}
   - {id: v2}
