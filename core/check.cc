@@ -47,6 +47,10 @@ bool CheckOptions::IsValid(std::string* error) const {
     if (error) *error = "max_graph_nodes must be at least 1";
     return false;
   }
+  if (max_graph_matches < 0) {
+    if (error) *error = "max_graph_matches must be 0 (no limit) or positive";
+    return false;
+  }
   return true;
 }
 

@@ -88,13 +88,15 @@ class Graph {
   // environment_nodes, instances over uncontrolled entities alone are
   // environment facts (NOTES.md) and are not built as nodes.
   Graph(const RuleIndex& index, int types, const std::vector<bool>& uncontrolled,
-        bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes)
+        bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes,
+        int64_t max_matches = 0)
       : index_(index),
         words_(std::max(1, (leaves + 63) / 64)),
         uncontrolled_(uncontrolled),
         environment_nodes_(environment_nodes),
         on_duplicate_(std::move(on_duplicate)),
         max_nodes_(max_nodes),
+        max_matches_(max_matches),
         by_type_(types) {
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
   }
@@ -181,6 +183,11 @@ class Graph {
         const Node& node = nodes_[id];
         if (node.dominated) continue;
         if (!Match(pattern, step.bound_before, node.key)) continue;
+        if (max_matches_ > 0 && ++matches_ > max_matches_) {
+          limit_reached_ = true;
+          stopped_ = true;
+          return false;
+        }
         path_.push_back(id);
         const bool go_on = Walk(child);
         path_.pop_back();
@@ -307,6 +314,8 @@ class Graph {
   bool environment_nodes_;
   OnDuplicate on_duplicate_;
   int max_nodes_;
+  int64_t max_matches_;
+  int64_t matches_ = 0;
   std::vector<std::vector<int>> by_type_;
   // Nodes by type and the referents at any non-empty set of positions.
   std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
@@ -365,7 +374,7 @@ class GraphChecker {
           Report(*graph_, existing, footprint, rule, premises, leaf, level, result);
           return false;
         },
-        options_.max_graph_nodes);
+        options_.max_graph_nodes, options_.max_graph_matches);
     graph_ = &graph;
     // Level 0.  The environment comes first; the order of leaves does not
     // change the verdict (every minimal derivation is kept), only which

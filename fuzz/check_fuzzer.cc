@@ -43,6 +43,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   graph.method = mtmr::CheckMethod::kGraph;
   graph.max_graph_nodes = 5000;
   graph.max_graph_levels = 12;
+  // The join work too: four-premise rules over thousands of nodes would
+  // otherwise let one input run for minutes under ASan.
+  graph.max_graph_matches = 2000000;
   const mtmr::CheckResult g = mtmr::Check(*scenario, graph);
   if (g.verdict == mtmr::Verdict::kIncompatible && !g.graph_witness)
     Fail("incompatible without a graph witness", text);

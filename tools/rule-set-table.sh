@@ -7,7 +7,7 @@
 #
 #   bash tools/rule-set-table.sh [CASES_PER_CELL] [SEED]    # defaults 5000, 1
 #
-# Derives each rule set first (the 4-premise one takes about 10 minutes).
+# Derives each rule set first (the 4-premise ones take about 35 s each).
 # Needs build/apps/mtmr (bash tools/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,10 +21,11 @@ trap 'rm -rf "$work"' EXIT
 sets=(
   "2 premises, 4 variables|--reduce|"
   "3 premises, 4 variables|--max-premises 3 --max-variables 4 --reduce|"
-  "3 premises, 5 variables (shipped)|--max-premises 3 --max-variables 5 --reduce|"
-  "3 premises, 5 variables (shipped), rule-closure test|--max-premises 3 --max-variables 5 --reduce|--inference rules"
+  "3 premises, 5 variables|--max-premises 3 --max-variables 5 --reduce|"
   "3 premises, 6 variables|--max-premises 3 --max-variables 6 --reduce|"
   "4 premises, 4 variables|--max-premises 4 --max-variables 4 --reduce|"
+  "3 premises over 5 or 4 over 4 (shipped)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|"
+  "shipped, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules"
 )
 
 printf '| rule set | rules (basis) |'

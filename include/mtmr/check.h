@@ -8,6 +8,7 @@
 #ifndef MTMR_CHECK_H_
 #define MTMR_CHECK_H_
 
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -36,6 +37,10 @@ struct CheckOptions {
   // Graph checker: stop with kLimitReached when the graph holds this many
   // nodes.  Default 2,000,000.
   int max_graph_nodes = 2000000;
+  // Graph checker: stop with kLimitReached after this many rule-premise
+  // matches (the join work, which the node limit alone does not bound).
+  // Default 0: no limit.
+  int64_t max_graph_matches = 0;
   // Graph checker: build nodes for instances over uncontrolled entities alone
   // (such as R(t1, t2) or C2(t1, t2)).  NOTES.md makes every such instance an
   // environment fact, common to every footprint; derivations still need them

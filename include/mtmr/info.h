@@ -115,9 +115,10 @@ struct Domain {
   int FindType(const std::string& name) const;
 };
 
-// The paper's UAV domain (G, R, C2, C3, M) with its rule basis (49 rules, the
+// The paper's UAV domain (G, R, C2, C3, M) with its rule basis (58 rules, the
 // basis of every valid minimal rule with at most 3 premises over at most 5
-// variables): the same content as data/domains/uav.yaml, compiled in.
+// variables or 4 premises over 4): the same content as data/domains/uav.yaml,
+// compiled in.
 const Domain& BuiltinUavDomain();
 
 // Loads a domain file (format: docs/domains.md).  Every rule is checked against
@@ -140,9 +141,8 @@ std::vector<Instance> InferenceClosure(const Domain& domain,
 // Options for DeriveRules.
 struct DeriveRulesOptions {
   // Largest number of premises of a derived rule, 1 to 4.  Default 2.  Chains
-  // of two-premise rules do not reach every dependency of the uav types; the
-  // shipped uav rules are the basis of the rules with 3 premises over 5
-  // variables (docs/checkers.md, "Which rule set the method needs").
+  // of two-premise rules do not reach every dependency of the uav types
+  // (docs/checkers.md, "Which rule set the method needs").
   int max_premises = 2;
   // Largest number of distinct variables in a rule, 1 to 8.  Default 4.
   int max_variables = 4;
@@ -164,8 +164,8 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
 // every instance with every minimal footprint that the graph over all of
 // `rules` reaches, so the checker's verdict is the same; it only needs more
 // levels.  Keeps the order of `rules`.  This is how the shipped uav rule set
-// is produced (`mtmr rules derive --max-premises 3 --max-variables 5
-// --reduce`, docs/domains.md).
+// is produced (`mtmr rules derive --max-premises 4 --max-variables 5
+// --max-size 8 --reduce`, docs/domains.md).
 std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
                               const std::vector<Rule>& rules);
 
