@@ -1,0 +1,20 @@
+# mtmr crossval --seed 12, case 53094: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 9 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+  - {id: v8}
+targets:
+  []
+tasks:
+  - {id: k1, type: centroid, robots: [v2, v6, v7]}
+  - {id: k2, type: centroid, robots: [v2, v8]}
+  - {id: k4, type: centroid, robots: [v3, v7]}
+  - {id: k5, constraints: ["M(v4, v8, v3)", "R(v1, v4)", "C3(v4, v5, v6)"]}
+  - {id: k6, constraints: ["C3(v3, v5, v8)", "C3(v1, v3, v2)", "M(v4, v3, v5)"]}

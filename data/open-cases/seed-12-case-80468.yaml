@@ -1,0 +1,19 @@
+# mtmr crossval --seed 12, case 80468: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 7 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  []
+tasks:
+  - {id: k1, constraints: ["C3(v1, v3, v4)"]}
+  - {id: k2, type: relay, robot: v4, between: [v5, v6]}
+  - {id: k3, type: relay, robot: v3, between: [v2, v4]}
+  - {id: k5, constraints: ["C3(v7, v2, v3)", "C2(v1, v2)", "M(v1, v3, v7)"]}
+  - {id: k6, type: centroid, robots: [v7, v5, v6]}
