@@ -1,0 +1,18 @@
+# mtmr crossval --seed 11, case 468172: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 6 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  - {id: t1}
+tasks:
+  - {id: k1, constraints: ["M(v1, v2, v5)", "C2(v6, v5)"]}
+  - {id: k2, type: relay, robot: v5, between: [v3, v6]}
+  - {id: k3, type: centroid, robots: [v2, v3]}
+  - {id: k4, type: relay, robot: v4, between: [v1, v6]}
+  - {id: k5, type: centroid, robots: [v4, v2, v5]}

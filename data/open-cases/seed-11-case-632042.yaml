@@ -1,0 +1,20 @@
+# mtmr crossval --seed 11, case 632042: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  - {id: t1}
+  - {id: t2}
+  - {id: t3}
+tasks:
+  - {id: k1, constraints: ["C3(v1, t3, v4)", "M(t1, v1, v2)"]}
+  - {id: k2, constraints: ["M(v5, v3, v2)"]}
+  - {id: k3, type: centroid, robots: [v3, v6]}
+  - {id: k4, constraints: ["C3(v4, v5, v3)"]}
+  - {id: k5, constraints: ["G(t2)"]}

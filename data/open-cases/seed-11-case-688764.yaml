@@ -1,0 +1,20 @@
+# mtmr crossval --seed 11, case 688764: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 7 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  []
+tasks:
+  - {id: k1, type: relay, robot: v3, between: [v1, v4]}
+  - {id: k2, type: centroid, robots: [v2, v3, v6]}
+  - {id: k3, type: centroid, robots: [v2, v4]}
+  - {id: k4, type: relay, robot: v6, between: [v1, v2]}
+  - {id: k5, type: centroid, robots: [v4, v5, v1]}
+  - {id: k7, type: relay, robot: v2, between: [v3, v1]}
+  - {id: k8, type: relay, robot: v2, between: [v5, v3]}

@@ -1,0 +1,20 @@
+# mtmr crossval --seed 11, case 776887: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 7 constraints (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  - {id: t1}
+  - {id: t2}
+tasks:
+  - {id: k1, type: relay, robot: v5, between: [t2, v6]}
+  - {id: k2, type: relay, robot: v1, between: [v3, v2]}
+  - {id: k3, type: relay, robot: v3, between: [v2, v4]}
+  - {id: k4, constraints: ["M(t2, v2, v6)", "M(v5, t2, v1)"]}
+  - {id: k5, type: centroid, robots: [v1, v2, v4]}
+  - {id: k6, type: relay, robot: v5, between: [v4, t2]}
