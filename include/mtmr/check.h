@@ -35,7 +35,8 @@ struct CheckOptions {
   // 64; the uav domain converges in far fewer on every setting we know.
   int max_graph_levels = 64;
   // Graph checker: stop with kLimitReached when the graph holds this many
-  // nodes.  Default 2,000,000.
+  // nodes (derivations: an instance keeps one per minimal footprint).
+  // Default 2,000,000.
   int max_graph_nodes = 2000000;
   // Graph checker: stop with kLimitReached after this many rule-premise
   // matches (the join work, which the node limit alone does not bound).
