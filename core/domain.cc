@@ -76,12 +76,16 @@ Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root) {
   const YAML::Node derive = internal::YamlReader::Get(root, "derive_rules");
   if (derive.IsDefined()) {
     reader.ExpectMap(derive, "derive_rules");
-    reader.ExpectKeys(derive, {"max_premises", "max_variables"}, "derive_rules");
+    reader.ExpectKeys(derive, {"max_premises", "max_variables", "max_size"}, "derive_rules");
     DeriveRulesOptions options;
     const YAML::Node premises = internal::YamlReader::Get(derive, "max_premises");
     if (premises.IsDefined()) options.max_premises = reader.Integer(premises, "max_premises");
     const YAML::Node variables = internal::YamlReader::Get(derive, "max_variables");
     if (variables.IsDefined()) options.max_variables = reader.Integer(variables, "max_variables");
+    const YAML::Node size = internal::YamlReader::Get(derive, "max_size");
+    if (size.IsDefined()) options.max_size = reader.Integer(size, "max_size");
+    if (options.max_size < 0 || options.max_size > 12)
+      reader.Fail(derive, "derive_rules.max_size must be 0 (no bound) to 12");
     if (options.max_premises < 1 || options.max_premises > 4)
       reader.Fail(derive, "derive_rules.max_premises must be 1 to 4");
     if (options.max_variables < 1 || options.max_variables > 6)

@@ -105,7 +105,7 @@ class Graph {
   // Returns false if the duplicate test stopped the graph.
   bool AddLeaf(const Key& key, int leaf) {
     path_.clear();
-    return Derive(key, LeafSet(words_, leaf), -1, leaf, 0);
+    return Derive(key, LeafSet(words_, leaf), -1, leaf, nullptr);
   }
 
   // Builds level `level` from the nodes of the previous level.  Returns false

@@ -1,6 +1,9 @@
 // Domain files: the shipped uav domain and rule validation on load.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "mtmr/info.h"
 
 namespace mtmr {
@@ -107,6 +110,28 @@ TEST(Domain, DeriveRulesKeyBuildsTheCompleteSet) {
   ASSERT_TRUE(d) << error;
   EXPECT_EQ(d->rules, DeriveRules(d->types, DeriveRulesOptions{2, 3}));
   EXPECT_FALSE(d->rules.empty());
+}
+
+TEST(Domain, DeriveRulesKeyBoundsPremisesAndVariablesTogether) {
+  Error error;
+  std::optional<Domain> d = ParseDomain(
+      "types:\n  - {name: G, coefficients: [1]}\n  - {name: R, coefficients: [1, -1]}\n"
+      "derive_rules: {max_premises: 3, max_variables: 3, max_size: 5}\n",
+      "d.yaml", &error);
+  ASSERT_TRUE(d) << error;
+  DeriveRulesOptions options{3, 3};
+  options.max_size = 5;
+  EXPECT_EQ(d->rules, DeriveRules(d->types, options));
+  for (const Rule& r : d->rules) {
+    std::set<std::string> variables;
+    for (const Instance& p : r.premises)
+      variables.insert(p.referents.begin(), p.referents.end());
+    EXPECT_LE(r.premises.size() + variables.size(), 5u) << r;
+  }
+  EXPECT_FALSE(ParseDomain("types:\n  - {name: G, coefficients: [1]}\n"
+                           "derive_rules: {max_size: -1}\n",
+                           "d.yaml", &error));
+  EXPECT_NE(error.message.find("max_size"), std::string::npos) << error;
 }
 
 }  // namespace
