@@ -58,8 +58,12 @@ std::string ScenarioToYaml(const Scenario& s) {
   out << YAML::EndSeq;
   if (!s.obstacles.empty()) {
     out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-    for (const Obstacle& o : s.obstacles) {
-      out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << o.id;
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+      const Obstacle& o = s.obstacles[i];
+      out << YAML::BeginMap;
+      // An obstacle without an id in its file is called "obstacle N", which
+      // is no valid id to write: leave it out, and the loader names it again.
+      if (o.id != "obstacle " + std::to_string(i + 1)) out << YAML::Key << "id" << YAML::Value << o.id;
       out << YAML::Key << "polygon" << YAML::Value;
       EmitRing(out, o.polygon);
       if (!o.holes.empty()) {

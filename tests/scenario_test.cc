@@ -192,6 +192,23 @@ tasks:
   EXPECT_EQ(back.workspace->max, (Vec2{100, 100}));
 }
 
+// An obstacle without an id is called "obstacle N", which is no valid id to
+// write back; the writer leaves it out (a fuzzing finding,
+// fuzz/corpus/check/obstacle-without-id-round-trip.yaml).
+TEST(Scenario, ObstaclesWithoutIdsSurviveTheRoundTrip) {
+  const Scenario s = testing::MustParse(
+      "robots: [v1]\nobstacles:\n  - {polygon: [[0, 0], [2, 2], [0, 2]]}\n"
+      "  - {id: w, polygon: [[5, 5], [6, 5], [6, 6]]}\n  - {id:, polygon: [[9, 9], [8, 8], [9, 8]]}\n"
+      "tasks: []\n");
+  ASSERT_EQ(s.obstacles.size(), 3u);
+  EXPECT_EQ(s.obstacles[0].id, "obstacle 1");
+  Error error;
+  const std::optional<Scenario> back = ParseScenario(ScenarioToYaml(s), "back.yaml", &error);
+  ASSERT_TRUE(back.has_value()) << error << "\n" << ScenarioToYaml(s);
+  ASSERT_EQ(back->obstacles.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(back->obstacles[i].id, s.obstacles[i].id);
+}
+
 TEST(Scenario, NamesAnotherDomainFileRelativeToTheScenario) {
   const std::string dir = ::testing::TempDir();
   std::ofstream(dir + "/line.yaml") << "name: line\ntypes:\n  - {name: G, coefficients: [1]}\n"
