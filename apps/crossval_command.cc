@@ -17,8 +17,8 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "mtmr/info.h"
 #include "validation/crossval.h"
+#include "validation/setting.h"
 
 namespace mtmr {
 namespace {
@@ -101,14 +101,9 @@ void AddCrossval(CLI::App& app, int* status) {
                                                       : CheckOptions::InferenceTest::kSemantic;
     if (!a->domain.empty()) {
       Error error;
-      std::optional<Domain> domain = LoadDomain(a->domain, &error);
+      std::optional<Domain> domain = validation::LoadGraphDomain(a->domain, &error);
       if (!domain) {
         std::cerr << error << "\n";
-        *status = 2;
-        return;
-      }
-      if (!(domain->types == BuiltinUavDomain().types)) {
-        std::cerr << a->domain << ": the domain's types must be the uav domain's\n";
         *status = 2;
         return;
       }

@@ -46,18 +46,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<std::string> RobotIds(const Team& team) {
-  std::vector<std::string> ids;
-  for (const Robot& r : team.robots) ids.push_back(r.id);
-  return ids;
-}
-
-std::vector<std::string> TargetIds(const Team& team) {
-  std::vector<std::string> ids;
-  for (const Target& t : team.targets) ids.push_back(t.id);
-  return ids;
-}
-
 Scenario EmptySetting(const Team& team) {
   Scenario setting;
   setting.file = "<assignment>";
@@ -347,7 +335,7 @@ struct Assigner::Impl {
   Impl(const Team& t, const AssignmentOptions& o)
       : team(t),
         options(o),
-        checker(BuiltinUavDomain(), RobotIds(t), TargetIds(t)),
+        checker(BuiltinUavDomain(), IdsOf(t.robots), IdsOf(t.targets)),
         loads(t.robots.size(), 0) {
     // Only the graph and custom tests read the setting (copying the domain
     // is most of a baseline run's cost).
@@ -504,7 +492,7 @@ class OptimalSearch {
         offers_(offers),
         options_(options),
         summary_(summary),
-        checker_(BuiltinUavDomain(), RobotIds(team), TargetIds(team)) {
+        checker_(BuiltinUavDomain(), IdsOf(team.robots), IdsOf(team.targets)) {
     std::map<std::pair<int, int>, int> group_of;
     for (int i = 0; i < static_cast<int>(offers.size()); ++i) {
       const auto key = std::make_pair(static_cast<int>(offers[i].kind), offers[i].coalition_size);

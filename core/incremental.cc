@@ -74,21 +74,8 @@ IncrementalChecker::IncrementalChecker(const Domain& domain,
                                        const std::vector<std::string>& targets)
     : impl_(std::make_unique<Impl>(domain, robots, targets)) {}
 
-namespace {
-std::vector<std::string> RobotIds(const Scenario& s) {
-  std::vector<std::string> ids;
-  for (const Robot& r : s.robots) ids.push_back(r.id);
-  return ids;
-}
-std::vector<std::string> TargetIds(const Scenario& s) {
-  std::vector<std::string> ids;
-  for (const Target& t : s.targets) ids.push_back(t.id);
-  return ids;
-}
-}  // namespace
-
 IncrementalChecker::IncrementalChecker(const Scenario& scenario)
-    : IncrementalChecker(scenario.domain, RobotIds(scenario), TargetIds(scenario)) {}
+    : IncrementalChecker(scenario.domain, IdsOf(scenario.robots), IdsOf(scenario.targets)) {}
 
 IncrementalChecker::~IncrementalChecker() = default;
 IncrementalChecker::IncrementalChecker(IncrementalChecker&&) noexcept = default;

@@ -49,6 +49,18 @@ int Scenario::FindRobot(const std::string& id) const { return FindById(robots, i
 int Scenario::FindTarget(const std::string& id) const { return FindById(targets, id); }
 int Scenario::FindTask(const std::string& id) const { return FindById(tasks, id); }
 
+std::vector<std::string> IdsOf(const std::vector<Robot>& robots) {
+  std::vector<std::string> ids;
+  for (const Robot& r : robots) ids.push_back(r.id);
+  return ids;
+}
+
+std::vector<std::string> IdsOf(const std::vector<Target>& targets) {
+  std::vector<std::string> ids;
+  for (const Target& t : targets) ids.push_back(t.id);
+  return ids;
+}
+
 namespace {
 
 using internal::YamlReader;

@@ -91,17 +91,6 @@ std::map<std::string, Vec2> ToPositions(const py::dict& positions, const std::st
 
 // ---------------------------------------------------------------- scenario
 
-std::vector<std::string> RobotIds(const Scenario& s) {
-  std::vector<std::string> ids;
-  for (const Robot& r : s.robots) ids.push_back(r.id);
-  return ids;
-}
-
-std::vector<std::string> TargetIds(const Scenario& s) {
-  std::vector<std::string> ids;
-  for (const Target& t : s.targets) ids.push_back(t.id);
-  return ids;
-}
 
 // A copy of `s` with new target positions and robot starts.
 Scenario Moved(const Scenario& s, const py::dict& targets, const py::dict& robots) {
@@ -520,10 +509,8 @@ validation::CrossvalOptions MakeCrossvalOptions(const py::dict& d) {
     const std::string name = d.contains("domain_name") ? d["domain_name"].cast<std::string>()
                                                        : std::string("<domain>");
     Error error;
-    std::optional<Domain> domain = ParseDomain(domain_yaml, name, &error);
+    std::optional<Domain> domain = validation::ParseGraphDomain(domain_yaml, name, &error);
     if (!domain) ThrowValue(error.ToString());
-    if (!(domain->types == BuiltinUavDomain().types))
-      ThrowValue(name + ": the domain's types must be the uav domain's");
     o.judge.graph_domain = std::move(*domain);
   }
   if (o.cases < 1 || o.draw.min_robots < 1 || o.draw.min_robots > o.draw.max_robots ||
@@ -637,8 +624,8 @@ PYBIND11_MODULE(_mtmr, m) {
       .def_static("_parse", &ParseOrThrow, py::arg("text"), py::arg("file"))
       .def_static("_load", &LoadOrThrow, py::arg("path"))
       .def_readonly("file", &Scenario::file, "Where it was loaded from (\"<string>\", \"<dict>\" otherwise).")
-      .def_property_readonly("robot_ids", &RobotIds, "Ids of the robots (controlled entities), in file order.")
-      .def_property_readonly("target_ids", &TargetIds, "Ids of the targets (uncontrolled entities), in file order.")
+      .def_property_readonly("robot_ids", [](const Scenario& s) { return IdsOf(s.robots); }, "Ids of the robots (controlled entities), in file order.")
+      .def_property_readonly("target_ids", [](const Scenario& s) { return IdsOf(s.targets); }, "Ids of the targets (uncontrolled entities), in file order.")
       .def_property_readonly("tasks", [](const Scenario& s) { return s.tasks; },
                              "The tasks, in file order (Task objects).")
       .def_property_readonly("obstacle_ids", [](const Scenario& s) {

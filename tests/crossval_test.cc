@@ -80,6 +80,23 @@ TEST(Crossval, CommandRejectsABadRobotRange) {
   EXPECT_EQ(status, 2);
 }
 
+TEST(Crossval, CommandRejectsADomainOfOtherTypes) {
+  const std::string dir = TempDir("domain");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/other.yaml";
+  std::ofstream(path) << "name: other\ntypes:\n  - {name: G, coefficients: [1]}\n";
+  Error error;
+  EXPECT_FALSE(validation::LoadGraphDomain(path, &error));
+  EXPECT_EQ(error.location.file, path);
+  EXPECT_EQ(error.message, "the domain's types must be the uav domain's");
+  EXPECT_TRUE(validation::LoadGraphDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error));
+  CLI::App app;
+  int status = -1;
+  AddRegisteredCommands(app, &status);
+  app.parse("crossval --cases 3 --domain " + path, false);
+  EXPECT_EQ(status, 2);
+}
+
 // Every regression case: the setting the run wrote, replayed by all judges
 // that apply (the numeric judge when the file gives values).  The file's
 // first line says what the run saw; the judges must now agree, with either

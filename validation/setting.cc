@@ -295,6 +295,28 @@ std::string Judgement::Combination() const {
   return s;
 }
 
+namespace {
+
+std::optional<Domain> WithUavTypes(std::optional<Domain> domain, const std::string& file,
+                                   Error* error) {
+  if (domain && !(domain->types == BuiltinUavDomain().types)) {
+    *error = Error{Location{file, 0, 0}, "the domain's types must be the uav domain's"};
+    return std::nullopt;
+  }
+  return domain;
+}
+
+}  // namespace
+
+std::optional<Domain> LoadGraphDomain(const std::string& path, Error* error) {
+  return WithUavTypes(LoadDomain(path, error), path, error);
+}
+
+std::optional<Domain> ParseGraphDomain(const std::string& yaml, const std::string& file,
+                                       Error* error) {
+  return WithUavTypes(ParseDomain(yaml, file, error), file, error);
+}
+
 Judgement JudgeSetting(const Scenario& scenario, const Scenario& numeric,
                        const JudgeOptions& options) {
   using Clock = std::chrono::steady_clock;

@@ -141,6 +141,13 @@ struct JudgeOptions {
   std::optional<Domain> graph_domain;
 };
 
+// A domain for JudgeOptions::graph_domain: the domain file at `path`, or
+// its text `yaml` (`file` names it in errors), which must declare exactly
+// the uav domain's types.  nullopt and a located *error otherwise.
+std::optional<Domain> LoadGraphDomain(const std::string& path, Error* error);
+std::optional<Domain> ParseGraphDomain(const std::string& yaml, const std::string& file,
+                                       Error* error);
+
 // Runs the exact and graph checkers on `scenario` and, when asked, Realize on
 // `numeric` (its numeric version).
 Judgement JudgeSetting(const Scenario& scenario, const Scenario& numeric,

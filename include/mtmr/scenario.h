@@ -94,6 +94,10 @@ struct Scenario {
   int FindTask(const std::string& id) const;    // index or -1
 };
 
+// The ids of `robots` or `targets`, in order.
+std::vector<std::string> IdsOf(const std::vector<Robot>& robots);
+std::vector<std::string> IdsOf(const std::vector<Target>& targets);
+
 // Loads and validates a scenario.  Returns nullopt and fills *error (never
 // null) with a located message on any bad input: the file is unreadable, empty
 // or not YAML, a key is missing or has the wrong type, an instance is
