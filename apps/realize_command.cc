@@ -32,6 +32,7 @@ nlohmann::json ToJson(const Realization& r, const RealizeSummary& summary) {
   doc["status"] = RealizeStatusName(r.status);
   doc["realized"] = r.realized();
   doc["reason"] = r.reason;
+  doc["certificate"] = r.certificate;
   nlohmann::json positions = nlohmann::json::object();
   for (const auto& [id, p] : r.positions) {
     positions[id] = {Number(p.x), Number(p.y)};

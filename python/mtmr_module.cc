@@ -240,6 +240,7 @@ RealizeOptions MakeRealizeOptions(const py::dict& fields) {
     else if (name == "max_iterations") o.max_iterations = value.cast<int>();
     else if (name == "separation_cutoff") o.separation_cutoff = value.cast<double>();
     else if (name == "max_pair_rounds") o.max_pair_rounds = value.cast<int>();
+    else if (name == "max_al_rounds") o.max_al_rounds = value.cast<int>();
     else if (name == "dense_robot_limit") o.dense_robot_limit = value.cast<int>();
     else if (name == "num_threads") o.num_threads = value.cast<int>();
     else if (name == "max_seconds") o.max_seconds = value.cast<double>();
@@ -271,6 +272,7 @@ py::dict RealizeOptionDefaults() {
   d["max_iterations"] = o.max_iterations;
   d["separation_cutoff"] = o.separation_cutoff;
   d["max_pair_rounds"] = o.max_pair_rounds;
+  d["max_al_rounds"] = o.max_al_rounds;
   d["dense_robot_limit"] = o.dense_robot_limit;
   d["num_threads"] = o.num_threads;
   d["max_seconds"] = o.max_seconds;
@@ -283,6 +285,7 @@ py::dict RealizationDict(const Realization& r, const RealizeSummary& summary) {
   d["status"] = RealizeStatusName(r.status);
   d["realized"] = r.realized();
   d["reason"] = r.reason;
+  d["certificate"] = r.certificate;
   py::dict positions;
   for (const auto& [id, p] : r.positions) positions[py::str(id)] = Pair(p);
   d["positions"] = positions;

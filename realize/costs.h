@@ -6,6 +6,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -24,6 +25,32 @@ inline void SetJacobian(double** jacobians, int block, Vec2 row0) {
 }
 
 inline Vec2 ToVec2(const double* p) { return {p[0], p[1]}; }
+
+// The augmented-Lagrangian part of a constraint residual (realize/solve.cc).
+// A hinge max(0, g + margin) becomes max(0, g + margin + shift); after a solve
+// UpdateShift sets shift <- max(0, shift + g + margin), the multiplier update
+// of the augmented Lagrangian with penalty 1 (shift = multiplier / penalty),
+// so a constraint the least-squares compromise leaves violated is pushed
+// harder on the next solve until it holds.  Equalities shift by a vector.
+class Shifted {
+ public:
+  virtual ~Shifted() = default;
+  virtual void UpdateShift(double const* const* parameters) = 0;
+  virtual void ResetShift() = 0;
+};
+
+// A scalar hinge with its shift; Gap() is g + margin.
+class ScalarShifted : public Shifted {
+ public:
+  void UpdateShift(double const* const* parameters) override {
+    shift_ = std::max(0.0, shift_ + Gap(parameters));
+  }
+  void ResetShift() override { shift_ = 0.0; }
+
+ protected:
+  virtual double Gap(double const* const* parameters) const = 0;
+  double shift_ = 0.0;
+};
 
 // sqrt(weight) * (p - start); the weight is read through a pointer so that
 // one problem serves both phases (weight > 0, then 0).
@@ -51,15 +78,19 @@ class MovementCost : public ceres::SizedCostFunction<2, 2> {
 };
 
 // Hinge on |p - q| - range: one robot and a fixed point.
-class RangeToPointCost : public ceres::SizedCostFunction<1, 2> {
+class RangeToPointCost : public ceres::SizedCostFunction<1, 2>,
+                         public ScalarShifted {
  public:
   RangeToPointCost(Vec2 point, double range, double margin)
       : point_(point), range_(range), margin_(margin) {}
+  double Gap(double const* const* parameters) const override {
+    return Norm(ToVec2(parameters[0]) - point_) - range_ + margin_;
+  }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Vec2 d = ToVec2(parameters[0]) - point_;
     const double norm = Norm(d);
-    const double g = norm - range_ + margin_;
+    const double g = norm - range_ + margin_ + shift_;
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;
     if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
@@ -74,15 +105,20 @@ class RangeToPointCost : public ceres::SizedCostFunction<1, 2> {
 };
 
 // Hinge on |p - q| - range: two robots.
-class RangeBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
+class RangeBetweenCost : public ceres::SizedCostFunction<1, 2, 2>,
+                         public ScalarShifted {
  public:
   RangeBetweenCost(double range, double margin)
       : range_(range), margin_(margin) {}
+  double Gap(double const* const* parameters) const override {
+    return Norm(ToVec2(parameters[0]) - ToVec2(parameters[1])) - range_ +
+           margin_;
+  }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Vec2 d = ToVec2(parameters[0]) - ToVec2(parameters[1]);
     const double norm = Norm(d);
-    const double g = norm - range_ + margin_;
+    const double g = norm - range_ + margin_ + shift_;
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;
     if (g > 0.0 && norm > 0.0) grad = (1.0 / norm) * d;
@@ -97,14 +133,18 @@ class RangeBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
 };
 
 // Separation: hinge on need - |p_i - p_j|.
-class SeparationCost : public ceres::SizedCostFunction<1, 2, 2> {
+class SeparationCost : public ceres::SizedCostFunction<1, 2, 2>,
+                       public ScalarShifted {
  public:
   explicit SeparationCost(double need) : need_(need) {}
+  double Gap(double const* const* parameters) const override {
+    return need_ - Norm(ToVec2(parameters[0]) - ToVec2(parameters[1]));
+  }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Vec2 d = ToVec2(parameters[0]) - ToVec2(parameters[1]);
     const double norm = Norm(d);
-    const double g = need_ - norm;
+    const double g = need_ - norm + shift_;
     residuals[0] = g > 0.0 ? g : 0.0;
     Vec2 grad;  // d(g)/d(p_i)
     if (g > 0.0) grad = norm > 0.0 ? (-1.0 / norm) * d : Vec2{-1.0, 0.0};
@@ -121,10 +161,22 @@ class SeparationCost : public ceres::SizedCostFunction<1, 2, 2> {
 // is 1-Lipschitz, so while p stays within sd(c) - need of the last queried
 // point c the hinge is exactly zero and the query is skipped.  (The cache is
 // per residual block; Ceres never evaluates one block concurrently.)
-class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
+class ClearanceCost : public ceres::SizedCostFunction<1, 2>,
+                      public ScalarShifted {
  public:
   ClearanceCost(const geometry::ObstacleMap* map, double need)
       : map_(map), need_(need) {}
+  double Gap(double const* const* parameters) const override {
+    return need_ - map_->SignedDistance(ToVec2(parameters[0]), nullptr, nullptr);
+  }
+  void UpdateShift(double const* const* parameters) override {
+    ScalarShifted::UpdateShift(parameters);
+    have_cache_ = false;
+  }
+  void ResetShift() override {
+    ScalarShifted::ResetShift();
+    have_cache_ = false;
+  }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Vec2 p = ToVec2(parameters[0]);
@@ -135,7 +187,7 @@ class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
     }
     Vec2 gradient;
     const double sd = map_->SignedDistance(p, &gradient, nullptr);
-    const double g = need_ - sd;
+    const double g = need_ + shift_ - sd;
     have_cache_ = true;
     cached_point_ = p;
     cached_slack_ = -g;
@@ -152,19 +204,40 @@ class ClearanceCost : public ceres::SizedCostFunction<1, 2> {
   mutable double cached_slack_ = 0.0;
 };
 
+// A sight line's measure is 0 once clear, so it has no signed gap: its shift
+// grows by the violation (+ margin) while blocked and halves once clear.
+class SightShifted : public Shifted {
+ public:
+  void UpdateShift(double const* const* parameters) override {
+    const double v = Violation(parameters);
+    shift_ = v > 0.0 ? shift_ + v + margin() : 0.5 * shift_;
+  }
+  void ResetShift() override { shift_ = 0.0; }
+
+ protected:
+  virtual double Violation(double const* const* parameters) const = 0;
+  virtual double margin() const = 0;
+  double shift_ = 0.0;
+};
+
 // Sight: SightViolation(a, b) + margin while blocked, 0 once clear.  The
 // jump by `margin` makes a Gauss-Newton step overshoot the grazing position
 // by about margin, so the exact re-check sees a clear line.
-class SightToPointCost : public ceres::SizedCostFunction<1, 2> {
+class SightToPointCost : public ceres::SizedCostFunction<1, 2>,
+                         public SightShifted {
  public:
   SightToPointCost(const geometry::ObstacleMap* map, Vec2 point, double margin)
       : map_(map), point_(point), margin_(margin) {}
+  double Violation(double const* const* parameters) const override {
+    return map_->SightViolation(ToVec2(parameters[0]), point_, nullptr, nullptr);
+  }
+  double margin() const override { return margin_; }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     Vec2 grad_a, grad_b;
     const double v =
         map_->SightViolation(ToVec2(parameters[0]), point_, &grad_a, &grad_b);
-    residuals[0] = v > 0.0 ? v + margin_ : 0.0;
+    residuals[0] = v > 0.0 ? v + margin_ + shift_ : 0.0;
     SetJacobian(jacobians, 0, v > 0.0 ? grad_a : Vec2{});
     return true;
   }
@@ -175,17 +248,23 @@ class SightToPointCost : public ceres::SizedCostFunction<1, 2> {
   double margin_;
 };
 
-class SightBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
+class SightBetweenCost : public ceres::SizedCostFunction<1, 2, 2>,
+                         public SightShifted {
  public:
   SightBetweenCost(const geometry::ObstacleMap* map, double margin)
       : map_(map), margin_(margin) {}
+  double Violation(double const* const* parameters) const override {
+    return map_->SightViolation(ToVec2(parameters[0]), ToVec2(parameters[1]),
+                                nullptr, nullptr);
+  }
+  double margin() const override { return margin_; }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     Vec2 grad_a, grad_b;
     const double v = map_->SightViolation(ToVec2(parameters[0]),
                                           ToVec2(parameters[1]), &grad_a,
                                           &grad_b);
-    residuals[0] = v > 0.0 ? v + margin_ : 0.0;
+    residuals[0] = v > 0.0 ? v + margin_ + shift_ : 0.0;
     SetJacobian(jacobians, 0, v > 0.0 ? grad_a : Vec2{});
     SetJacobian(jacobians, 1, v > 0.0 ? grad_b : Vec2{});
     return true;
@@ -199,7 +278,7 @@ class SightBetweenCost : public ceres::SizedCostFunction<1, 2, 2> {
 // L = sum_i c_i p_i + constant.  tolerance > 0: one hinge residual
 // max(0, |L| - tolerance + margin); tolerance == 0: the two components of L
 // (an equality).
-class LinearCost : public ceres::CostFunction {
+class LinearCost : public ceres::CostFunction, public Shifted {
  public:
   LinearCost(std::vector<double> coefficients, Vec2 constant, double tolerance,
              double margin)
@@ -210,15 +289,33 @@ class LinearCost : public ceres::CostFunction {
     set_num_residuals(tolerance_ > 0.0 ? 1 : 2);
     mutable_parameter_block_sizes()->assign(coefficients_.size(), 2);
   }
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  Vec2 Value(double const* const* parameters) const {
     Vec2 value = constant_;
     for (size_t i = 0; i < coefficients_.size(); ++i) {
       value = value + coefficients_[i] * ToVec2(parameters[i]);
     }
+    return value;
+  }
+  // Hinge: shift <- max(0, shift + |L| - tolerance + margin); equality:
+  // vector shift <- shift + L (the residual is L + shift).
+  void UpdateShift(double const* const* parameters) override {
+    const Vec2 value = Value(parameters);
+    if (tolerance_ > 0.0) {
+      shift_ = std::max(0.0, shift_ + Norm(value) - tolerance_ + margin_);
+    } else {
+      vector_shift_ = vector_shift_ + value;
+    }
+  }
+  void ResetShift() override {
+    shift_ = 0.0;
+    vector_shift_ = Vec2{};
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Vec2 value = Value(parameters);
     if (tolerance_ > 0.0) {
       const double norm = Norm(value);
-      const double g = norm - tolerance_ + margin_;
+      const double g = norm - tolerance_ + margin_ + shift_;
       residuals[0] = g > 0.0 ? g : 0.0;
       Vec2 unit;
       if (g > 0.0 && norm > 0.0) unit = (1.0 / norm) * value;
@@ -226,8 +323,8 @@ class LinearCost : public ceres::CostFunction {
         SetJacobian(jacobians, static_cast<int>(i), coefficients_[i] * unit);
       }
     } else {
-      residuals[0] = value.x;
-      residuals[1] = value.y;
+      residuals[0] = value.x + vector_shift_.x;
+      residuals[1] = value.y + vector_shift_.y;
       if (jacobians != nullptr) {
         for (size_t i = 0; i < coefficients_.size(); ++i) {
           if (jacobians[i] == nullptr) continue;
@@ -246,6 +343,8 @@ class LinearCost : public ceres::CostFunction {
   Vec2 constant_;
   double tolerance_;
   double margin_;
+  double shift_ = 0.0;
+  Vec2 vector_shift_;
 };
 
 }  // namespace realize_internal

@@ -1,6 +1,7 @@
 // Internal to realize/: the scenario resolved into robot indices, fixed points
-// and absolute tolerances, the cheap infeasibility proofs, and the exact
-// re-check.  No Ceres types here.
+// and absolute tolerances.  The other concerns have files of their own:
+// proofs.h (infeasibility certificates), recheck.h (the independent exact
+// re-check), solve.h (Ceres).  No Ceres types here.
 #ifndef MTMR_REALIZE_MODEL_H_
 #define MTMR_REALIZE_MODEL_H_
 
@@ -69,29 +70,6 @@ struct Model {
 // use (a monitor or relay without range, a target without position, ...).
 bool BuildModel(const Scenario& scenario, const RealizeOptions& options,
                 Model* model, Error* error);
-
-// A cheap proof that no positions exist, or "".
-std::string ProveInfeasible(const Model& model,
-                            const geometry::ObstacleMap& map);
-
-// A re-checked constraint with the robots it involves (for re-seeding).
-struct CheckedConstraint {
-  ConstraintReport report;
-  std::vector<int> robots;
-  double violation = 0.0;  // max(0, -margin) for unsatisfied, else 0.
-};
-
-// Re-checks every constraint at `positions` with exact predicates, in the
-// order documented for Realization::constraints.
-std::vector<CheckedConstraint> Recheck(const Model& model,
-                                       const geometry::ObstacleMap& map,
-                                       const std::vector<Vec2>& positions);
-
-// Pairs (i < j, ascending) of robots whose centres are closer than
-// radius_i + radius_j + cutoff.  Sort-and-sweep; deterministic.
-std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
-                                           const std::vector<double>& radius,
-                                           double cutoff);
 
 // "%.6g".
 std::string FormatNumber(double value);

@@ -46,7 +46,7 @@ TEST(Crossval, SmallRunAgreesAndIsDeterministic) {
   // Both verdicts occur (the generator is not degenerate).
   EXPECT_GT(a.combinations.count("compatible/compatible/realized"), 0u);
   EXPECT_GT(a.combinations.count("incompatible/incompatible/proven_infeasible") +
-                a.combinations.count("incompatible/incompatible/infeasible"),
+                a.combinations.count("incompatible/incompatible/not_found"),
             0u);
 }
 

@@ -209,6 +209,7 @@ TEST(Realize, TwoTargetsTooFarApartForOneRobotAreProvenInfeasible) {
   const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
   EXPECT_FALSE(r);
   EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible);
+  EXPECT_EQ(r.certificate, "disjoint_range_disks");
   EXPECT_NE(r.reason.find("m1"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("m2"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("100"), std::string::npos) << r.reason;
@@ -227,7 +228,7 @@ TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
   EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
 }
 
-TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotRealized) {
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotFound) {
   // The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
   Builder b;
   b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
@@ -236,8 +237,12 @@ TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotRealized) {
   RealizeSummary summary;
   const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
-  EXPECT_EQ(r.status, RealizeStatus::kInfeasible);
-  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+  // No positions exist, but none of the certificates shows it: not found,
+  // and the cross-check does not claim that the environment blocks it.
+  EXPECT_EQ(r.status, RealizeStatus::kNotFound);
+  EXPECT_EQ(r.certificate, "");
+  EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleNotRealized);
+  EXPECT_NE(r.cross_check_detail.find("no proof"), std::string::npos);
   const std::vector<std::string> violated = r.ViolatedConstraints();
   EXPECT_FALSE(violated.empty());
   EXPECT_NE(r.cross_check_detail.find(violated[0]), std::string::npos);

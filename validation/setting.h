@@ -114,7 +114,7 @@ struct Judgement {
   Verdict exact = Verdict::kCompatible;
   Verdict graph = Verdict::kCompatible;
   bool numeric_run = false;
-  RealizeStatus numeric = RealizeStatus::kInfeasible;
+  RealizeStatus numeric = RealizeStatus::kNotFound;
   double exact_seconds = 0.0;
   double graph_seconds = 0.0;
   double numeric_seconds = 0.0;

@@ -65,6 +65,11 @@ struct RealizeOptions {
   // Rounds of "solve, add newly violated pairs, solve again" per start.
   // Default 4.  Must be >= 1.
   int max_pair_rounds = 4;
+  // Augmented-Lagrangian rounds per solve (of the convex part and of the
+  // whole problem) while constraints stay violated: each shifts every
+  // violated hinge by its violation (the multiplier update) and solves again.
+  // Default 8.  Must be >= 0.
+  int max_al_rounds = 8;
   // Problems with more robots than this use the sparse normal Cholesky
   // solver (SuiteSparse), smaller ones dense QR.  Default 64.
   int dense_robot_limit = 64;
@@ -84,13 +89,17 @@ struct RealizeOptions {
   bool IsValid(std::string* error) const;
 };
 
+// Kept apart on purpose: only kProvenInfeasible says that no positions exist.
 enum class RealizeStatus {
   kRealized,          // Every constraint holds in the exact re-check.
-  kInfeasible,        // No start led to positions that pass the re-check.
-  kProvenInfeasible,  // A cheap argument shows no positions exist (reason).
+  kNotFound,          // The search found no positions; nothing is proven
+                      // (they may exist).
+  kProvenInfeasible,  // A certificate, re-verified independently of the
+                      // solver, shows that no positions pass the re-check
+                      // (Realization::certificate names it, reason states it).
   kInvalidInput,      // Realization::error says what is missing.
 };
-// "realized", "infeasible", "proven_infeasible", "invalid_input".
+// "realized", "not_found", "proven_infeasible", "invalid_input".
 const char* RealizeStatusName(RealizeStatus status);
 std::ostream& operator<<(std::ostream& os, RealizeStatus status);
 
@@ -98,16 +107,18 @@ std::ostream& operator<<(std::ostream& os, RealizeStatus status);
 enum class CrossCheck {
   kNotChecked,              // Not run, invalid input, or the check hit a limit.
   kCompatibleRealized,      // Both agree: compatible and realized.
-  kEnvironmentBlocks,       // Compatible, not realized: the environment (or
-                            // the ranges) blocks it; see the violated
-                            // constraints.
+  kEnvironmentBlocks,       // Compatible, proven infeasible: the environment
+                            // (ranges, obstacles, workspace) blocks it; the
+                            // certificate says how.
+  kCompatibleNotRealized,   // Compatible, not found: nothing is proven
+                            // ("compatible, not realized (no proof)").
   kSlackSynergy,            // Incompatible yet realized: the tasks' slack
                             // (ranges, tolerances) allows a synergy the
                             // generic symbolic model cannot see.
   kIncompatibleNotRealized, // Both agree: incompatible and not realized.
 };
 // "not_checked", "compatible_realized", "environment_blocks",
-// "slack_synergy", "incompatible_not_realized".
+// "compatible_not_realized", "slack_synergy", "incompatible_not_realized".
 const char* CrossCheckName(CrossCheck cross_check);
 std::ostream& operator<<(std::ostream& os, CrossCheck cross_check);
 
@@ -131,14 +142,20 @@ bool operator==(const ConstraintReport& a, const ConstraintReport& b);
 std::ostream& operator<<(std::ostream& os, const ConstraintReport& report);
 
 struct Realization {
-  RealizeStatus status = RealizeStatus::kInfeasible;
+  RealizeStatus status = RealizeStatus::kNotFound;
   // Final positions by robot id, one per robot (the best attempt when not
   // realized, the initial guesses when the input is invalid).
   std::map<std::string, Vec2> positions;
   // In task order, then clearance, separation and workspace per robot.
   std::vector<ConstraintReport> constraints;
-  // kProvenInfeasible: the proof; kInfeasible: the violated constraints.
+  // kProvenInfeasible: the proof; kNotFound: the violated constraints.
   std::string reason;
+  // kProvenInfeasible only: the kind of certificate, one of
+  // "workspace_too_small", "fixed_constraint_off", "target_inside_obstacle",
+  // "disjoint_range_disks", "range_outside_workspace",
+  // "range_inside_obstacle", "inconsistent_values", "convex_farkas"
+  // (docs/realize.md, "Certificates").  "" otherwise.
+  std::string certificate;
   // The symbolic verdict (unset when not checked) and how it compares.
   std::optional<Verdict> symbolic;
   CrossCheck cross_check = CrossCheck::kNotChecked;

@@ -278,7 +278,11 @@ class Realization:
 
     Attributes:
         realized: every constraint holds in the exact re-check.
-        status: "realized", "infeasible" or "proven_infeasible".
+        status: "realized", "not_found" (the search failed; nothing is
+            proven) or "proven_infeasible" (a certificate shows that no
+            positions exist).
+        certificate: the kind of certificate when "proven_infeasible"
+            ("disjoint_range_disks", "convex_farkas", ...), else "".
         positions: {robot id: numpy array of shape (2,)} (the best attempt
             when not realized).
         constraints: [ConstraintReport], in task order, then clearance,
@@ -297,6 +301,7 @@ class Realization:
         self.realized = bool(document["realized"])
         self.status = document["status"]
         self.reason = document["reason"]
+        self.certificate = document["certificate"]
         positions = document["positions"]
         # One (n, 2) array; each robot's entry is a row of it, shape (2,).
         rows = _np.array(list(positions.values()), dtype=float).reshape(-1, 2)
@@ -324,6 +329,7 @@ class Realization:
         """
         return {
             "status": self.status, "realized": self.realized, "reason": self.reason,
+            "certificate": self.certificate,
             "positions": {k: [float(p[0]), float(p[1])] for k, p in self.positions.items()},
             "constraints": [c.to_dict() for c in self.constraints],
             "violated": list(self.violated), "symbolic": self.symbolic,
@@ -348,6 +354,7 @@ def realize(scenario: Scenario, *,
             max_iterations: int = _REALIZE_DEFAULTS["max_iterations"],
             separation_cutoff: float = _REALIZE_DEFAULTS["separation_cutoff"],
             max_pair_rounds: int = _REALIZE_DEFAULTS["max_pair_rounds"],
+            max_al_rounds: int = _REALIZE_DEFAULTS["max_al_rounds"],
             dense_robot_limit: int = _REALIZE_DEFAULTS["dense_robot_limit"],
             num_threads: int = _REALIZE_DEFAULTS["num_threads"],
             max_seconds: float = _REALIZE_DEFAULTS["max_seconds"],
@@ -368,6 +375,7 @@ def realize(scenario: Scenario, *,
         default_centroid_tolerance=default_centroid_tolerance, max_starts=max_starts,
         movement_iterations=movement_iterations, max_iterations=max_iterations,
         separation_cutoff=separation_cutoff, max_pair_rounds=max_pair_rounds,
+        max_al_rounds=max_al_rounds,
         dense_robot_limit=dense_robot_limit, num_threads=num_threads, max_seconds=max_seconds,
         symbolic_cross_check=symbolic_cross_check)
     if initial_positions:

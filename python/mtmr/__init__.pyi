@@ -104,6 +104,7 @@ class Realization:
     realized: bool
     status: str
     reason: str
+    certificate: str
     positions: Dict[str, npt.NDArray[np.float64]]
     constraints: List[ConstraintReport]
     violated: List[str]
@@ -119,7 +120,7 @@ def realize(scenario: Scenario, *, initial_positions: Optional[Mapping[str, Poin
             value_tolerance: float = 1e-09, solve_margin: float = 1e-06,
             default_centroid_tolerance: float = 0.001, max_starts: int = 4,
             movement_iterations: int = 30, max_iterations: int = 100,
-            separation_cutoff: float = -1.0, max_pair_rounds: int = 4,
+            separation_cutoff: float = -1.0, max_pair_rounds: int = 4, max_al_rounds: int = 8,
             dense_robot_limit: int = 64, num_threads: int = 1, max_seconds: float = 10.0,
             symbolic_cross_check: bool = True) -> Realization: ...
 

@@ -115,8 +115,22 @@ def test_infeasible_setting_is_reported_not_raised():
         "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 1},
                   {"type": "monitor", "robot": "v1", "target": "b", "range": 1}]})
     r = mtmr.realize(s)
-    assert not r.realized and r.status in ("infeasible", "proven_infeasible") and r.reason
-    assert r.violated or r.status == "proven_infeasible"
+    assert not r.realized and r.status == "proven_infeasible" and r.reason
+    assert r.certificate == "disjoint_range_disks" and r.violated
+
+
+def test_failed_search_is_not_found_without_a_certificate():
+    # The only places that see t1 are in a 2 m room; the robot is 3 m wide.
+    # No positions exist, but no certificate of ours shows it: not found.
+    s = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [-5, 10], "radius": 1.5}],
+        "targets": [{"id": "t1", "position": [10, 10]}],
+        "obstacles": [{"id": "house", "polygon": [[0, 0], [20, 0], [20, 20], [0, 20]],
+                       "holes": [[[9, 9], [11, 9], [11, 11], [9, 11]]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 30}]})
+    r = mtmr.realize(s)
+    assert r.status == "not_found" and r.certificate == "" and not r.realized
+    assert r.cross_check == "compatible_not_realized" and "no proof" in r.cross_check_detail
 
 
 # A small random world: groups of three robots, each holding a centroid near

@@ -1,0 +1,90 @@
+// Internal to realize/: the Ceres side.  One least-squares problem over all
+// robots, either the convex part only (ranges, relay ranges, centroids,
+// values; workspace as bounds) or the whole problem (plus sight lines,
+// clearance and separation), driven to feasibility by an augmented-Lagrangian
+// outer loop (costs.h, Shifted).  Whatever it returns is judged by the exact
+// re-check (realize/recheck.h), never by its own cost.
+#ifndef MTMR_REALIZE_SOLVE_H_
+#define MTMR_REALIZE_SOLVE_H_
+
+#include <ceres/ceres.h>
+
+#include <memory>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "geometry/geometry.h"
+#include "mtmr/realize.h"
+#include "realize/costs.h"
+#include "realize/model.h"
+#include "realize/proofs.h"
+
+namespace mtmr {
+namespace realize_internal {
+
+enum class Part { kConvex, kAll };
+
+class Solver {
+ public:
+  // `model`, `map` and `options` must outlive the solver.
+  Solver(const Model& model, const geometry::ObstacleMap& map,
+         const RealizeOptions& options, Part part);
+
+  void SetPositions(const std::vector<Vec2>& positions);
+  std::vector<Vec2> Positions() const;
+
+  // Adds separation residuals for pairs near the current positions (kAll
+  // only); returns how many were new.
+  int AddNearPairs(double cutoff);
+
+  // One Ceres solve: phase 1 (movement term on, few iterations) when
+  // sqrt_weight > 0, else phase 2 (constraints only, tight tolerances).
+  void Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary);
+
+  // The augmented-Lagrangian multiplier update of every constraint residual
+  // at the current positions, and its reset.
+  void UpdateShifts();
+  void ResetShifts();
+
+ private:
+  static ceres::Problem::Options ProblemOptions();
+  void AddConstraints(Part part);
+  void Add(std::unique_ptr<ceres::CostFunction> cost, const std::vector<int>& robots,
+           Shifted* shifted);
+
+  struct Block {
+    Shifted* shifted;
+    std::vector<const double*> parameters;
+  };
+
+  const Model& model_;
+  const geometry::ObstacleMap& map_;
+  const RealizeOptions& options_;
+  std::vector<double> x_;
+  double sqrt_weight_ = 0.0;
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
+  std::vector<Block> blocks_;
+  std::set<std::pair<int, int>> pairs_;
+  ceres::Problem problem_;  // Declared last: destroyed before costs_.
+};
+
+// Pairs (i < j, ascending) of robots whose centres are closer than
+// radius_i + radius_j + cutoff.  Sort-and-sweep; deterministic.
+std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
+                                           const std::vector<double>& radius,
+                                           double cutoff);
+
+// Minimises the squared hinge violations of `rows` over the re-check's
+// workspace box from `start` and reads a Farkas certificate off the
+// minimiser (multipliers = the violations, directions = the rows' unit
+// residuals: at a minimiser their combination is the negative normal of the
+// box, so VerifyFarkas accepts it whenever the minimum is clearly above 0).
+// The caller must re-verify it.
+FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
+                               const std::vector<Vec2>& start);
+
+}  // namespace realize_internal
+}  // namespace mtmr
+
+#endif  // MTMR_REALIZE_SOLVE_H_
