@@ -87,6 +87,14 @@ class ObstacleMap {
                                 Vec2 near, int count, Vec2 bounds_min,
                                 Vec2 bounds_max) const;
 
+  // Convex pieces whose union is obstacle `obstacle` (CGAL's approximate
+  // convex partition, Hertel-Mehlhorn), each counter-clockwise; the obstacle
+  // itself when it is convex.  Empty for an obstacle with holes (no
+  // partition is computed for those).  Computed on first use, cached; not
+  // thread-safe on first use.  Being at distance >= r from every piece is
+  // being at distance >= r from the obstacle.
+  const std::vector<Ring>& ConvexPieces(int obstacle) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

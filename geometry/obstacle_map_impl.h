@@ -30,6 +30,8 @@ struct Obstacle {
   std::vector<std::vector<Vec2>> rings_d;  // the same rings in doubles
   std::vector<BoundaryEdge> edges;         // all rings, ring by ring
   double min_x, min_y, max_x, max_y;       // bounding box of the outer ring
+  mutable bool pieces_ready = false;       // ConvexPieces, computed lazily
+  mutable std::vector<std::vector<Vec2>> pieces;
 };
 
 struct ObstacleMap::Impl {

@@ -37,6 +37,8 @@ class Shifted {
   virtual ~Shifted() = default;
   virtual void UpdateShift(double const* const* parameters) = 0;
   virtual void ResetShift() = 0;
+  // True when the constraint holds with its margin (no shift).
+  virtual bool Holds(double const* const* parameters) const = 0;
 };
 
 // A scalar hinge with its shift; Gap() is g + margin.
@@ -46,6 +48,9 @@ class ScalarShifted : public Shifted {
     shift_ = std::max(0.0, shift_ + Gap(parameters));
   }
   void ResetShift() override { shift_ = 0.0; }
+  bool Holds(double const* const* parameters) const override {
+    return Gap(parameters) <= 0.0;
+  }
 
  protected:
   virtual double Gap(double const* const* parameters) const = 0;
@@ -213,6 +218,9 @@ class SightShifted : public Shifted {
     shift_ = v > 0.0 ? shift_ + v + margin() : 0.5 * shift_;
   }
   void ResetShift() override { shift_ = 0.0; }
+  bool Holds(double const* const* parameters) const override {
+    return Violation(parameters) <= 0.0;
+  }
 
  protected:
   virtual double Violation(double const* const* parameters) const = 0;
@@ -310,6 +318,10 @@ class LinearCost : public ceres::CostFunction, public Shifted {
     shift_ = 0.0;
     vector_shift_ = Vec2{};
   }
+  bool Holds(double const* const* parameters) const override {
+    const double norm = Norm(Value(parameters));
+    return tolerance_ > 0.0 ? norm - tolerance_ + margin_ <= 0.0 : norm <= 1e-12;
+  }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Vec2 value = Value(parameters);
@@ -345,6 +357,37 @@ class LinearCost : public ceres::CostFunction, public Shifted {
   double margin_;
   double shift_ = 0.0;
   Vec2 vector_shift_;
+};
+
+// A chosen side (realize/sides.h): the linear restriction
+// sum_k w_k . p_k >= bound, as the hinge max(0, bound - sum_k w_k . p_k +
+// margin + shift).
+class SideCost : public ceres::CostFunction, public ScalarShifted {
+ public:
+  SideCost(std::vector<Vec2> weights, double bound, double margin)
+      : weights_(std::move(weights)), bound_(bound), margin_(margin) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->assign(weights_.size(), 2);
+  }
+  double Gap(double const* const* parameters) const override {
+    double g = bound_ + margin_;
+    for (size_t k = 0; k < weights_.size(); ++k) g -= Dot(weights_[k], ToVec2(parameters[k]));
+    return g;
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double g = Gap(parameters) + shift_;
+    residuals[0] = g > 0.0 ? g : 0.0;
+    for (size_t k = 0; k < weights_.size(); ++k) {
+      SetJacobian(jacobians, static_cast<int>(k), g > 0.0 ? -1.0 * weights_[k] : Vec2{});
+    }
+    return true;
+  }
+
+ private:
+  std::vector<Vec2> weights_;
+  double bound_;
+  double margin_;
 };
 
 }  // namespace realize_internal

@@ -15,6 +15,7 @@
 #include "realize/model.h"
 #include "realize/proofs.h"
 #include "realize/recheck.h"
+#include "realize/sides.h"
 #include "realize/solve.h"
 
 namespace mtmr {
@@ -99,12 +100,38 @@ class Search {
       convex_.Solve(std::sqrt(options_.movement_weight), true, &stats_);
     }
     convex_.Solve(0.0, false, &stats_);
-    for (int round = 0; round < options_.max_al_rounds && !ConvexHolds(convex_.Positions());
-         ++round) {
+    DriveConvex();
+    return convex_.Positions();
+  }
+
+  // Augmented-Lagrangian rounds of the convex solver until all it holds.
+  void DriveConvex() {
+    for (int round = 0; round < options_.max_al_rounds && !convex_.AllHold(); ++round) {
       convex_.UpdateShifts();
       convex_.Solve(0.0, false, &stats_);
     }
-    return convex_.Positions();
+  }
+
+  // Step 1b: the non-convex constraints near `p` restricted to a chosen side
+  // each (realize/sides.h), the convex problem with them solved, and the
+  // sides chosen again where the robots moved; up to 3 rounds, stopping when
+  // the re-check passes.
+  std::vector<Vec2> SolveSides(std::vector<Vec2> p) {
+    for (int round = 0; round < 3; ++round) {
+      const std::vector<realize_internal::Side> sides =
+          realize_internal::ChooseSides(model_, map_, p, cutoff_, rank_);
+      if (sides.empty()) break;
+      convex_.ClearSides();
+      for (const realize_internal::Side& side : sides) convex_.AddSide(side.terms, side.bound);
+      convex_.ResetShifts();
+      convex_.SetPositions(p);
+      convex_.Solve(0.0, false, &stats_);
+      DriveConvex();
+      p = convex_.Positions();
+      if (Judge(p).violated == 0) break;
+    }
+    convex_.ClearSides();
+    return p;
   }
 
   // True when every convex row holds at `p` within the re-check's tolerance.
@@ -157,7 +184,9 @@ class Search {
   }
 
   // Step 4: the next start: `best` with every robot of a violated constraint
-  // that watches a fixed point moved to its next seed.  False when none moved.
+  // that watches a fixed point moved to its next seed, and every robot of a
+  // violated constraint taking its next side of the obstacles and pairs
+  // near it (rank start + 1).  False when nothing changed.
   bool NextGuess(const Attempt& best, int start, std::vector<Vec2>* guess) {
     if (!seeds_ready_) ComputeSeeds();
     *guess = best.positions;
@@ -170,11 +199,12 @@ class Search {
       }
     }
     bool moved = false;
+    rank_.assign(n, 0);
     for (int i = 0; i < n; ++i) {
-      if (reseed[i] && start < static_cast<int>(seeds_[i].size())) {
-        (*guess)[i] = seeds_[i][start];
-        moved = true;
-      }
+      if (!reseed[i]) continue;
+      rank_[i] = start + 1;
+      moved = true;  // Its sides change.
+      if (start < static_cast<int>(seeds_[i].size())) (*guess)[i] = seeds_[i][start];
     }
     return moved;
   }
@@ -221,6 +251,7 @@ class Search {
   double cutoff_;
   bool seeds_ready_ = false;
   std::vector<std::vector<Vec2>> seeds_;
+  std::vector<int> rank_;  // Side ranks per robot (empty: all 0).
 };
 
 // The Realization of invalid input: the error and the known positions.
@@ -475,7 +506,7 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
         proof = search.ProveConvexInfeasible(convex);
       }
     }
-    Attempt attempt = n > 0 ? search.SolveAll(convex) : search.Judge(convex);
+    Attempt attempt = n > 0 ? search.SolveAll(search.SolveSides(convex)) : search.Judge(convex);
     if (!have_best || Better(attempt, best)) {
       best = std::move(attempt);
       have_best = true;

@@ -155,6 +155,13 @@ void Solver::UpdateShifts() {
   for (Block& b : blocks_) b.shifted->UpdateShift(b.parameters.data());
 }
 
+bool Solver::AllHold() const {
+  for (const Block& b : blocks_) {
+    if (!b.shifted->Holds(b.parameters.data())) return false;
+  }
+  return true;
+}
+
 void Solver::ResetShifts() {
   for (Block& b : blocks_) b.shifted->ResetShift();
 }
@@ -162,19 +169,44 @@ void Solver::ResetShifts() {
 ceres::Problem::Options Solver::ProblemOptions() {
   ceres::Problem::Options options;
   options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  options.enable_fast_removal = true;
   return options;
 }
 
-void Solver::Add(std::unique_ptr<ceres::CostFunction> cost, const std::vector<int>& robots,
-                 Shifted* shifted) {
+ceres::ResidualBlockId Solver::Add(std::unique_ptr<ceres::CostFunction> cost,
+                                   const std::vector<int>& robots, Shifted* shifted) {
   std::vector<double*> parameters;
   parameters.reserve(robots.size());
   for (int robot : robots) parameters.push_back(&x_[2 * robot]);
-  problem_.AddResidualBlock(cost.get(), nullptr, parameters);
+  const ceres::ResidualBlockId id = problem_.AddResidualBlock(cost.get(), nullptr, parameters);
   if (shifted != nullptr) {
     blocks_.push_back({shifted, std::vector<const double*>(parameters.begin(), parameters.end())});
   }
   costs_.push_back(std::move(cost));
+  return id;
+}
+
+void Solver::AddSide(const std::vector<std::pair<int, Vec2>>& terms, double bound) {
+  if (side_blocks_.empty()) first_side_block_ = blocks_.size();
+  std::vector<Vec2> weights;
+  std::vector<int> robots;
+  for (const auto& [robot, w] : terms) {
+    robots.push_back(robot);
+    weights.push_back(w);
+  }
+  auto cost = std::make_unique<SideCost>(std::move(weights), bound, model_.solve_margin);
+  Shifted* s = cost.get();
+  side_blocks_.push_back(Add(std::move(cost), robots, s));
+}
+
+void Solver::ClearSides() {
+  if (side_blocks_.empty()) return;
+  for (ceres::ResidualBlockId id : side_blocks_) problem_.RemoveResidualBlock(id);
+  // The sides were added last: drop their blocks and cost functions.
+  const size_t count = side_blocks_.size();
+  blocks_.resize(first_side_block_);
+  costs_.resize(costs_.size() - count);
+  side_blocks_.clear();
 }
 
 std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,

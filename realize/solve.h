@@ -42,16 +42,24 @@ class Solver {
   // sqrt_weight > 0, else phase 2 (constraints only, tight tolerances).
   void Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary);
 
+  // Adds a chosen side (realize/sides.h) as a hinge; ClearSides removes
+  // every side added so far.
+  void AddSide(const std::vector<std::pair<int, Vec2>>& terms, double bound);
+  void ClearSides();
+
   // The augmented-Lagrangian multiplier update of every constraint residual
   // at the current positions, and its reset.
   void UpdateShifts();
   void ResetShifts();
+  // True when every constraint residual (sides included) holds with its
+  // margin at the current positions.
+  bool AllHold() const;
 
  private:
   static ceres::Problem::Options ProblemOptions();
   void AddConstraints(Part part);
-  void Add(std::unique_ptr<ceres::CostFunction> cost, const std::vector<int>& robots,
-           Shifted* shifted);
+  ceres::ResidualBlockId Add(std::unique_ptr<ceres::CostFunction> cost,
+                             const std::vector<int>& robots, Shifted* shifted);
 
   struct Block {
     Shifted* shifted;
@@ -66,6 +74,8 @@ class Solver {
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::vector<Block> blocks_;
   std::set<std::pair<int, int>> pairs_;
+  std::vector<ceres::ResidualBlockId> side_blocks_;
+  size_t first_side_block_ = 0;  // Index into blocks_ of the first side.
   ceres::Problem problem_;  // Declared last: destroyed before costs_.
 };
 
