@@ -29,6 +29,19 @@ the re-check.  maxiter 500, ftol 1e-9.
 
 Prints a markdown table per size: instances, both success rates, the mean
 seconds of each and the time ratio (scipy / mtmr, of the total times).
+
+--planted DIR runs both on the planted-feasible scenarios that
+`build/benchmarks/realize_planted --write DIR` wrote (DIR/planted_*.yaml;
+docs/realize.md, "Planted-feasible scenarios"), which have sight lines,
+centroids, relays and shared robots.  There the SLSQP formulation is the one
+of the realize issue: zero objective; inequalities with exact gradients for
+ranges, centroids, relay ranges and separation (all pairs), and the signed
+distances of mtmr.verify for clearance and sight (gradients by central
+differences); workspace bounds; every bound tightened by SLSQP_MARGIN; up to
+3 starts (the robots' starts, then two random perturbations of 2 m).  It
+prints, per robot-count band, both success rates and the median in-process
+seconds of each (mtmr.realize timed in this process; SLSQP including its
+restarts).
 """
 
 import argparse
@@ -252,6 +265,170 @@ def run(sizes, instances, seed, scipy_max_seconds):
     return rows
 
 
+# ------------------------------------------------- planted-feasible mode
+
+def solve_slsqp_planted(d, rng, max_starts=3, max_seconds=math.inf):
+    """SLSQP on a planted scenario dict: (positions, starts used)."""
+    from mtmr.verify import _sight_margin
+    ids = [r["id"] for r in d["robots"]]
+    index = {rid: i for i, rid in enumerate(ids)}
+    n = len(ids)
+    start = np.array([r["start"] for r in d["robots"]], dtype=float)
+    radius = np.array([r.get("radius", 0.5) for r in d["robots"]])
+    fixed = {t["id"]: np.array(t["position"], dtype=float) for t in d.get("targets", [])}
+    polygons = [shapely.geometry.Polygon(o["polygon"]) for o in d.get("obstacles", [])]
+    ws = d["workspace"]
+    # Quadratic rows: bound^2 - |sum w p + c|^2 >= 0.
+    quads, sights = [], []  # sights: (robot, other robot or -1, fixed point)
+    for t in d["tasks"]:
+        if t["type"] == "monitor":
+            quads.append(([index[t["robot"]]], [1.0], -fixed[t["target"]],
+                          (t["range"] - SLSQP_MARGIN) ** 2))
+            if t.get("line_of_sight", True) and polygons:
+                sights.append((index[t["robot"]], -1, fixed[t["target"]]))
+        elif t["type"] == "centroid":
+            k = len(t["robots"])
+            quads.append(([index[r] for r in t["robots"]], [1.0 / k] * k,
+                          -np.asarray(t["at"], dtype=float), (t["tolerance"] - SLSQP_MARGIN) ** 2))
+        elif t["type"] == "relay":
+            for end in t["between"]:
+                if end in index:
+                    quads.append(([index[t["robot"]], index[end]], [1.0, -1.0], np.zeros(2),
+                                  (t["range"] - SLSQP_MARGIN) ** 2))
+                    other, point = index[end], None
+                else:
+                    quads.append(([index[t["robot"]]], [1.0], -fixed[end],
+                                  (t["range"] - SLSQP_MARGIN) ** 2))
+                    other, point = -1, fixed[end]
+                if t.get("line_of_sight", True) and polygons:
+                    sights.append((index[t["robot"]], other, point))
+    pairs = np.array(list(itertools.combinations(range(n), 2)), dtype=int).reshape(-1, 2)
+    pair_bound = (radius[pairs[:, 0]] + radius[pairs[:, 1]] + SLSQP_MARGIN) ** 2
+    m_quad, m_pair, m_obs, m_sight = len(quads), len(pairs), n * len(polygons), len(sights)
+    h = 1e-6
+
+    def clearance(i, q):
+        point = shapely.geometry.Point(q)
+        out = []
+        for poly in polygons:
+            gap = poly.exterior.distance(point)
+            out.append((-gap if poly.contains(point) else gap) - radius[i] - SLSQP_MARGIN)
+        return out
+
+    def sight(row, p):
+        i, j, point = sights[row]
+        return _sight_margin(p[i], p[j] if j >= 0 else point, polygons) - SLSQP_MARGIN
+
+    def constraints(x):
+        p = x.reshape(n, 2)
+        out = np.empty(m_quad + m_pair + m_obs + m_sight)
+        for k, (robots, weights, c, bound) in enumerate(quads):
+            v = sum(w * p[r] for r, w in zip(robots, weights)) + c
+            out[k] = bound - v @ v
+        diff = p[pairs[:, 0]] - p[pairs[:, 1]]
+        out[m_quad:m_quad + m_pair] = np.einsum("ij,ij->i", diff, diff) - pair_bound
+        k = m_quad + m_pair
+        for i in range(n):
+            out[k:k + len(polygons)] = clearance(i, p[i])
+            k += len(polygons)
+        for row in range(m_sight):
+            out[k + row] = sight(row, p)
+        return out
+
+    def constraints_jac(x):
+        p = x.reshape(n, 2)
+        jac = np.zeros((m_quad + m_pair + m_obs + m_sight, 2 * n))
+        for k, (robots, weights, c, bound) in enumerate(quads):
+            v = sum(w * p[r] for r, w in zip(robots, weights)) + c
+            for r, w in zip(robots, weights):
+                jac[k, 2 * r:2 * r + 2] += -2.0 * w * v
+        diff = p[pairs[:, 0]] - p[pairs[:, 1]]
+        rows = np.arange(m_quad, m_quad + m_pair)
+        for axis in (0, 1):
+            jac[rows, 2 * pairs[:, 0] + axis] = 2.0 * diff[:, axis]
+            jac[rows, 2 * pairs[:, 1] + axis] = -2.0 * diff[:, axis]
+        k = m_quad + m_pair
+        for i in range(n):
+            for axis in (0, 1):
+                e = np.zeros(2)
+                e[axis] = h
+                jac[k:k + len(polygons), 2 * i + axis] = (
+                    np.array(clearance(i, p[i] + e)) - np.array(clearance(i, p[i] - e))) / (2 * h)
+            k += len(polygons)
+        for row, (i, j, _) in enumerate(sights):
+            for robot in ([i, j] if j >= 0 else [i]):
+                for axis in (0, 1):
+                    q = p.copy()
+                    q[robot, axis] += h
+                    plus = sight(row, q)
+                    q[robot, axis] -= 2 * h
+                    jac[k + row, 2 * robot + axis] = (plus - sight(row, q)) / (2 * h)
+        return jac
+
+    bounds = []
+    for i in range(n):
+        r = radius[i] + SLSQP_MARGIN
+        bounds += [(ws["min"][0] + r, ws["max"][0] - r), (ws["min"][1] + r, ws["max"][1] - r)]
+    lo = np.array([b[0] for b in bounds])
+    hi = np.array([b[1] for b in bounds])
+    x = start.ravel()
+    for attempt in range(max_starts):
+        x0 = start.ravel() if attempt == 0 else np.clip(
+            start.ravel() + rng.uniform(-2.0, 2.0, size=2 * n), lo, hi)
+        result = scipy.optimize.minimize(
+            lambda v: 0.0, x0, jac=lambda v: np.zeros_like(v), method="SLSQP", bounds=bounds,
+            constraints=[{"type": "ineq", "fun": constraints, "jac": constraints_jac}],
+            options={"maxiter": SLSQP_MAXITER, "ftol": 1e-9})
+        x = result.x
+        positions = {rid: x.reshape(n, 2)[i] for i, rid in enumerate(ids)}
+        if all_hold(d, positions):
+            return positions, attempt + 1
+    return {rid: x.reshape(n, 2)[i] for i, rid in enumerate(ids)}, max_starts
+
+
+def run_planted(directory, limit):
+    import glob
+    import yaml
+    files = sorted(glob.glob(f"{directory}/planted_*.yaml"))[:limit or None]
+    bands = [(4, 10), (11, 20), (21, 30)]
+    rows = {b: {"n": 0, "mtmr_ok": 0, "scipy_ok": 0, "mtmr_s": [], "scipy_s": []} for b in bands}
+    rng = np.random.default_rng(1)
+    for path in files:
+        with open(path) as f:
+            d = yaml.safe_load(f)
+        n = len(d["robots"])
+        band = next(b for b in bands if b[0] <= n <= b[1])
+        s = mtmr.Scenario.from_dict(d)
+        t0 = time.perf_counter()
+        r = mtmr.realize(s)
+        t1 = time.perf_counter()
+        positions, starts = solve_slsqp_planted(d, rng)
+        t2 = time.perf_counter()
+        row = rows[band]
+        row["n"] += 1
+        mtmr_ok, scipy_ok = all_hold(d, r.positions), all_hold(d, positions)
+        row["mtmr_ok"] += mtmr_ok
+        row["scipy_ok"] += scipy_ok
+        row["mtmr_s"].append(t1 - t0)
+        row["scipy_s"].append(t2 - t1)
+        print(f"  {path}: {n} robots, mtmr {r.status} {t1 - t0:.3f} s, SLSQP "
+              f"{'ok' if scipy_ok else 'fails'} ({starts} starts) {t2 - t1:.3f} s", file=sys.stderr)
+    lines = ["| robots | scenarios | mtmr realized (verify) | SLSQP solved (verify) | "
+             "mtmr median s | SLSQP median s | SLSQP / mtmr (medians) |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    total = {"n": 0, "mtmr_ok": 0, "scipy_ok": 0}
+    for (lo, hi), row in rows.items():
+        if not row["n"]:
+            continue
+        for k in total:
+            total[k] += row[k]
+        mm, sm = float(np.median(row["mtmr_s"])), float(np.median(row["scipy_s"]))
+        lines.append(f"| {lo}-{hi} | {row['n']} | {row['mtmr_ok']} | {row['scipy_ok']} | "
+                     f"{mm:.4f} | {sm:.4f} | {sm / mm:.1f}x |")
+    lines.append(f"| all | {total['n']} | {total['mtmr_ok']} | {total['scipy_ok']} | | | |")
+    return "\n".join(lines)
+
+
 def markdown(rows):
     lines = ["| robots | instances | mtmr success | SLSQP success | mtmr s (mean) | "
              "SLSQP s (mean) | time ratio SLSQP/mtmr |",
@@ -274,7 +451,15 @@ def main(argv=None):
                    help="stop an SLSQP run after this long (default 600; its last iterate "
                         "is re-checked like any answer)")
     p.add_argument("--json", action="store_true", help="print the rows as JSON too")
+    p.add_argument("--planted", metavar="DIR",
+                   help="compare on DIR/planted_*.yaml (build/benchmarks/realize_planted "
+                        "--write DIR) instead")
+    p.add_argument("--limit", type=int, default=0,
+                   help="with --planted: only the first N scenarios (default all)")
     args = p.parse_args(argv)
+    if args.planted:
+        print(run_planted(args.planted, args.limit))
+        return 0
     sizes = [int(v) for v in args.sizes.split(",")]
     instances = [int(v) for v in args.instances.split(",")]
     if len(sizes) != len(instances) or min(sizes) < 1 or min(instances) < 1:

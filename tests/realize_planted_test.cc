@@ -1,0 +1,179 @@
+// Realize against solutions it did not write: planted-feasible scenarios
+// (realize/planted.h), and the infeasibility certificates (realize/proofs.h)
+// against problems whose answer is known.  A proven_infeasible on a planted
+// scenario is a false proof, the worst bug realize can have.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "geometry/geometry.h"
+#include "mtmr/realize.h"
+#include "mtmr/scenario.h"
+#include "realize/model.h"
+#include "realize/planted.h"
+#include "realize/proofs.h"
+#include "realize/recheck.h"
+#include "realize/solve.h"
+
+namespace mtmr {
+namespace {
+
+using realize_internal::ConvexRow;
+using realize_internal::FarkasCertificate;
+
+// The CTest share: 200 scenarios of up to 20 robots and 8 obstacles, in four
+// tests of 50 (ctest -j runs them side by side).  The documented run of
+// 2,000 up to 30 robots is build/benchmarks/realize_planted.
+constexpr int kPerShard = 50;
+PlantedOptions Scenario(int index) { return PlantedMix(12, index, 20, 8); }
+
+TEST(Planted, PlantedPositionsPassTheExactRecheck) {
+  for (int i = 0; i < 4 * kPerShard; ++i) {
+    const PlantedScenario p = GeneratePlanted(Scenario(i));
+    realize_internal::Model model;
+    Error error;
+    ASSERT_TRUE(realize_internal::BuildModel(p.scenario, RealizeOptions{}, &model, &error))
+        << error.ToString();
+    std::vector<Vec2> positions;
+    for (const std::string& id : model.ids) positions.push_back(p.positions.at(id));
+    const geometry::ObstacleMap map(model.polygons);
+    for (const auto& c : realize_internal::Recheck(model, map, positions)) {
+      EXPECT_TRUE(c.report.satisfied) << "scenario " << i << ": " << c.report << "\n" << p.yaml;
+    }
+  }
+}
+
+TEST(Planted, SameOptionsGiveTheSameScenario) {
+  EXPECT_EQ(GeneratePlanted(Scenario(3)).yaml, GeneratePlanted(Scenario(3)).yaml);
+  EXPECT_NE(GeneratePlanted(Scenario(3)).yaml, GeneratePlanted(Scenario(4)).yaml);
+}
+
+TEST(Planted, ScenariosShareRobotsBetweenTasksAndHaveObstacles) {
+  int shared = 0, with_obstacles = 0;
+  for (int i = 0; i < kPerShard; ++i) {
+    const PlantedScenario p = GeneratePlanted(Scenario(i));
+    std::map<std::string, int> tasks_of;
+    for (const Task& t : p.scenario.tasks) {
+      for (const std::string& r : t.robots) ++tasks_of[r];
+    }
+    for (const auto& [robot, count] : tasks_of) shared += count >= 2;
+    with_obstacles += !p.scenario.obstacles.empty();
+  }
+  EXPECT_GT(shared, kPerShard);
+  EXPECT_GT(with_obstacles, kPerShard / 2);
+}
+
+// Shard k of the 200: every scenario realized (the planted solution exists),
+// and none ever proven infeasible.
+void RealizeShard(int shard) {
+  int realized = 0;
+  for (int i = shard * kPerShard; i < (shard + 1) * kPerShard; ++i) {
+    const PlantedScenario p = GeneratePlanted(Scenario(i));
+    const Realization r = Realize(p.scenario, RealizeOptions{}, nullptr);
+    EXPECT_NE(r.status, RealizeStatus::kProvenInfeasible)
+        << "false proof on planted scenario " << i << ": " << r.certificate << ": " << r.reason
+        << "\n" << p.yaml;
+    EXPECT_EQ(r.certificate, "");
+    realized += r.realized();
+    if (!r.realized()) ADD_FAILURE() << "scenario " << i << " not realized: " << r.reason;
+  }
+  EXPECT_EQ(realized, kPerShard);
+}
+TEST(Planted, Shard0IsRealizedAndNeverProvenInfeasible) { RealizeShard(0); }
+TEST(Planted, Shard1IsRealizedAndNeverProvenInfeasible) { RealizeShard(1); }
+TEST(Planted, Shard2IsRealizedAndNeverProvenInfeasible) { RealizeShard(2); }
+TEST(Planted, Shard3IsRealizedAndNeverProvenInfeasible) { RealizeShard(3); }
+
+// A scenario file in the test's own words.
+mtmr::Scenario Parse(const std::string& yaml) {
+  Error error;
+  std::optional<mtmr::Scenario> s = ParseScenario(yaml, "<test>", &error);
+  EXPECT_TRUE(s) << error.ToString();
+  return *s;
+}
+
+// v1 within 1 of t1, v2 within 1 of t2 (10 apart), and their centroid within
+// 0.5 of a point 3 off the middle: every pair of these disks meets, yet the
+// three together cannot hold (the centroid is within 1 of the middle).
+constexpr char kConvexInfeasible[] = R"(
+robots: [{id: v1, start: [0, 0]}, {id: v2, start: [10, 0]}]
+targets: [{id: t1, position: [0, 0]}, {id: t2, position: [10, 0]}]
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1, range: 1, line_of_sight: false}
+  - {id: m2, type: monitor, robot: v2, target: t2, range: 1, line_of_sight: false}
+  - {id: c1, type: centroid, robots: [v1, v2], at: [5, 3], tolerance: 0.5}
+)";
+
+TEST(Certificates, ConvexInfeasibilityGetsAReverifiedFarkasCertificate) {
+  const Realization r = Realize(Parse(kConvexInfeasible), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "convex_farkas");
+  for (const char* row : {"m1/range", "m2/range", "c1/centroid"}) {
+    EXPECT_NE(r.reason.find(row), std::string::npos) << r.reason;
+  }
+  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+}
+
+// The same with the centroid point 1.4 off the middle: feasible (barely).
+TEST(Certificates, BarelyFeasibleConvexPartIsRealizedNotProven) {
+  std::string yaml = kConvexInfeasible;
+  yaml.replace(yaml.find("at: [5, 3]"), 10, "at: [5, 1.4]");
+  const Realization r = Realize(Parse(yaml), RealizeOptions{}, nullptr);
+  EXPECT_TRUE(r) << r;
+}
+
+struct ConvexCase {
+  realize_internal::Model model;
+  std::vector<ConvexRow> rows;
+};
+ConvexCase Build(const std::string& yaml) {
+  ConvexCase c;
+  Error error;
+  EXPECT_TRUE(realize_internal::BuildModel(Parse(yaml), RealizeOptions{}, &c.model, &error));
+  c.rows = realize_internal::ConvexRows(c.model);
+  return c;
+}
+
+TEST(Certificates, VerifierRejectsForgedAndFeasibleCertificates) {
+  ConvexCase bad = Build(kConvexInfeasible);
+  FarkasCertificate found = realize_internal::SearchFarkas(bad.model, bad.rows, bad.model.initial);
+  ASSERT_TRUE(realize_internal::VerifyFarkas(bad.model, bad.rows, found, nullptr));
+  // Any single row alone is satisfiable: its certificate must fail.
+  for (const FarkasCertificate::Term& t : found.terms) {
+    FarkasCertificate alone;
+    alone.terms = {t};
+    EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, alone, nullptr));
+  }
+  // Flipped directions, negative or non-finite multipliers.
+  FarkasCertificate flipped = found;
+  for (auto& t : flipped.terms) t.u = -1.0 * t.u;
+  EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, flipped, nullptr));
+  FarkasCertificate negative = found;
+  negative.terms[0].lambda = -1.0;
+  EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, negative, nullptr));
+  // On the feasible variant no search result verifies.
+  std::string yaml = kConvexInfeasible;
+  yaml.replace(yaml.find("at: [5, 3]"), 10, "at: [5, 1.4]");
+  ConvexCase good = Build(yaml);
+  FarkasCertificate none = realize_internal::SearchFarkas(good.model, good.rows, good.model.initial);
+  EXPECT_FALSE(realize_internal::VerifyFarkas(good.model, good.rows, none, nullptr));
+}
+
+TEST(Certificates, NoConvexCertificateOnAnyPlantedScenario) {
+  for (int i = 0; i < kPerShard; ++i) {
+    const PlantedScenario p = GeneratePlanted(Scenario(i));
+    realize_internal::Model model;
+    Error error;
+    ASSERT_TRUE(realize_internal::BuildModel(p.scenario, RealizeOptions{}, &model, &error));
+    const std::vector<ConvexRow> rows = realize_internal::ConvexRows(model);
+    const FarkasCertificate c = realize_internal::SearchFarkas(model, rows, model.initial);
+    EXPECT_FALSE(realize_internal::VerifyFarkas(model, rows, c, nullptr)) << "scenario " << i;
+    EXPECT_FALSE(realize_internal::ProveInfeasible(model, geometry::ObstacleMap(model.polygons))
+                     .proven())
+        << "scenario " << i;
+  }
+}
+
+}  // namespace
+}  // namespace mtmr
