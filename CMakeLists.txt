@@ -45,7 +45,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(geometry)
 add_subdirectory(core)
 # Optional modules, each a folder with its own CMakeLists.txt, in dependency order.
-foreach(module realize render experiments sim lmcp validation fuzz python)
+foreach(module realize render experiments sim lmcp amase validation fuzz python)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -17,8 +17,8 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "lmcp/amase_export.h"
-#include "lmcp/bridge.h"
+#include "amase/export.h"
+#include "amase/bridge.h"
 #include "mtmr/simulation.h"
 #include "mtmr/scenario.h"
 
@@ -27,7 +27,7 @@ namespace {
 
 struct ExportArguments {
   std::string file;
-  lmcp::AmaseExportOptions options;
+  amase::AmaseExportOptions options;
 };
 
 // A simulation file (data/scenarios/convoy.yaml) has a top-level
@@ -46,7 +46,7 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
   if (IsSimulationFile(arguments.file)) {
     // Export the vehicles with the ids `mtmr amase run` gives them.
     std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(arguments.file, &error);
-    if (config) scenario = lmcp::SimulationScenario(*config);
+    if (config) scenario = amase::SimulationScenario(*config);
   } else {
     scenario = LoadScenario(arguments.file, &error);
   }
@@ -54,8 +54,8 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
     err << error << "\n";
     return 2;
   }
-  lmcp::AmaseExport exported;
-  if (!lmcp::ExportAmaseScenario(*scenario, arguments.options, &exported, &error)) {
+  amase::AmaseExport exported;
+  if (!amase::ExportAmaseScenario(*scenario, arguments.options, &exported, &error)) {
     err << "mtmr amase export: " << error.message << "\n";
     return 2;
   }
@@ -74,7 +74,7 @@ void AddExport(CLI::App& amase, int* status) {
                            "scenario: robots as air vehicles, targets as entities, obstacles as "
                            "keep-out zones");
   auto arguments = std::make_shared<ExportArguments>();
-  lmcp::AmaseExportOptions& options = arguments->options;
+  amase::AmaseExportOptions& options = arguments->options;
   command->add_option("SCENARIO", arguments->file, "scenario file (YAML)")->required();
   command
       ->add_option("--lat", options.frame.origin_latitude,

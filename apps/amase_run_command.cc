@@ -24,7 +24,7 @@
 #include <system_error>
 
 #include "apps/commands.h"
-#include "lmcp/bridge.h"
+#include "amase/bridge.h"
 #include "mtmr/simulation.h"
 
 namespace mtmr {
@@ -40,13 +40,13 @@ struct RunArguments {
   std::string connect = "localhost:5555";
   std::string out = "amase-run";
   bool no_log = false;
-  lmcp::BridgeOptions options;
+  amase::BridgeOptions options;
 };
 
 int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& err) {
-  lmcp::BridgeOptions options = arguments.options;
+  amase::BridgeOptions options = arguments.options;
   std::string message;
-  if (!lmcp::ParseHostPort(arguments.connect, 5555, &options.host, &options.port, &message)) {
+  if (!amase::ParseHostPort(arguments.connect, 5555, &options.host, &options.port, &message)) {
     err << "mtmr amase run: --connect " << message << "\n";
     return 2;
   }
@@ -77,8 +77,8 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
   action.sa_handler = &OnInterrupt;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &previous);
-  lmcp::BridgeSummary summary;
-  const int status = lmcp::RunBridge(*config, options, &summary);
+  amase::BridgeSummary summary;
+  const int status = amase::RunBridge(*config, options, &summary);
   sigaction(SIGINT, &previous, nullptr);
 
   std::ostream& report = status == 0 ? out : err;
@@ -100,7 +100,7 @@ void AddAmaseRun(CLI::App& app, int* status) {
       "connect to a running OpenAMASE, follow its vehicles and steer the controlled ones with "
       "the simulation's controller (tasks, synergy assignment, realize() every tick)");
   auto arguments = std::make_shared<RunArguments>();
-  lmcp::BridgeOptions& options = arguments->options;
+  amase::BridgeOptions& options = arguments->options;
   command->add_option("SIMULATION", arguments->file, "simulation file (YAML), as for simulate")
       ->required();
   command->add_option("--connect", arguments->connect, "AMASE's LMCP server, HOST:PORT")
@@ -122,19 +122,19 @@ void AddAmaseRun(CLI::App& app, int* status) {
       ->capture_default_str();
   command->add_option("--rate", options.rate, "controller ticks per second of simulation time")
       ->capture_default_str();
-  const std::map<std::string, lmcp::BridgeCommandKind> kinds = {
-      {"waypoint", lmcp::BridgeCommandKind::kWaypoint},
-      {"loiter", lmcp::BridgeCommandKind::kLoiter}};
+  const std::map<std::string, amase::BridgeCommandKind> kinds = {
+      {"waypoint", amase::BridgeCommandKind::kWaypoint},
+      {"loiter", amase::BridgeCommandKind::kLoiter}};
   command
       ->add_option("--command", options.command,
                    "what is sent: waypoint (MissionCommand, one waypoint looping on itself) or "
                    "loiter (VehicleActionCommand with a LoiterAction)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
       ->option_text("waypoint|loiter [waypoint]");
-  const std::map<std::string, lmcp::UncontrolledSource> sources = {
-      {"amase", lmcp::UncontrolledSource::kAmase},
-      {"script", lmcp::UncontrolledSource::kScript},
-      {"auto", lmcp::UncontrolledSource::kAuto}};
+  const std::map<std::string, amase::UncontrolledSource> sources = {
+      {"amase", amase::UncontrolledSource::kAmase},
+      {"script", amase::UncontrolledSource::kScript},
+      {"auto", amase::UncontrolledSource::kAuto}};
   command
       ->add_option("--uncontrolled", options.uncontrolled,
                    "positions of the uncontrolled vehicles: amase (AMASE's states only), script "

@@ -1,4 +1,4 @@
-// Tests of the OpenAMASE bridge (lmcp/bridge.h, `mtmr amase run`): loopback
+// Tests of the OpenAMASE bridge (amase/bridge.h, `mtmr amase run`): loopback
 // servers written here play AMASE, partly by replaying the OpenAMASE capture
 // of ../shared/lmcp (skipped when it is absent).
 #include <gtest/gtest.h>
@@ -23,8 +23,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lmcp/amase_export.h"
-#include "lmcp/bridge.h"
+#include "amase/export.h"
+#include "amase/bridge.h"
+#include "lmcp_test_util.h"
 #include "lmcp/cmasi.h"
 #include "lmcp/codec.h"
 #include "lmcp/frame_reader.h"
@@ -32,27 +33,34 @@
 #include "mtmr/simulation.h"
 
 namespace mtmr {
-namespace lmcp {
+namespace amase {
+
+using lmcp::AirVehicleState;
+using lmcp::AltitudeType;
+using lmcp::As;
+using lmcp::CommandStatusType;
+using lmcp::EncodeFrame;
+using lmcp::EntityState;
+using lmcp::FrameReader;
+using lmcp::Location3D;
+using lmcp::LoiterAction;
+using lmcp::MakeMessage;
+using lmcp::Message;
+using lmcp::MissionCommand;
+using lmcp::ReadResult;
+using lmcp::SessionStatus;
+using lmcp::SimulationStatusType;
+using lmcp::TcpListener;
+using lmcp::TcpStream;
+using lmcp::ToObject;
+using lmcp::VehicleActionCommand;
+using lmcp::Waypoint;
+using lmcp::testing::SharedDir;
+using lmcp::testing::SharedFile;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kSharedDir = MTMR_LMCP_SHARED_DIR;
 const std::string kConvoy = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/convoy.yaml";
-
-std::optional<std::string> SharedFile(const std::string& name) {
-  std::ifstream file(kSharedDir + "/" + name, std::ios::binary);
-  if (!file) return std::nullopt;
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-#define REQUIRE_SHARED(variable, name)                                       \
-  std::optional<std::string> variable = SharedFile(name);                    \
-  if (!variable) {                                                           \
-    GTEST_SKIP() << "reference data " << kSharedDir << "/" << name           \
-                 << " is absent (the OpenAMASE material of ../shared/lmcp)"; \
-  }
 
 sim::SimulationConfig LoadConvoy() {
   Error error;
@@ -345,7 +353,7 @@ TEST(AmaseBridge, UnknownVehiclesAndOtherMessagesAreIgnored) {
 
 // The TeamSearches capture: vehicles 1, 2, 3 are the convoy file's v2, v3, v4.
 TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   const sim::SimulationConfig config = LoadConvoy();
   TestAmase amase;
   amase.Start([&](TestAmase* self, TcpStream* client) {
@@ -688,5 +696,5 @@ TEST(AmaseRunCommand, NoAmaseIsExitOne) {
 }
 
 }  // namespace
-}  // namespace lmcp
+}  // namespace amase
 }  // namespace mtmr

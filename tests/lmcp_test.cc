@@ -1,5 +1,5 @@
-// Tests of the LMCP codec, the frame reader, the TCP helper and the AMASE
-// scenario export, partly against OpenAMASE reference data in ../shared/lmcp.
+// Tests of the LMCP codec, the frame reader and the TCP helper, partly against
+// OpenAMASE reference data in ../shared/lmcp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,6 @@
 #include <thread>
 #include <vector>
 
-#include "lmcp/amase_export.h"
 #include "lmcp/cmasi.h"
 #include "lmcp/codec.h"
 #include "lmcp/frame_reader.h"
@@ -20,44 +19,16 @@
 #include "lmcp/schema.h"
 #include "lmcp/tcp.h"
 #include "lmcp/xml.h"
+#include "lmcp_test_util.h"
 #include "mtmr/scenario.h"
 
 namespace mtmr {
 namespace lmcp {
 namespace {
 
-const std::string kSharedDir = MTMR_LMCP_SHARED_DIR;
-
-// The contents of a shared reference file, or nullopt when it is absent.
-std::optional<std::string> SharedFile(const std::string& name) {
-  std::ifstream file(kSharedDir + "/" + name, std::ios::binary);
-  if (!file) return std::nullopt;
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-#define REQUIRE_SHARED(variable, name)                                       \
-  std::optional<std::string> variable = SharedFile(name);                    \
-  if (!variable) {                                                           \
-    GTEST_SKIP() << "reference data " << kSharedDir << "/" << name           \
-                 << " is absent (the OpenAMASE material of ../shared/lmcp)"; \
-  }
-
-// Feeds `bytes` in chunks of `chunk` bytes (0: all at once) and collects
-// every result, including the one Finish reports.
-std::vector<ReadResult> ReadAll(const std::string& bytes, size_t chunk = 0) {
-  FrameReader reader("test");
-  std::vector<ReadResult> results;
-  ReadResult result;
-  const size_t step = chunk == 0 ? std::max<size_t>(bytes.size(), 1) : chunk;
-  for (size_t i = 0; i < bytes.size(); i += step) {
-    reader.Feed(std::string_view(bytes).substr(i, step));
-    while (reader.Next(&result)) results.push_back(result);
-  }
-  if (reader.Finish(&result)) results.push_back(result);
-  return results;
-}
+using testing::ReadAll;
+using testing::SharedDir;
+using testing::SharedFile;
 
 int CountMessages(const std::vector<ReadResult>& results) {
   int n = 0;
@@ -217,7 +188,7 @@ TEST(LmcpSchema, TypedDefaultsAreTheDeclaredDefaults) {
 // The tables agree with the series definition, struct by struct and field by
 // field (names, types, order, parents).
 TEST(LmcpSchema, MatchesCmasiXml) {
-  REQUIRE_SHARED(xml, "CMASI.xml");
+  MTMR_REQUIRE_SHARED(xml, "CMASI.xml");
   // Drop comments, then walk Struct and Field elements in document order.
   const std::string text = std::regex_replace(*xml, std::regex("<!--[\\s\\S]*?-->"), "");
   const std::regex tag(R"(<(Struct|Field|/StructList)\b([^>]*)>)");
@@ -276,7 +247,7 @@ TEST(LmcpSchema, MatchesCmasiXml) {
 // --- Capture -----------------------------------------------------------------
 
 TEST(LmcpCapture, EveryFrameDecodesAndReencodesToTheSameBytes) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   const std::vector<ReadResult> results = ReadAll(*capture);
   ASSERT_EQ(results.size(), 153u);
   int session_statuses = 0, states = 0;
@@ -312,7 +283,7 @@ TEST(LmcpCapture, EveryFrameDecodesAndReencodesToTheSameBytes) {
 }
 
 TEST(LmcpCapture, ChunkingDoesNotMatter) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   const std::vector<ReadResult> whole = ReadAll(*capture);
   for (size_t chunk : {1, 7, 100, 4096}) {
     const std::vector<ReadResult> pieces = ReadAll(*capture, chunk);
@@ -326,7 +297,7 @@ TEST(LmcpCapture, ChunkingDoesNotMatter) {
 
 // The generic layer keeps subtypes in polymorphic lists.
 TEST(LmcpCapture, PayloadStatesKeepTheirSubtypes) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   for (const ReadResult& result : ReadAll(*capture)) {
     if (!result.ok() || result.message->object.type != kAirVehicleStateType) continue;
     const AirVehicleState state = *As<AirVehicleState>(result.message->object);
@@ -341,7 +312,7 @@ TEST(LmcpCapture, PayloadStatesKeepTheirSubtypes) {
 }
 
 TEST(LmcpMissionCommand, SharedCommandDecodesAndReencodesIdentically) {
-  REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
+  MTMR_REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
   const std::vector<ReadResult> results = ReadAll(*bytes);
   ASSERT_EQ(results.size(), 1u);
   ASSERT_TRUE(results[0].ok()) << results[0].error;
@@ -360,7 +331,7 @@ TEST(LmcpMissionCommand, SharedCommandDecodesAndReencodesIdentically) {
 
 // An encoder writing the README's values produces the shared bytes exactly.
 TEST(LmcpMissionCommand, BuiltFromScratchMatchesTheSharedBytes) {
-  REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
+  MTMR_REQUIRE_SHARED(bytes, "mission-command-vehicle1.bin");
   MissionCommand command;
   command.command_id = 77;
   command.vehicle_id = 1;
@@ -657,7 +628,7 @@ TEST(LmcpBadInput, TruncatedObjectsAreErrors) {
 // Random damage to the capture: never a crash, and each damaged spot costs at
 // most the frames it touches.
 TEST(LmcpBadInput, RandomDamageResynchronises) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   std::mt19937 random(7);
   for (int trial = 0; trial < 40; ++trial) {
     std::string damaged = *capture;
@@ -687,7 +658,7 @@ TEST(LmcpBadInput, RandomDamageResynchronises) {
 // A loopback server replays the capture in uneven pieces and reads one
 // command back; the client sees every message and the server the command.
 TEST(LmcpTcp, LoopbackReplayOfTheCapture) {
-  REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   Error error;
   std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
   ASSERT_TRUE(listener.has_value()) << error.message;
@@ -756,149 +727,8 @@ TEST(LmcpTcp, ConnectionRefusedIsAnError) {
   EXPECT_NE(error.message.find("cannot connect"), std::string::npos) << error.message;
 }
 
-// --- XML and the AMASE export ------------------------------------------------
-
-const char kScenarioYaml[] = R"(
-workspace: {min: [0, 0], max: [200, 200]}
-robots:
-  - {id: v1, start: [80, 90]}
-  - {id: v2, start: [110, 80]}
-  - {id: v_3.x, start: [105, 120]}
-  - {id: v4}
-targets:
-  - {id: base, position: [100, 100]}
-  - {id: t1, position: [150, 100]}
-obstacles:
-  - {id: wall, polygon: [[135, 88], [138, 88], [138, 112], [135, 112]]}
-tasks:
-  - {id: m1, type: monitor, robot: v1, target: t1, range: 25.0}
-)";
-
-TEST(LmcpExport, GeoFrameMapsMetresToDegreesAndBack) {
-  GeoFrame frame;
-  frame.origin_latitude = 40.0;
-  frame.origin_longitude = -84.0;
-  frame.scale = 2.0;
-  const GeoPoint g = frame.ToGeo(Vec2{1000.0, 500.0});
-  EXPECT_NEAR(g.latitude - 40.0, 1000.0 / kEarthRadius * 180.0 / M_PI, 1e-12);
-  EXPECT_NEAR(g.longitude + 84.0,
-              2000.0 / (kEarthRadius * std::cos(40.0 * M_PI / 180.0)) * 180.0 / M_PI, 1e-12);
-  const Vec2 back = frame.FromGeo(g);
-  EXPECT_NEAR(back.x, 1000.0, 1e-6);
-  EXPECT_NEAR(back.y, 500.0, 1e-6);
-}
-
-TEST(LmcpExport, ParsesBackAndNamesEveryVehicle) {
-  Error error;
-  std::optional<Scenario> scenario = ParseScenario(kScenarioYaml, "fig1.yaml", &error);
-  ASSERT_TRUE(scenario.has_value()) << error;
-  AmaseExportOptions options;
-  options.duration = 1234.5;
-  AmaseExport exported;
-  ASSERT_TRUE(ExportAmaseScenario(*scenario, options, &exported, &error)) << error;
-  ASSERT_EQ(exported.notes.size(), 1u);  // v4 has no start.
-  EXPECT_NE(exported.notes[0].find("v4"), std::string::npos);
-
-  std::optional<XmlElement> root = ParseXml(exported.xml, "export.xml", &error);
-  ASSERT_TRUE(root.has_value()) << error << "\n" << exported.xml;
-  EXPECT_EQ(root->name, "AMASE");
-  const XmlElement* data = root->Child("ScenarioData");
-  ASSERT_NE(data, nullptr);
-  ASSERT_NE(data->Child("ScenarioDuration"), nullptr);
-  EXPECT_EQ(data->Child("ScenarioDuration")->text, "1234.5");
-  EXPECT_EQ(data->Child("ScenarioName")->text, "fig1");
-  const XmlElement* events = root->Child("ScenarioEventList");
-  ASSERT_NE(events, nullptr);
-
-  std::vector<std::string> vehicles, entities;
-  std::map<int64_t, Vec2> positions;
-  int keep_out = 0, keep_in = 0;
-  for (const XmlElement& event : events->children) {
-    ASSERT_NE(event.Attribute("Time"), nullptr);
-    EXPECT_EQ(*event.Attribute("Series"), "CMASI");
-    std::vector<std::string> skipped;
-    std::optional<Object> object = ObjectFromXml(event, "export.xml", &skipped, &error);
-    ASSERT_TRUE(object.has_value()) << error;
-    EXPECT_TRUE(skipped.empty()) << skipped[0];
-    EXPECT_EQ(object->Validate(), "");
-    // Each object also survives the binary codec.
-    const std::vector<ReadResult> wire = ReadAll(EncodeFrame(MakeMessage(*object)));
-    ASSERT_EQ(wire.size(), 1u);
-    EXPECT_EQ(wire[0].message->object, *object);
-    if (object->type == kAirVehicleConfigurationType) {
-      const AirVehicleConfiguration config = *As<AirVehicleConfiguration>(*object);
-      vehicles.push_back(config.label);
-      EXPECT_EQ(config.id, static_cast<int64_t>(vehicles.size()));
-      EXPECT_EQ(config.nominal_speed, 25.0f);
-    } else if (object->type == kEntityConfigurationType) {
-      entities.push_back(As<EntityConfiguration>(*object)->label);
-    } else if (object->type == kAirVehicleStateType || object->type == kEntityStateType) {
-      const Object& location = object->GetObject("Location");
-      ASSERT_FALSE(location.is_null());
-      positions[object->GetInt("ID")] = options.frame.FromGeo(
-          GeoPoint{location.GetReal("Latitude"), location.GetReal("Longitude")});
-      if (object->type == kAirVehicleStateType) {
-        EXPECT_EQ(location.GetReal("Altitude"), 500.0);
-      }
-    } else if (object->type == kKeepOutZoneType) {
-      ++keep_out;
-      EXPECT_EQ(object->GetString("Label"), "wall");
-      EXPECT_EQ(object->GetObject("Boundary").GetObjects("BoundaryPoints").size(), 4u);
-    } else if (object->type == kKeepInZoneType) {
-      ++keep_in;
-    } else {
-      ADD_FAILURE() << "unexpected " << object->TypeName();
-    }
-  }
-  EXPECT_EQ(vehicles, (std::vector<std::string>{"v1", "v2", "v_3.x", "v4"}));
-  EXPECT_EQ(entities, (std::vector<std::string>{"base", "t1"}));
-  EXPECT_EQ(keep_out, 1);
-  EXPECT_EQ(keep_in, 1);
-  ASSERT_EQ(positions.size(), 6u);
-  const std::vector<Vec2> expected = {{80, 90},   {110, 80},  {105, 120},
-                                      {100, 100}, {100, 100}, {150, 100}};
-  for (size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_NEAR(positions[i + 1].x, expected[i].x, 1e-6) << "id " << i + 1;
-    EXPECT_NEAR(positions[i + 1].y, expected[i].y, 1e-6) << "id " << i + 1;
-  }
-  // The ids the bridge will use agree with the file.
-  const std::vector<AmaseEntity> ids = AmaseEntities(*scenario);
-  ASSERT_EQ(ids.size(), 6u);
-  EXPECT_EQ(ids[4].name, "base");
-  EXPECT_EQ(ids[4].id, 5);
-  EXPECT_FALSE(ids[4].controlled);
-}
-
-TEST(LmcpExport, BadOptionsAreErrors) {
-  Error error;
-  std::optional<Scenario> scenario = ParseScenario(kScenarioYaml, "fig1.yaml", &error);
-  ASSERT_TRUE(scenario.has_value());
-  struct Case {
-    AmaseExportOptions options;
-    const char* option;
-  };
-  std::vector<Case> cases(5);
-  cases[0].options.frame.origin_latitude = 95.0;
-  cases[0].option = "--lat";
-  cases[1].options.frame.origin_longitude = NAN;
-  cases[1].option = "--lon";
-  cases[2].options.frame.scale = 0.0;
-  cases[2].option = "--scale";
-  cases[3].options.duration = -1.0;
-  cases[3].option = "--duration";
-  cases[4].options.speed = INFINITY;
-  cases[4].option = "--speed";
-  for (const Case& c : cases) {
-    AmaseExport exported;
-    Error e;
-    EXPECT_FALSE(ExportAmaseScenario(*scenario, c.options, &exported, &e));
-    EXPECT_NE(e.message.find(c.option), std::string::npos) << e.message;
-    EXPECT_TRUE(exported.xml.empty());
-  }
-}
-
 TEST(LmcpXml, ReadsTheSharedAmaseScenario) {
-  REQUIRE_SHARED(xml, "amase-scenario-TeamSearches.xml");
+  MTMR_REQUIRE_SHARED(xml, "amase-scenario-TeamSearches.xml");
   Error error;
   std::optional<XmlElement> root = ParseXml(*xml, "TeamSearches.xml", &error);
   ASSERT_TRUE(root.has_value()) << error;

@@ -1,4 +1,4 @@
-#include "lmcp/amase_export.h"
+#include "amase/export.h"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,26 @@
 #include "lmcp/xml.h"
 
 namespace mtmr {
-namespace lmcp {
+namespace amase {
+
+using lmcp::AirVehicleConfiguration;
+using lmcp::AirVehicleState;
+using lmcp::AltitudeType;
+using lmcp::AppendObjectXml;
+using lmcp::EntityConfiguration;
+using lmcp::EntityState;
+using lmcp::FlightProfile;
+using lmcp::KeyValuePair;
+using lmcp::Location3D;
+using lmcp::LoiterType;
+using lmcp::NavigationMode;
+using lmcp::Object;
+using lmcp::ToObject;
+using lmcp::TurnType;
+using lmcp::XmlEscape;
+using lmcp::kKeepInZoneType;
+using lmcp::kKeepOutZoneType;
+using lmcp::kPolygonType;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -295,5 +314,5 @@ bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& opt
   return true;
 }
 
-}  // namespace lmcp
+}  // namespace amase
 }  // namespace mtmr

@@ -1,6 +1,6 @@
 // Writes an mtmr scenario as an OpenAMASE scenario file: robots become
-// controlled air vehicles (AirVehicleConfiguration + initial AirVehicleState),
-// targets uncontrolled entities (EntityConfiguration + EntityState), obstacles
+// controlled air vehicles (lmcp::AirVehicleConfiguration + initial lmcp::AirVehicleState),
+// targets uncontrolled entities (lmcp::EntityConfiguration + lmcp::EntityState), obstacles
 // keep-out zones and the workspace a keep-in zone, all at time 0.
 //
 // Coordinates: the scenario's metres (x east, y north) are scaled by
@@ -25,7 +25,7 @@
 #include "mtmr/vec2.h"
 
 namespace mtmr {
-namespace lmcp {
+namespace amase {
 
 // Equatorial radius of WGS 84, metres.
 constexpr double kEarthRadius = 6378137.0;
@@ -80,7 +80,7 @@ struct AmaseExport {
 bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& options,
                          AmaseExport* out, Error* error);
 
-}  // namespace lmcp
+}  // namespace amase
 }  // namespace mtmr
 
 #endif  // MTMR_LMCP_AMASE_EXPORT_H_

@@ -1,6 +1,6 @@
 // The OpenAMASE bridge: AMASE states in, controller ticks, rate-limited
 // commands out (bridge.h).
-#include "lmcp/bridge.h"
+#include "amase/bridge.h"
 
 #include <algorithm>
 #include <cassert>
@@ -16,7 +16,38 @@
 #include "lmcp/tcp.h"
 
 namespace mtmr {
-namespace lmcp {
+namespace amase {
+
+using lmcp::AirVehicleConfiguration;
+using lmcp::AirVehicleState;
+using lmcp::AltitudeType;
+using lmcp::As;
+using lmcp::CommandStatusType;
+using lmcp::EntityConfiguration;
+using lmcp::EntityState;
+using lmcp::FromObject;
+using lmcp::LmcpConnection;
+using lmcp::Location3D;
+using lmcp::LoiterAction;
+using lmcp::LoiterDirection;
+using lmcp::LoiterType;
+using lmcp::MakeMessage;
+using lmcp::Message;
+using lmcp::MissionCommand;
+using lmcp::Object;
+using lmcp::ReadResult;
+using lmcp::SessionStatus;
+using lmcp::SimulationStatusType;
+using lmcp::SpeedType;
+using lmcp::ToObject;
+using lmcp::TurnType;
+using lmcp::VehicleActionCommand;
+using lmcp::Waypoint;
+using lmcp::kAirVehicleConfigurationType;
+using lmcp::kAirVehicleStateType;
+using lmcp::kEntityConfigurationType;
+using lmcp::kEntityStateType;
+using lmcp::kSessionStatusType;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -647,5 +678,5 @@ int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
   }
 }
 
-}  // namespace lmcp
+}  // namespace amase
 }  // namespace mtmr

@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "lmcp/amase_export.h"
+#include "amase/export.h"
 #include "lmcp/codec.h"
 #include "mtmr/error.h"
 #include "mtmr/scenario.h"
@@ -47,7 +47,7 @@
 #include "mtmr/vec2.h"
 
 namespace mtmr {
-namespace lmcp {
+namespace amase {
 
 // --------------------------------------------------------------- mapping --
 
@@ -160,7 +160,7 @@ struct SentCommand {
   int64_t amase_id = 0;
   int64_t command_id = 0;
   Vec2 goal;              // Scenario metres.
-  Message message;        // As sent.
+  lmcp::Message message;        // As sent.
 };
 
 struct BridgeSummary {
@@ -197,7 +197,7 @@ class Bridge {
 
   // Handles one message from AMASE (running a due tick first when its time
   // is later than the current one) and appends the commands to send.
-  void Handle(const Message& message, std::vector<Message>* commands);
+  void Handle(const lmcp::Message& message, std::vector<lmcp::Message>* commands);
   // The stream ended: runs a due tick (logged; it sends nothing).
   void Finish();
   // Set once the session stopped or max_ticks ticks ran.
@@ -221,7 +221,7 @@ class Bridge {
 int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
               BridgeSummary* summary);
 
-}  // namespace lmcp
+}  // namespace amase
 }  // namespace mtmr
 
 #endif  // MTMR_LMCP_BRIDGE_H_
