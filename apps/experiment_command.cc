@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "core/file_util.h"
 #include "experiments/experiments.h"
 
 namespace mtmr {
@@ -132,7 +133,7 @@ int RunExperimentCommand(const ExperimentArguments& arguments) {
     }
     const std::string prefix = (std::filesystem::path(arguments.out) / name).string();
     const std::string csv = prefix + ".csv";
-    if (!experiments::WriteFileAtomically(csv, table->ToCsv(), &error)) {
+    if (!internal::WriteFileAtomically(csv, table->ToCsv(), &error)) {
       std::cerr << "mtmr experiment: " << error << "\n";
       return 2;
     }

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "apps/commands.h"
+#include "core/file_util.h"
 #include "mtmr/check.h"
 #include "mtmr/realize.h"
 #include "mtmr/scenario.h"
@@ -66,33 +67,6 @@ nlohmann::json ToJson(const Realization& r, const RealizeSummary& summary) {
   return doc;
 }
 
-// Writes `text` to `path` through a temporary file in the same directory.
-bool WriteAtomically(const std::string& path, const std::string& text,
-                     std::string* error) {
-  const std::string temporary =
-      path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      *error = "cannot write " + temporary;
-      return false;
-    }
-    file << text;
-    file.flush();
-    if (!file) {
-      *error = "cannot write " + temporary;
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename " + temporary + " to " + path;
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
-}
-
 void AddRealize(CLI::App& app, int* status) {
   CLI::App* command = app.add_subcommand(
       "realize",
@@ -135,7 +109,7 @@ int RunRealizeCommand(const std::string& scenario_path, bool json,
   }
   if (!svg_path.empty()) {
     std::string write_error;
-    if (!WriteAtomically(svg_path, RenderSvg(*scenario, result), &write_error)) {
+    if (!internal::WriteFileAtomically(svg_path, RenderSvg(*scenario, result), &write_error)) {
       err << svg_path << ": " << write_error << "\n";
       return 2;
     }

@@ -196,10 +196,6 @@ std::optional<ExperimentTable> RunExperiment(const std::string& name,
 // The number of progress units RunExperiment reports for `name`.
 int64_t ExperimentWork(const std::string& name, const ExperimentOptions& options);
 
-// Writes `text` to `path` through a temporary file in the same directory and
-// a rename: nothing half-written is left behind.  false and *error on failure.
-bool WriteFileAtomically(const std::string& path, const std::string& text,
-                         std::string* error);
 
 struct PlotOptions {
   // The interpreter.  Default /usr/bin/python3 (environment MTMR_PYTHON

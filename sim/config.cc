@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/yaml_input.h"
 #include "geometry/geometry.h"
 #include "mtmr/simulation.h"
 
@@ -17,109 +18,24 @@ namespace mtmr {
 namespace sim {
 namespace {
 
-struct ParseFailure {
-  Location location;
-  std::string message;
-};
-
-class Reader {
+// The core YAML reader (located errors), plus what the simulation format
+// adds: keys checked on a mapping, and point lists with a minimum length.
+class Reader : public internal::YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  using YamlReader::YamlReader;
 
-  Location At(const YAML::Node& node) const {
-    Location location{file_, 0, 0};
-    if (node.IsDefined()) {
-      const YAML::Mark mark = node.Mark();
-      if (mark.line >= 0) {
-        location.line = mark.line + 1;
-        location.column = mark.column + 1;
-      }
-    }
-    return location;
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const {
-    throw ParseFailure{At(node), message};
-  }
-  [[noreturn]] void FailAt(const Location& location, const std::string& message) const {
-    throw ParseFailure{location, message};
-  }
-
-  void ExpectMap(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) Fail(node, what + " must be a mapping");
-  }
-  void ExpectKeys(const YAML::Node& node, const std::set<std::string>& keys,
+  void ExpectKeys(const YAML::Node& node, const std::vector<std::string>& keys,
                   const std::string& what) const {
     ExpectMap(node, what);
-    for (const auto& item : node) {
-      const std::string key = item.first.Scalar();
-      if (!keys.count(key)) {
-        std::string known;
-        for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
-        Fail(item.first, "unknown key '" + key + "' in " + what + " (expected " + known + ")");
-      }
-    }
-  }
-  YAML::Node Require(const YAML::Node& node, const std::string& key,
-                     const std::string& what) const {
-    YAML::Node child = node[key];
-    if (!child.IsDefined() || child.IsNull()) Fail(node, what + " needs '" + key + "'");
-    return child;
-  }
-  double Number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, what + " must be a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(node, what + " must be a number, not '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(value)) Fail(node, what + " must be finite");
-    return value;
-  }
-  double Positive(const YAML::Node& node, const std::string& what) const {
-    const double value = Number(node, what);
-    if (value <= 0.0) Fail(node, what + " must be positive");
-    return value;
-  }
-  double NonNegative(const YAML::Node& node, const std::string& what) const {
-    const double value = Number(node, what);
-    if (value < 0.0) Fail(node, what + " must not be negative");
-    return value;
-  }
-  int Integer(const YAML::Node& node, const std::string& what) const {
-    const double value = Number(node, what);
-    if (value != std::floor(value) || std::fabs(value) > 1e9)
-      Fail(node, what + " must be an integer");
-    return static_cast<int>(value);
-  }
-  bool Bool(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, what + " must be true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      Fail(node, what + " must be true or false, not '" + node.Scalar() + "'");
-    }
-  }
-  std::string String(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, what + " must be a string");
-    return node.Scalar();
-  }
-  Vec2 Point(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence() || node.size() != 2) Fail(node, what + " must be a point [x, y]");
-    return {Number(node[0], what), Number(node[1], what)};
+    YamlReader::ExpectKeys(node, keys, what);
   }
   std::vector<Vec2> Points(const YAML::Node& node, const std::string& what,
                            size_t minimum) const {
-    if (!node.IsSequence()) Fail(node, what + " must be a list of points");
-    std::vector<Vec2> points;
-    for (const YAML::Node& p : node) points.push_back(Point(p, "a point of " + what));
+    std::vector<Vec2> points = YamlReader::Points(node, what);
     if (points.size() < minimum)
       Fail(node, what + " needs at least " + std::to_string(minimum) + " points");
     return points;
   }
-
- private:
-  std::string file_;
 };
 
 class ConfigParser {
@@ -129,9 +45,6 @@ class ConfigParser {
   SimulationConfig Parse(const YAML::Node& root, const std::string& file) {
     SimulationConfig config;
     config.file = file;
-    if (!root.IsDefined() || root.IsNull()) {
-      reader_.FailAt({file, 1, 1}, "the simulation file is empty");
-    }
     reader_.ExpectKeys(root, {"name", "simulation", "controller", "vehicle_model", "vehicles",
                               "obstacles", "tasks", "monitoring"},
                        "the simulation file");
@@ -434,16 +347,9 @@ std::optional<SimulationConfig> ParseSimulationConfig(const std::string& yaml_te
                                                       Error* error) {
   assert(error != nullptr);
   *error = Error{};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    error->location = {file_name, e.mark.line + 1, e.mark.column + 1};
-    error->message = "not valid YAML: " + e.msg;
-    return std::nullopt;
-  }
   try {
     ConfigParser parser(file_name);
+    const YAML::Node root = internal::YamlReader(file_name).Parse(yaml_text);
     SimulationConfig config = parser.Parse(root, file_name);
     std::string message;
     if (!config.controller.IsValid(&message)) {
@@ -452,9 +358,8 @@ std::optional<SimulationConfig> ParseSimulationConfig(const std::string& yaml_te
       return std::nullopt;
     }
     return config;
-  } catch (const ParseFailure& failure) {
-    error->location = failure.location;
-    error->message = failure.message;
+  } catch (const internal::InputError& failure) {
+    *error = failure.error;
   } catch (const YAML::Exception& e) {
     error->location = {file_name, e.mark.line + 1, e.mark.column + 1};
     error->message = e.msg;
@@ -464,14 +369,12 @@ std::optional<SimulationConfig> ParseSimulationConfig(const std::string& yaml_te
 
 std::optional<SimulationConfig> LoadSimulationConfig(const std::string& path, Error* error) {
   assert(error != nullptr);
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
+  const std::optional<std::string> text = internal::ReadFile(path);
+  if (!text) {
     *error = Error{{path, 0, 0}, "cannot read the file"};
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  return ParseSimulationConfig(text.str(), path, error);
+  return ParseSimulationConfig(*text, path, error);
 }
 
 }  // namespace sim

@@ -1,8 +1,5 @@
 // Pictures and files of a run: Fig. 4 style snapshots, an animated SVG, the
 // margins CSV and its plot (sim/plot_margins.py), written atomically.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cassert>
@@ -18,9 +15,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/file_util.h"
 #include "mtmr/simulation.h"
-
-extern char** environ;
 
 namespace mtmr {
 namespace sim {
@@ -460,46 +456,13 @@ namespace {
 // Runs the plot script; false and *message when skipped.
 bool RunPlot(const OutputOptions& options, const std::string& csv, const std::string& prefix,
              std::string* message) {
-  if (::access(options.python.c_str(), X_OK) != 0) {
-    *message = "plot skipped: " + options.python + " is not available (the CSV is written)";
-    return false;
-  }
   std::string script = options.plot_script;
 #ifdef MTMR_SIM_PLOT_SCRIPT
   if (script.empty()) script = MTMR_SIM_PLOT_SCRIPT;
 #endif
   if (const char* from_environment = std::getenv("MTMR_SIM_PLOT_SCRIPT"))
     if (options.plot_script.empty()) script = from_environment;
-  if (script.empty() || ::access(script.c_str(), R_OK) != 0) {
-    *message = "plot skipped: the plot script '" + script + "' is not readable (the CSV is written)";
-    return false;
-  }
-  std::vector<std::string> args = {options.python, script, csv, prefix};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned =
-      ::posix_spawn(&pid, options.python.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (spawned != 0) {
-    *message = "plot skipped: cannot run " + options.python + ": " + std::strerror(spawned);
-    return false;
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      *message = "plot skipped: waiting for the plot script failed";
-      return false;
-    }
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
-    *message = "plot skipped: matplotlib is not available to " + options.python +
-               " (the CSV is written)";
-  } else {
-    *message = "plot skipped: the plot script failed (the CSV is written)";
-  }
-  return false;
+  return internal::RunPlotScript(options.python, script, {csv, prefix}, "", message);
 }
 
 }  // namespace
@@ -531,25 +494,8 @@ bool WriteOutputs(const SimulationConfig& config, const SimulationResult& result
   const std::string csv = base + "margins.csv";
   files.push_back({csv, MarginsCsv(result)});
   // Everything to temporary files first, then renamed: nothing half-written.
-  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  for (const auto& [name, text] : files) {
-    std::ofstream file(name + suffix, std::ios::binary | std::ios::trunc);
-    file << text;
-    file.flush();
-    if (!file) {
-      *error = "cannot write " + name + suffix;
-      for (const auto& f : files) std::remove((f.first + suffix).c_str());
-      return false;
-    }
-  }
-  for (const auto& [name, text] : files) {
-    if (std::rename((name + suffix).c_str(), name.c_str()) != 0) {
-      *error = "cannot rename " + name + suffix + " to " + name;
-      for (const auto& f : files) std::remove((f.first + suffix).c_str());
-      return false;
-    }
-    notes->push_back("wrote " + name);
-  }
+  if (!internal::WriteFilesAtomically(files, error)) return false;
+  for (const auto& file : files) notes->push_back("wrote " + file.first);
   if (options.plot) {
     std::string message;
     if (RunPlot(options, csv, base + "margins", &message)) {

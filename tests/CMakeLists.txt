@@ -4,6 +4,7 @@ set(MTMR_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_executable(core_test
   check_test.cc
   domain_test.cc
+  file_util_test.cc
   graph_checker_test.cc
   incremental_test.cc
   info_test.cc

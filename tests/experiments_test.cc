@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_util.h"
 #include "experiments/experiments.h"
 #include "experiments/random.h"
 #include "mtmr/assignment.h"
@@ -453,9 +454,9 @@ TEST(ExperimentsTest, WritesAtomicallyAndPlotsReproducibly) {
   const auto t = experiments::RunExperiment("fig1-balanced", SmallRun(10, 1), &error);
   ASSERT_TRUE(t) << error;
   const std::string csv = dir + "/fig1-balanced.csv";
-  ASSERT_TRUE(experiments::WriteFileAtomically(csv, t->ToCsv(), &error)) << error;
+  ASSERT_TRUE(internal::WriteFileAtomically(csv, t->ToCsv(), &error)) << error;
   EXPECT_EQ(ReadAll(csv), t->ToCsv());
-  EXPECT_FALSE(experiments::WriteFileAtomically(dir + "/missing/x.csv", "x", &error));
+  EXPECT_FALSE(internal::WriteFileAtomically(dir + "/missing/x.csv", "x", &error));
   const experiments::PlotOptions plot = experiments::DefaultPlotOptions();
   std::string message;
   if (!experiments::PlotTable(*t, csv, dir + "/a", plot, &message)) {

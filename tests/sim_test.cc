@@ -172,7 +172,7 @@ void ExpectError(const std::string& text, const std::string& expected) {
 
 TEST(SimulationTest, BadConfigIsLocated) {
   const std::string head = "simulation: {area: {min: [0, 0], max: [10, 10]}}\n";
-  ExpectError("", "bad.yaml:1:1: the simulation file is empty");
+  ExpectError("", "bad.yaml: file is empty");
   ExpectError("simulation: [\n", "bad.yaml:");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], speed: fast}\n",
               "bad.yaml:3:36: speed of vehicle v2 must be a number");
@@ -182,7 +182,7 @@ TEST(SimulationTest, BadConfigIsLocated) {
                      "tasks:\n  - {id: e, type: centroid, at: v9, tolerance: 1}\n",
               "bad.yaml:5:33: at of task e: no vehicle 'v9'");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], colour: red, wings: 2}\n",
-              "bad.yaml:3:42: unknown key 'wings'");
+              "bad.yaml:3:42: vehicle: unknown key 'wings'");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
                      "obstacles:\n  - {id: o, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n",
               "bad.yaml:5:22: obstacle o: outer boundary is not simple");

@@ -1,32 +1,22 @@
-#include "experiments/experiments.h"
-
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// The paper's experiment configurations (Fig. 1, Fig. 2) and the runner: each
+// problem assigned by every method, the counts gathered into a table.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
-#include "core/expects.h"
+#include "experiments/experiments.h"
 
 #ifdef MTMR_HAVE_REALIZE
 #include "mtmr/realize.h"
 #endif
 
-extern char** environ;
-
 namespace mtmr {
 namespace experiments {
-
-using internal::Expects;
 
 bool HaveNumericSynergy() {
 #ifdef MTMR_HAVE_REALIZE
@@ -35,145 +25,6 @@ bool HaveNumericSynergy() {
   return false;
 #endif
 }
-
-// ---------------------------------------------------------------------------
-// Generation.
-
-bool GenerationOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = "generation options: " + message;
-    return false;
-  };
-  if (vehicles < 1) return fail("vehicles must be >= 1");
-  if (monitoring_tasks < 0 || centroid_tasks < 0) return fail("task counts must be >= 0");
-  if (!(centroid3_probability >= 0.0 && centroid3_probability <= 1.0))
-    return fail("centroid3_probability must be in [0, 1]");
-  if (centroid_tasks > 0 && vehicles < 3 && centroid3_probability > 0.0)
-    return fail("C3 tasks need at least 3 vehicles");
-  if (centroid_tasks > 0 && vehicles < 2) return fail("centroid tasks need at least 2 vehicles");
-  if (!(world_size > 0.0 && std::isfinite(world_size))) return fail("world_size must be > 0");
-  if (!(monitoring_range > 0.0)) return fail("monitoring_range must be > 0");
-  if (!(centroid_tolerance > 0.0)) return fail("centroid_tolerance must be > 0");
-  if (obstacles < 0) return fail("obstacles must be >= 0");
-  if (!(obstacle_size > 0.0 && obstacle_size < world_size / 2))
-    return fail("obstacle_size must be in (0, world_size / 2)");
-  if (!(robot_radius > 0.0)) return fail("robot_radius must be > 0");
-  return true;
-}
-
-bool operator==(const Problem& a, const Problem& b) {
-  if (a.offers != b.offers || a.team.robots.size() != b.team.robots.size() ||
-      a.team.targets.size() != b.team.targets.size() ||
-      a.team.obstacles.size() != b.team.obstacles.size())
-    return false;
-  for (size_t i = 0; i < a.team.robots.size(); ++i)
-    if (a.team.robots[i].id != b.team.robots[i].id || a.team.robots[i].start != b.team.robots[i].start)
-      return false;
-  for (size_t i = 0; i < a.team.targets.size(); ++i)
-    if (a.team.targets[i].id != b.team.targets[i].id ||
-        a.team.targets[i].position != b.team.targets[i].position)
-      return false;
-  for (size_t i = 0; i < a.team.obstacles.size(); ++i)
-    if (a.team.obstacles[i].polygon != b.team.obstacles[i].polygon) return false;
-  return true;
-}
-
-std::ostream& operator<<(std::ostream& os, const Problem& problem) {
-  os << problem.team.size() << " robots, " << problem.offers.size() << " offers:";
-  for (const TaskOffer& offer : problem.offers) os << "\n  " << offer;
-  return os;
-}
-
-namespace {
-
-bool InsideSquare(Vec2 p, const Obstacle& o, double margin) {
-  const Vec2 lo = o.polygon[0], hi = o.polygon[2];
-  return p.x > lo.x - margin && p.x < hi.x + margin && p.y > lo.y - margin &&
-         p.y < hi.y + margin;
-}
-
-// A point uniform in [lo, hi]^2 outside every obstacle (by `margin`), by
-// rejection; after 1000 tries the last draw is kept.
-Vec2 FreePoint(double lo, double hi, const std::vector<Obstacle>& obstacles, double margin,
-               Random* random) {
-  Vec2 p;
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    p = {random->UniformReal(lo, hi), random->UniformReal(lo, hi)};
-    bool free = true;
-    for (const Obstacle& o : obstacles) free = free && !InsideSquare(p, o, margin);
-    if (free) break;
-  }
-  return p;
-}
-
-}  // namespace
-
-Problem GenerateProblem(const GenerationOptions& options, Random* random) {
-  std::string error;
-  Expects(options.IsValid(&error), "GenerateProblem: invalid options");
-  Problem problem;
-  Team& team = problem.team;
-  const double size = options.world_size;
-  team.workspace = Workspace{{0.0, 0.0}, {size, size}};
-  for (int k = 0; k < options.obstacles; ++k) {
-    const double x = random->UniformReal(0.0, size - options.obstacle_size);
-    const double y = random->UniformReal(0.0, size - options.obstacle_size);
-    const double s = options.obstacle_size;
-    Obstacle o;
-    o.id = "b" + std::to_string(k + 1);
-    o.polygon = {{x, y}, {x + s, y}, {x + s, y + s}, {x, y + s}};  // counter-clockwise
-    team.obstacles.push_back(o);
-  }
-  const double clearance = 2.0 * options.robot_radius;
-  for (int k = 0; k < options.vehicles; ++k) {
-    Robot robot;
-    robot.id = "v" + std::to_string(k + 1);
-    robot.radius = options.robot_radius;
-    robot.start = FreePoint(clearance, size - clearance, team.obstacles, clearance, random);
-    team.robots.push_back(robot);
-  }
-  // The kinds in offer order.
-  std::vector<OfferKind> kinds;
-  int monitoring = options.monitoring_tasks, centroid = options.centroid_tasks;
-  bool centroid_turn = options.centroid_first;
-  while (monitoring + centroid > 0) {
-    if ((centroid_turn && centroid > 0) || monitoring == 0) {
-      kinds.push_back(OfferKind::kCentroid);
-      --centroid;
-    } else {
-      kinds.push_back(OfferKind::kMonitoring);
-      --monitoring;
-    }
-    centroid_turn = !centroid_turn;
-  }
-  const double margin = size / 4.0;
-  for (size_t k = 0; k < kinds.size(); ++k) {
-    const std::string number = std::to_string(k + 1);
-    TaskOffer offer;
-    offer.id = "o" + number;
-    offer.kind = kinds[k];
-    if (kinds[k] == OfferKind::kMonitoring) {
-      offer.coalition_size = 1;
-      offer.target = "t" + number;
-      offer.range = options.monitoring_range;
-      offer.line_of_sight = options.line_of_sight;
-      Target target;
-      target.id = offer.target;
-      target.position = FreePoint(0.0, size, team.obstacles, 1.0, random);
-      team.targets.push_back(target);
-    } else {
-      offer.coalition_size = random->Bernoulli(options.centroid3_probability) ? 3 : 2;
-      offer.at_point = Vec2{random->UniformReal(margin, size - margin),
-                            random->UniformReal(margin, size - margin)};
-      offer.tolerance = options.centroid_tolerance;
-    }
-    problem.offers.push_back(offer);
-  }
-  return problem;
-}
-
-// ---------------------------------------------------------------------------
-// Configurations and the runner.
 
 const char* MethodName(Method method) {
   switch (method) {
@@ -226,12 +77,6 @@ const std::vector<std::string>& ExperimentNames() {
 }
 
 namespace {
-
-std::string Format(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4f", value);
-  return buffer;
-}
 
 // Mean and sample standard deviation.
 void Statistics(const std::vector<double>& values, double* mean, double* std) {
@@ -506,26 +351,6 @@ int64_t ExperimentWork(const std::string& name, const ExperimentOptions& options
   return options.iterations;
 }
 
-std::string ExperimentTable::ToCsv() const {
-  std::ostringstream os;
-  os << x_column;
-  for (Method m : methods) os << "," << MethodName(m) << "_mean," << MethodName(m) << "_std";
-  os << ",samples";
-  for (size_t m = 1; m < methods.size(); ++m)
-    if (methods[m] == Method::kNumeric) os << "," << MethodName(methods[m]) << "_samples";
-  os << "\n";
-  for (const Row& row : rows) {
-    os << row.x;
-    for (size_t m = 0; m < methods.size(); ++m)
-      os << "," << Format(row.mean[m]) << "," << Format(row.std[m]);
-    os << "," << row.samples[0];
-    for (size_t m = 1; m < methods.size(); ++m)
-      if (methods[m] == Method::kNumeric) os << "," << row.samples[m];
-    os << "\n";
-  }
-  return os.str();
-}
-
 std::optional<ExperimentTable> RunExperiment(const std::string& name,
                                              const ExperimentOptions& options,
                                              std::string* error) {
@@ -542,155 +367,6 @@ std::optional<ExperimentTable> RunExperiment(const std::string& name,
   for (const std::string& n : ExperimentNames()) names += (names.empty() ? "" : ", ") + n;
   if (error) *error = "unknown experiment '" + name + "' (expected one of " + names + ", all)";
   return std::nullopt;
-}
-
-// ---------------------------------------------------------------------------
-// Output.
-
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string temporary = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      if (error) *error = "cannot write " + temporary + ": " + std::strerror(errno);
-      return false;
-    }
-    file << text;
-    file.flush();
-    if (!file) {
-      if (error) *error = "cannot write " + temporary;
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    if (error) *error = "cannot rename " + temporary + " to " + path + ": " + std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
-}
-
-PlotOptions DefaultPlotOptions() {
-  PlotOptions options;
-#ifdef MTMR_PLOT_SCRIPT
-  options.script = MTMR_PLOT_SCRIPT;
-#endif
-  if (const char* python = std::getenv("MTMR_PYTHON")) options.python = python;
-  if (const char* script = std::getenv("MTMR_PLOT_SCRIPT")) options.script = script;
-  return options;
-}
-
-namespace {
-
-std::string MethodLabel(Method method, const std::string& synergy_test) {
-  switch (method) {
-    case Method::kBaseline: return "baseline (single-tasking)";
-    case Method::kSynergy: return "synergy (" + synergy_test + " checker)";
-    case Method::kOptimal: return "optimal symbolic (exact search)";
-    case Method::kNumeric: return "numeric synergy (realize)";
-  }
-  return "?";
-}
-
-}  // namespace
-
-namespace {
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-
-std::string JobsJson(const std::vector<PlotJob>& jobs) {
-  std::ostringstream os;
-  os << "[\n";
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    const ExperimentTable& t = *jobs[j].table;
-    os << "  {\"csv\": " << JsonString(jobs[j].csv_path)
-       << ", \"prefix\": " << JsonString(jobs[j].prefix) << ", \"title\": " << JsonString(t.title)
-       << ", \"xlabel\": " << JsonString(t.x_label)
-       << ", \"ylabel\": \"tasks assigned\", \"labels\": {";
-    for (size_t m = 0; m < t.methods.size(); ++m)
-      os << (m ? ", " : "") << JsonString(MethodName(t.methods[m])) << ": "
-         << JsonString(MethodLabel(t.methods[m], t.synergy_test));
-    const int ratio_total = t.name == "fig2-ratio" && !t.rows.empty() ? t.rows.front().x : 0;
-    os << "}, \"ratio_total\": " << ratio_total << "}" << (j + 1 < jobs.size() ? "," : "")
-       << "\n";
-  }
-  os << "]\n";
-  return os.str();
-}
-
-}  // namespace
-
-bool PlotTable(const ExperimentTable& table, const std::string& csv_path,
-               const std::string& prefix, const PlotOptions& options, std::string* message) {
-  return PlotTables({PlotJob{&table, csv_path, prefix}}, options, message);
-}
-
-bool PlotTables(const std::vector<PlotJob>& jobs, const PlotOptions& options,
-                std::string* message) {
-  if (jobs.empty()) return true;
-  if (::access(options.python.c_str(), X_OK) != 0) {
-    *message = "plot skipped: " + options.python + " is not available (the CSV is written)";
-    return false;
-  }
-  if (options.script.empty() || ::access(options.script.c_str(), R_OK) != 0) {
-    *message = "plot skipped: the plot script '" + options.script +
-               "' is not readable (set MTMR_PLOT_SCRIPT; the CSV is written)";
-    return false;
-  }
-  const std::string jobs_path =
-      jobs.front().prefix + ".plotjobs." + std::to_string(static_cast<long>(::getpid())) + ".json";
-  std::string error;
-  if (!WriteFileAtomically(jobs_path, JobsJson(jobs), &error)) {
-    *message = "plot skipped: " + error + " (the CSV is written)";
-    return false;
-  }
-  std::vector<std::string> args = {options.python, options.script, "--jobs", jobs_path};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned =
-      ::posix_spawn(&pid, options.python.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (spawned != 0) {
-    std::remove(jobs_path.c_str());
-    *message = "plot skipped: cannot run " + options.python + ": " + std::strerror(spawned);
-    return false;
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      std::remove(jobs_path.c_str());
-      *message = "plot skipped: waiting for the plot script failed";
-      return false;
-    }
-  }
-  std::remove(jobs_path.c_str());
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
-    *message = "plot skipped: matplotlib is not available to " + options.python +
-               " (the CSV is written)";
-  } else {
-    *message = "plot skipped: the plot script failed (status " +
-               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-               "; the CSV is written)";
-  }
-  return false;
 }
 
 }  // namespace experiments
