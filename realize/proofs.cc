@@ -209,28 +209,69 @@ Proof ProveValuesConsistent(const Model& model) {
   return {};
 }
 
-// The box every position of robot i that passes the re-check lies in: the
-// workspace (shrunk by the radius, grown by the tolerance) and the bounding
-// box of every row that confines robot i alone to a disk.
-void RobotBox(const Model& model, const std::vector<ConvexRow>& rows, int i, Vec2* lo,
-              Vec2* hi) {
-  *lo = {-kInf, -kInf};
-  *hi = {kInf, kInf};
+// The boxes every position that passes the re-check lies in, per robot:
+// the workspace (shrunk by the radius, grown by the tolerance), intersected
+// with what each row implies once all but one of its robots are boxed:
+// |c_j p_j + sum_k c_k p_k + d| <= r puts p_j in the box of
+// (-d - sum_k c_k p_k) / c_j grown by r / |c_j| (interval arithmetic),
+// repeated until no new robot gets a bounded box.
+struct Box {
+  Vec2 lo{-kInf, -kInf};
+  Vec2 hi{kInf, kInf};
+  bool bounded() const {
+    return std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) &&
+           std::isfinite(hi.y);
+  }
+};
+
+std::vector<Box> RobotBoxes(const Model& model, const std::vector<ConvexRow>& rows) {
+  const int n = static_cast<int>(model.ids.size());
+  std::vector<Box> boxes(n);
   if (model.workspace) {
-    const double r = model.radius[i] - model.feasibility_tolerance;
-    *lo = model.workspace->min + Vec2{r, r};
-    *hi = model.workspace->max - Vec2{r, r};
-  }
-  for (const ConvexRow& row : rows) {
-    if (row.terms.size() != 1 || row.terms[0].first != i || row.terms[0].second == 0.0) {
-      continue;
+    for (int i = 0; i < n; ++i) {
+      const double r = model.radius[i] - model.feasibility_tolerance;
+      boxes[i].lo = model.workspace->min + Vec2{r, r};
+      boxes[i].hi = model.workspace->max - Vec2{r, r};
     }
-    const double c = row.terms[0].second;
-    const Vec2 centre = (-1.0 / c) * row.constant;
-    const double reach = row.radius / std::abs(c);
-    *lo = {std::max(lo->x, centre.x - reach), std::max(lo->y, centre.y - reach)};
-    *hi = {std::min(hi->x, centre.x + reach), std::min(hi->y, centre.y + reach)};
   }
+  for (int pass = 0; pass <= n; ++pass) {
+    bool changed = false;
+    for (const ConvexRow& row : rows) {
+      for (const auto& [j, cj] : row.terms) {
+        if (cj == 0.0) continue;
+        // Interval of -(d + sum_{k != j} c_k p_k), per axis.
+        double lx = -row.constant.x, hx = -row.constant.x;
+        double ly = -row.constant.y, hy = -row.constant.y;
+        bool ok = true;
+        for (const auto& [k, ck] : row.terms) {
+          if (k == j) continue;
+          const Box& b = boxes[k];
+          if (!b.bounded()) {
+            ok = false;
+            break;
+          }
+          const double x1 = -ck * b.lo.x, x2 = -ck * b.hi.x;
+          const double y1 = -ck * b.lo.y, y2 = -ck * b.hi.y;
+          lx += std::min(x1, x2);
+          hx += std::max(x1, x2);
+          ly += std::min(y1, y2);
+          hy += std::max(y1, y2);
+        }
+        if (!ok) continue;
+        const double reach = row.radius / std::abs(cj);
+        double ax = lx / cj, bx = hx / cj, ay = ly / cj, by = hy / cj;
+        if (ax > bx) std::swap(ax, bx);
+        if (ay > by) std::swap(ay, by);
+        Box& box = boxes[j];
+        const bool was_bounded = box.bounded();
+        box.lo = {std::max(box.lo.x, ax - reach), std::max(box.lo.y, ay - reach)};
+        box.hi = {std::min(box.hi.x, bx + reach), std::min(box.hi.y, by + reach)};
+        changed = changed || (!was_bounded && box.bounded());
+      }
+    }
+    if (!changed) break;
+  }
+  return boxes;
 }
 
 // min over lo <= x <= hi of g x (g != 0 needs a finite side).
@@ -316,10 +357,10 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
     names.push_back(source.task_id + "/" + KindName(source.kind));
   }
   long double left = 0.0L;  // >= sum_i min over the box of g_i . p_i
+  const std::vector<Box> boxes = RobotBoxes(model, rows);
   for (int i = 0; i < n; ++i) {
     if (gx[i] == 0.0L && gy[i] == 0.0L) continue;
-    Vec2 lo, hi;
-    RobotBox(model, rows, i, &lo, &hi);
+    const Vec2 lo = boxes[i].lo, hi = boxes[i].hi;
     const double mx = MinLinear(static_cast<double>(gx[i]), lo.x, hi.x);
     const double my = MinLinear(static_cast<double>(gy[i]), lo.y, hi.y);
     if (!std::isfinite(mx) || !std::isfinite(my)) return false;  // Unbounded robot.

@@ -112,7 +112,27 @@ TEST(Certificates, ConvexInfeasibilityGetsAReverifiedFarkasCertificate) {
   for (const char* row : {"m1/range", "m2/range", "c1/centroid"}) {
     EXPECT_NE(r.reason.find(row), std::string::npos) << r.reason;
   }
+  // C2(v1, v2) is fixed by the two monitors: symbolically incompatible too.
+  EXPECT_EQ(r.cross_check, CrossCheck::kIncompatibleNotRealized);
+}
+
+// v3 relays between v1 and v2 within 1 of each, while they monitor targets
+// 10 apart: symbolically compatible, physically impossible, and no single
+// robot has two disjoint disks around fixed points.
+TEST(Certificates, CompatibleButConvexInfeasibleIsBlockedByTheEnvironment) {
+  const Realization r = Realize(Parse(R"(
+robots: [{id: v1, start: [0, 0]}, {id: v2, start: [10, 0]}, {id: v3, start: [5, 5]}]
+targets: [{id: t1, position: [0, 0]}, {id: t2, position: [10, 0]}]
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1, range: 1, line_of_sight: false}
+  - {id: m2, type: monitor, robot: v2, target: t2, range: 1, line_of_sight: false}
+  - {id: r1, type: relay, robot: v3, between: [v1, v2], range: 1, line_of_sight: false}
+)"), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "convex_farkas");
+  EXPECT_EQ(r.symbolic, Verdict::kCompatible);
   EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+  EXPECT_NE(r.cross_check_detail.find("convex_farkas"), std::string::npos);
 }
 
 // The same with the centroid point 1.4 off the middle: feasible (barely).
@@ -135,29 +155,33 @@ ConvexCase Build(const std::string& yaml) {
   return c;
 }
 
-TEST(Certificates, VerifierRejectsForgedAndFeasibleCertificates) {
+TEST(Certificates, VerifierRejectsEveryCertificateOfAFeasibleProblem) {
   ConvexCase bad = Build(kConvexInfeasible);
-  FarkasCertificate found = realize_internal::SearchFarkas(bad.model, bad.rows, bad.model.initial);
+  const FarkasCertificate found =
+      realize_internal::SearchFarkas(bad.model, bad.rows, bad.model.initial);
   ASSERT_TRUE(realize_internal::VerifyFarkas(bad.model, bad.rows, found, nullptr));
-  // Any single row alone is satisfiable: its certificate must fail.
-  for (const FarkasCertificate::Term& t : found.terms) {
-    FarkasCertificate alone;
-    alone.terms = {t};
-    EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, alone, nullptr));
-  }
-  // Flipped directions, negative or non-finite multipliers.
-  FarkasCertificate flipped = found;
-  for (auto& t : flipped.terms) t.u = -1.0 * t.u;
-  EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, flipped, nullptr));
-  FarkasCertificate negative = found;
-  negative.terms[0].lambda = -1.0;
-  EXPECT_FALSE(realize_internal::VerifyFarkas(bad.model, bad.rows, negative, nullptr));
-  // On the feasible variant no search result verifies.
+  // The feasible variant has the same rows (the centroid point moved): the
+  // certificate of the infeasible one, its flips and scalings, and what the
+  // search finds there must all fail.
   std::string yaml = kConvexInfeasible;
   yaml.replace(yaml.find("at: [5, 3]"), 10, "at: [5, 1.4]");
   ConvexCase good = Build(yaml);
-  FarkasCertificate none = realize_internal::SearchFarkas(good.model, good.rows, good.model.initial);
-  EXPECT_FALSE(realize_internal::VerifyFarkas(good.model, good.rows, none, nullptr));
+  ASSERT_EQ(good.rows.size(), bad.rows.size());
+  std::vector<FarkasCertificate> forged = {
+      found, realize_internal::SearchFarkas(good.model, good.rows, good.model.initial)};
+  for (double scale : {-1.0, 0.5, 1e6}) {
+    FarkasCertificate c = found;
+    for (auto& t : c.terms) t.lambda *= scale;
+    forged.push_back(c);
+  }
+  for (Vec2 turn : {Vec2{0, 1}, Vec2{-1, 0}}) {
+    FarkasCertificate c = found;
+    for (auto& t : c.terms) t.u = {turn.x * t.u.x - turn.y * t.u.y, turn.y * t.u.x + turn.x * t.u.y};
+    forged.push_back(c);
+  }
+  for (size_t k = 0; k < forged.size(); ++k) {
+    EXPECT_FALSE(realize_internal::VerifyFarkas(good.model, good.rows, forged[k], nullptr)) << k;
+  }
 }
 
 TEST(Certificates, NoConvexCertificateOnAnyPlantedScenario) {
