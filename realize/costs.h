@@ -37,8 +37,9 @@ class Shifted {
   virtual ~Shifted() = default;
   virtual void UpdateShift(double const* const* parameters) = 0;
   virtual void ResetShift() = 0;
-  // True when the constraint holds with its margin (no shift).
-  virtual bool Holds(double const* const* parameters) const = 0;
+  // How far the constraint is from holding with its margin (no shift), in
+  // metres; 0 when it holds.
+  virtual double Excess(double const* const* parameters) const = 0;
 };
 
 // A scalar hinge with its shift; Gap() is g + margin.
@@ -48,8 +49,8 @@ class ScalarShifted : public Shifted {
     shift_ = std::max(0.0, shift_ + Gap(parameters));
   }
   void ResetShift() override { shift_ = 0.0; }
-  bool Holds(double const* const* parameters) const override {
-    return Gap(parameters) <= 0.0;
+  double Excess(double const* const* parameters) const override {
+    return std::max(0.0, Gap(parameters));
   }
 
  protected:
@@ -218,8 +219,8 @@ class SightShifted : public Shifted {
     shift_ = v > 0.0 ? shift_ + v + margin() : 0.5 * shift_;
   }
   void ResetShift() override { shift_ = 0.0; }
-  bool Holds(double const* const* parameters) const override {
-    return Violation(parameters) <= 0.0;
+  double Excess(double const* const* parameters) const override {
+    return std::max(0.0, Violation(parameters));
   }
 
  protected:
@@ -318,9 +319,10 @@ class LinearCost : public ceres::CostFunction, public Shifted {
     shift_ = 0.0;
     vector_shift_ = Vec2{};
   }
-  bool Holds(double const* const* parameters) const override {
+  double Excess(double const* const* parameters) const override {
     const double norm = Norm(Value(parameters));
-    return tolerance_ > 0.0 ? norm - tolerance_ + margin_ <= 0.0 : norm <= 1e-12;
+    return tolerance_ > 0.0 ? std::max(0.0, norm - tolerance_ + margin_)
+                            : (norm <= 1e-12 ? 0.0 : norm);
   }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {

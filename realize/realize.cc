@@ -104,11 +104,17 @@ class Search {
     return convex_.Positions();
   }
 
-  // Augmented-Lagrangian rounds of the convex solver until all it holds.
+  // Augmented-Lagrangian rounds of the convex solver until all of it holds,
+  // or a round gains less than a tenth of the excess (the restricted problem
+  // is then most likely infeasible: other sides are needed, not more rounds).
   void DriveConvex() {
-    for (int round = 0; round < options_.max_al_rounds && !convex_.AllHold(); ++round) {
+    double excess = convex_.Excess();
+    for (int round = 0; round < options_.max_al_rounds && excess > 0.0; ++round) {
       convex_.UpdateShifts();
       convex_.Solve(0.0, false, &stats_);
+      const double next = convex_.Excess();
+      if (next > 0.9 * excess) break;
+      excess = next;
     }
   }
 

@@ -127,13 +127,13 @@ void Solver::Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary
   sqrt_weight_ = sqrt_weight;
   ceres::Solver::Options options;
   const bool dense = static_cast<int>(model_.ids.size()) <= options_.dense_robot_limit;
-  options.linear_solver_type = dense ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+  options.linear_solver_type = dense ? ceres::DENSE_NORMAL_CHOLESKY : ceres::SPARSE_NORMAL_CHOLESKY;
   // Eigen's sparse Cholesky: CHOLMOD's OpenMP BLAS threads cost more than
   // they gain on these small blocks (docs/realize.md, "Performance").
   options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   options.max_num_iterations =
       first_phase ? options_.movement_iterations : options_.max_iterations;
-  options.function_tolerance = first_phase ? 1e-6 : 1e-14;
+  options.function_tolerance = first_phase ? 1e-6 : 1e-9;
   options.gradient_tolerance = 1e-16;
   options.parameter_tolerance = first_phase ? 1e-10 : 1e-14;
   options.num_threads = options_.num_threads;
@@ -146,7 +146,7 @@ void Solver::Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary
   summary->iterations += static_cast<int>(ceres_summary.iterations.size());
   summary->final_cost = ceres_summary.final_cost;
   summary->termination_message = ceres_summary.message;
-  summary->linear_solver = dense ? "DENSE_QR" : "SPARSE_NORMAL_CHOLESKY";
+  summary->linear_solver = dense ? "DENSE_NORMAL_CHOLESKY" : "SPARSE_NORMAL_CHOLESKY";
   summary->residual_blocks = problem_.NumResidualBlocks();
   summary->separation_pairs = static_cast<int>(pairs_.size());
 }
@@ -155,11 +155,10 @@ void Solver::UpdateShifts() {
   for (Block& b : blocks_) b.shifted->UpdateShift(b.parameters.data());
 }
 
-bool Solver::AllHold() const {
-  for (const Block& b : blocks_) {
-    if (!b.shifted->Holds(b.parameters.data())) return false;
-  }
-  return true;
+double Solver::Excess() const {
+  double total = 0.0;
+  for (const Block& b : blocks_) total += b.shifted->Excess(b.parameters.data());
+  return total;
 }
 
 void Solver::ResetShifts() {

@@ -51,9 +51,9 @@ class Solver {
   // at the current positions, and its reset.
   void UpdateShifts();
   void ResetShifts();
-  // True when every constraint residual (sides included) holds with its
-  // margin at the current positions.
-  bool AllHold() const;
+  // The sum of Shifted::Excess over every constraint residual (sides
+  // included) at the current positions: 0 when all hold with their margins.
+  double Excess() const;
 
  private:
   static ceres::Problem::Options ProblemOptions();

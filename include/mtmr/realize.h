@@ -182,7 +182,7 @@ struct RealizeSummary {
   double initial_cost = 0.0; // Of the first solve.
   double final_cost = 0.0;   // Of the last solve.
   double seconds = 0.0;      // Wall time of the whole call.
-  std::string linear_solver;        // "DENSE_QR" or "SPARSE_NORMAL_CHOLESKY".
+  std::string linear_solver;        // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY".
   std::string termination_message;  // Ceres' message of the last solve.
 
   // One line: status-independent statistics.
