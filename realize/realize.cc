@@ -121,18 +121,30 @@ class Search {
   // Step 1b: the non-convex constraints near `p` restricted to a chosen side
   // each (realize/sides.h), the convex problem with them solved, and the
   // sides chosen again where the robots moved; up to 3 rounds, stopping when
-  // the re-check passes.
+  // the re-check passes.  A side of a sight line between two robots that
+  // cannot be met is released (its line is left to the whole problem; the
+  // other way past, the line through both robots, is not linear).
   std::vector<Vec2> SolveSides(std::vector<Vec2> p) {
     for (int round = 0; round < 3; ++round) {
-      const std::vector<realize_internal::Side> sides =
-          realize_internal::ChooseSides(model_, map_, p, cutoff_, rank_);
+      std::vector<realize_internal::Side> sides =
+          realize_internal::ChooseSides(model_, map_, p, cutoff_, rank_, true);
       if (sides.empty()) break;
-      convex_.ClearSides();
-      for (const realize_internal::Side& side : sides) convex_.AddSide(side.terms, side.bound);
-      convex_.ResetShifts();
-      convex_.SetPositions(p);
-      convex_.Solve(0.0, false, &stats_);
-      DriveConvex();
+      for (int pass = 0; pass < 2; ++pass) {
+        convex_.ClearSides();
+        for (const realize_internal::Side& side : sides) convex_.AddSide(side.terms, side.bound);
+        convex_.ResetShifts();
+        convex_.SetPositions(p);
+        convex_.Solve(0.0, false, &stats_);
+        DriveConvex();
+        if (pass > 0 || convex_.Excess() == 0.0) break;
+        const std::vector<double> excess = convex_.SideExcess();
+        std::vector<realize_internal::Side> kept;
+        for (size_t k = 0; k < sides.size(); ++k) {
+          if (!(sides[k].between_robots && excess[k] > 0.0)) kept.push_back(sides[k]);
+        }
+        if (kept.size() == sides.size()) break;
+        sides = std::move(kept);
+      }
       p = convex_.Positions();
       if (Judge(p).violated == 0) break;
     }

@@ -118,11 +118,30 @@ int RankOf(const std::vector<int>& rank, int robot) {
   return rank.empty() ? 0 : rank[robot];
 }
 
-// Step: clearance sides: the edges of each near piece ordered by how far
-// out `at` is (best first); robot i takes the rank-th.
+// The point each robot should be near: the fixed point of its first range
+// or sight constraint (a monitored target, a relay's fixed end), else its
+// position in `at`.
+std::vector<Vec2> Anchors(const Model& model, const std::vector<Vec2>& at) {
+  std::vector<Vec2> anchor = at;
+  std::vector<bool> set(at.size(), false);
+  for (const TaskConstraint& c : model.constraints) {
+    if (c.robot < 0 || c.other.is_robot() || set[c.robot] || c.kind == Kind::kCentroid ||
+        c.kind == Kind::kValue) {
+      continue;
+    }
+    anchor[c.robot] = c.other.point;
+    set[c.robot] = true;
+  }
+  return anchor;
+}
+
+// Step: clearance sides: the edges of each piece near `at` ordered by how
+// far out of them the robot's anchor is (best first: the side facing the
+// target it watches, or where it is); robot i takes the rank-th.
 void ClearanceSides(const Model& model, const std::vector<Piece>& pieces,
                     const std::vector<Vec2>& at, double cutoff, const std::vector<int>& rank,
                     std::vector<Side>* out) {
+  const std::vector<Vec2> anchor = Anchors(model, at);
   for (size_t i = 0; i < model.ids.size(); ++i) {
     for (const Piece& piece : pieces) {
       if (BoxDistance(piece, at[i]) > model.radius[i] + cutoff) continue;
@@ -130,15 +149,16 @@ void ClearanceSides(const Model& model, const std::vector<Piece>& pieces,
       if (EdgeDistance(piece.edges, at[i], &edge) > model.radius[i] + cutoff || edge < 0) {
         continue;
       }
-      const int r = RankOf(rank, static_cast<int>(i)) % static_cast<int>(piece.edges.size());
-      if (r > 0) {
-        std::vector<int> order(piece.edges.size());
-        for (size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
-        auto out_by = [&](int e) { return Dot(piece.edges[e].n, at[i]) - piece.edges[e].c; };
-        std::stable_sort(order.begin(), order.end(),
-                         [&](int a, int b) { return out_by(a) > out_by(b); });
-        edge = order[r];
-      }
+      // Where the robot is clear of the piece already, keep that side.
+      const Vec2 ref = EdgeDistance(piece.edges, at[i], &edge) >= model.radius[i]
+                           ? at[i]
+                           : anchor[i];
+      std::vector<int> order(piece.edges.size());
+      for (size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
+      auto out_by = [&](int e) { return Dot(piece.edges[e].n, ref) - piece.edges[e].c; };
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return out_by(a) > out_by(b); });
+      edge = order[RankOf(rank, static_cast<int>(i)) % static_cast<int>(order.size())];
       out->push_back({{{static_cast<int>(i), piece.edges[edge].n}},
                       piece.edges[edge].c + model.radius[i]});
     }
@@ -176,15 +196,41 @@ void SightSides(int robot, Vec2 p, Vec2 q, const Piece& piece, int rank,
   out->insert(out->end(), chosen.begin(), chosen.end());
 }
 
-// Step: sight sides of every sight constraint to a fixed point.
+// Step: sight sides of two robots a, b for one piece: an edge with both
+// outside (linear in both; the line through them would be bilinear).
+void SightSidesBetween(int a, int b, const std::vector<Vec2>& at, const Piece& piece, int rank,
+                       std::vector<Side>* out) {
+  std::vector<std::pair<double, int>> options;
+  for (size_t e = 0; e < piece.edges.size(); ++e) {
+    const Edge& edge = piece.edges[e];
+    const double violation = std::max(0.0, edge.c - Dot(edge.n, at[a])) +
+                             std::max(0.0, edge.c - Dot(edge.n, at[b]));
+    options.push_back({violation, static_cast<int>(e)});
+  }
+  if (options.empty()) return;
+  std::stable_sort(options.begin(), options.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  const Edge& edge = piece.edges[options[rank % options.size()].second];
+  out->push_back({{{a, edge.n}}, edge.c, true});
+  out->push_back({{{b, edge.n}}, edge.c, true});
+}
+
+// Step: sight sides of every sight constraint.
 void SightLineSides(const Model& model, const std::vector<Piece>& pieces,
                     const std::vector<Vec2>& at, double cutoff, const std::vector<int>& rank,
-                    std::vector<Side>* out) {
+                    bool between_robots, std::vector<Side>* out) {
   for (const TaskConstraint& c : model.constraints) {
-    if ((c.kind != Kind::kSight && c.kind != Kind::kRelaySight) || c.other.is_robot()) continue;
+    if (c.kind != Kind::kSight && c.kind != Kind::kRelaySight) continue;
+    if (c.other.is_robot() && !between_robots) continue;
+    const Vec2 end = c.other.is_robot() ? at[c.other.robot] : c.other.point;
     for (const Piece& piece : pieces) {
-      if (SegmentPieceDistance(piece, at[c.robot], c.other.point) > cutoff) continue;
-      SightSides(c.robot, at[c.robot], c.other.point, piece, RankOf(rank, c.robot), out);
+      if (SegmentPieceDistance(piece, at[c.robot], end) > cutoff) continue;
+      if (c.other.is_robot()) {
+        SightSidesBetween(c.robot, c.other.robot, at, piece,
+                          std::max(RankOf(rank, c.robot), RankOf(rank, c.other.robot)), out);
+      } else {
+        SightSides(c.robot, at[c.robot], c.other.point, piece, RankOf(rank, c.robot), out);
+      }
     }
   }
 }
@@ -206,11 +252,11 @@ void SeparationSides(const Model& model, const std::vector<Vec2>& at, double cut
 
 std::vector<Side> ChooseSides(const Model& model, const geometry::ObstacleMap& map,
                               const std::vector<Vec2>& at, double cutoff,
-                              const std::vector<int>& rank) {
+                              const std::vector<int>& rank, bool between_robots) {
   std::vector<Side> sides;
   const std::vector<Piece> pieces = Pieces(map);
   ClearanceSides(model, pieces, at, cutoff, rank, &sides);
-  SightLineSides(model, pieces, at, cutoff, rank, &sides);
+  SightLineSides(model, pieces, at, cutoff, rank, between_robots, &sides);
   SeparationSides(model, at, cutoff, rank, &sides);
   return sides;
 }

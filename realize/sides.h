@@ -23,6 +23,7 @@ namespace realize_internal {
 struct Side {
   std::vector<std::pair<int, Vec2>> terms;
   double bound = 0.0;
+  bool between_robots = false;  // Of a sight line between two robots.
 };
 
 // The sides chosen at positions `at` for every clearance (robot, convex
@@ -32,10 +33,13 @@ struct Side {
 // whose outer half-plane `at` is deepest in).  `rank` (one per robot, or
 // empty for all 0) picks, for robot i, the rank[i]-th best side instead
 // (cyclically): later starts try the other sides of the obstacles and the
-// other orders of the pairs their violated robots are in.  Deterministic.
+// other orders of the pairs their violated robots are in.  A sight line
+// between two robots gets a side (an edge with both outside) only when
+// `between_robots`: the other way to pass, the line through both, is not
+// linear, so that choice is the more restrictive.  Deterministic.
 std::vector<Side> ChooseSides(const Model& model, const geometry::ObstacleMap& map,
                               const std::vector<Vec2>& at, double cutoff,
-                              const std::vector<int>& rank);
+                              const std::vector<int>& rank, bool between_robots);
 
 }  // namespace realize_internal
 }  // namespace mtmr

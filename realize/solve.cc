@@ -161,6 +161,14 @@ double Solver::Excess() const {
   return total;
 }
 
+std::vector<double> Solver::SideExcess() const {
+  std::vector<double> out;
+  for (size_t k = first_side_block_; k < blocks_.size() && !side_blocks_.empty(); ++k) {
+    out.push_back(blocks_[k].shifted->Excess(blocks_[k].parameters.data()));
+  }
+  return out;
+}
+
 void Solver::ResetShifts() {
   for (Block& b : blocks_) b.shifted->ResetShift();
 }

@@ -54,6 +54,8 @@ class Solver {
   // The sum of Shifted::Excess over every constraint residual (sides
   // included) at the current positions: 0 when all hold with their margins.
   double Excess() const;
+  // Shifted::Excess of each side, in the order added.
+  std::vector<double> SideExcess() const;
 
  private:
   static ceres::Problem::Options ProblemOptions();
