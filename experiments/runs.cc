@@ -113,6 +113,7 @@ CustomSettingTest NumericTest(const ExperimentOptions& options) {
   realize.max_starts = options.numeric_max_starts;
   realize.max_iterations = options.numeric_max_iterations;
   realize.max_seconds = 1e9;
+  realize.solve_when_proven = false;  // Only the status counts here.
   auto last = std::make_shared<std::map<std::string, Vec2>>();
   return [realize, last](const Scenario& setting) {
     RealizeOptions warm = realize;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -84,7 +85,6 @@ class Search {
         stats_(*stats),
         rows_(realize_internal::ConvexRows(model)),
         convex_(model, map, options, Part::kConvex),
-        full_(model, map, options, Part::kAll),
         cutoff_(options.separation_cutoff >= 0.0
                     ? options.separation_cutoff
                     : std::max(4.0 * model.max_radius, 0.02 * model.extent)) {}
@@ -164,9 +164,12 @@ class Search {
 
   // Step 2, when the convex part failed: a Farkas certificate, re-verified.
   Proof ProveConvexInfeasible(const std::vector<Vec2>& from) const {
+    auto verify = [this](const realize_internal::FarkasCertificate& c) {
+      return realize_internal::VerifyFarkas(model_, rows_, c, nullptr);
+    };
     const realize_internal::FarkasCertificate certificate =
-        realize_internal::SearchFarkas(model_, rows_, from);
-    Proof proof;
+        realize_internal::SearchFarkas(model_, rows_, from, verify);
+    Proof proof;  // Verified again here: the search's word is not taken.
     if (realize_internal::VerifyFarkas(model_, rows_, certificate, &proof.reason)) {
       proof.certificate = "convex_farkas";
     }
@@ -176,22 +179,24 @@ class Search {
   // Step 3: the whole problem from the convex solution: pair rounds, then
   // augmented-Lagrangian rounds while the re-check fails.
   Attempt SolveAll(const std::vector<Vec2>& start) {
-    full_.ResetShifts();
-    full_.SetPositions(start);
+    if (!full_) full_.emplace(model_, map_, options_, Part::kAll);  // On first use.
+    Solver& full = *full_;
+    full.ResetShifts();
+    full.SetPositions(start);
     for (int round = 0; round < options_.max_pair_rounds; ++round) {
-      const int added = full_.AddNearPairs(cutoff_);
+      const int added = full.AddNearPairs(cutoff_);
       if (round > 0 && added == 0) break;
-      full_.Solve(0.0, false, &stats_);
+      full.Solve(0.0, false, &stats_);
     }
-    Attempt attempt = Judge(full_.Positions());
+    Attempt attempt = Judge(full.Positions());
     for (int round = 0; round < options_.max_al_rounds && attempt.violated > 0; ++round) {
-      full_.UpdateShifts();
-      full_.Solve(0.0, false, &stats_);
-      full_.AddNearPairs(cutoff_);
-      Attempt next = Judge(full_.Positions());
+      full.UpdateShifts();
+      full.Solve(0.0, false, &stats_);
+      full.AddNearPairs(cutoff_);
+      Attempt next = Judge(full.Positions());
       if (Better(next, attempt)) attempt = std::move(next);
     }
-    full_.AddNearPairs(cutoff_);  // Leave the pair set complete for reuse.
+    full.AddNearPairs(cutoff_);  // Leave the pair set complete for reuse.
     return attempt;
   }
 
@@ -265,7 +270,7 @@ class Search {
   RealizeSummary& stats_;
   std::vector<realize_internal::ConvexRow> rows_;
   Solver convex_;
-  Solver full_;
+  std::optional<Solver> full_;  // The whole problem, built when first needed.
   double cutoff_;
   bool seeds_ready_ = false;
   std::vector<std::vector<Vec2>> seeds_;
@@ -515,13 +520,19 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
   Attempt best;
   bool have_best = false;
   const int n = static_cast<int>(model.ids.size());
-  for (int start = 0; start < (proof.proven() ? 1 : options.max_starts); ++start) {
+  const int max_starts = !proof.proven() ? options.max_starts : options.solve_when_proven ? 1 : 0;
+  if (max_starts == 0) best = search.Judge(guess);
+  for (int start = 0; start < max_starts; ++start) {
     ++stats.starts_tried;
     std::vector<Vec2> convex = guess;
     if (n > 0) {
       convex = search.SolveConvex(guess, start == 0);
       if (start == 0 && !proof.proven() && !search.ConvexHolds(convex)) {
         proof = search.ProveConvexInfeasible(convex);
+        if (proof.proven() && !options.solve_when_proven) {
+          best = search.Judge(convex);
+          break;
+        }
       }
     }
     Attempt attempt = n > 0 ? search.SolveAll(search.SolveSides(convex)) : search.Judge(convex);

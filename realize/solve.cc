@@ -245,8 +245,29 @@ std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
   return pairs;
 }
 
+namespace {
+
+FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows, const std::vector<double>& x) {
+  FarkasCertificate certificate;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    Vec2 value = rows[k].constant;
+    for (const auto& [robot, c] : rows[k].terms) {
+      value = value + c * Vec2{x[2 * robot], x[2 * robot + 1]};
+    }
+    const double norm = Norm(value);
+    const double violation = norm - rows[k].radius;
+    if (violation > 0.0 && norm > 0.0) {
+      certificate.terms.push_back({static_cast<int>(k), violation, (1.0 / norm) * value});
+    }
+  }
+  return certificate;
+}
+
+}  // namespace
+
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
-                               const std::vector<Vec2>& start) {
+                               const std::vector<Vec2>& start,
+                               const std::function<bool(const FarkasCertificate&)>& accept) {
   const int n = static_cast<int>(model.ids.size());
   std::vector<double> x(2 * n);
   ceres::Problem::Options problem_options;
@@ -285,28 +306,22 @@ FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>&
         std::max(row.radius, std::numeric_limits<double>::min()), 0.0));
     problem.AddResidualBlock(costs.back().get(), nullptr, blocks);
   }
+  FarkasCertificate certificate = CertificateAt(rows, x);
+  if (accept(certificate)) return certificate;
   ceres::Solver::Options options;
-  options.linear_solver_type = n <= 64 ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+  options.linear_solver_type =
+      n <= 64 ? ceres::DENSE_NORMAL_CHOLESKY : ceres::SPARSE_NORMAL_CHOLESKY;
   options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-  options.max_num_iterations = 200;
   options.function_tolerance = 1e-16;
   options.gradient_tolerance = 1e-20;
   options.parameter_tolerance = 1e-16;
   options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-
-  FarkasCertificate certificate;
-  for (size_t k = 0; k < rows.size(); ++k) {
-    Vec2 value = rows[k].constant;
-    for (const auto& [robot, c] : rows[k].terms) {
-      value = value + c * Vec2{x[2 * robot], x[2 * robot + 1]};
-    }
-    const double norm = Norm(value);
-    const double violation = norm - rows[k].radius;
-    if (violation > 0.0 && norm > 0.0) {
-      certificate.terms.push_back({static_cast<int>(k), violation, (1.0 / norm) * value});
-    }
+  for (int iterations : {5, 10, 20, 40, 80}) {  // 155 in all
+    options.max_num_iterations = iterations;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    certificate = CertificateAt(rows, x);
+    if (accept(certificate) || summary.termination_type == ceres::CONVERGENCE) break;
   }
   return certificate;
 }

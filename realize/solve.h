@@ -9,6 +9,7 @@
 
 #include <ceres/ceres.h>
 
+#include <functional>
 #include <memory>
 #include <set>
 #include <utility>
@@ -92,9 +93,13 @@ std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
 // minimiser (multipliers = the violations, directions = the rows' unit
 // residuals: at a minimiser their combination is the negative normal of the
 // box, so VerifyFarkas accepts it whenever the minimum is clearly above 0).
-// The caller must re-verify it.
+// It runs in short chunks of iterations and stops as soon as `accept` (the
+// caller's independent verifier) accepts the certificate of the current
+// iterate; it returns the last certificate, which the caller must not
+// trust without that verification.
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
-                               const std::vector<Vec2>& start);
+                               const std::vector<Vec2>& start,
+                               const std::function<bool(const FarkasCertificate&)>& accept);
 
 }  // namespace realize_internal
 }  // namespace mtmr

@@ -145,6 +145,9 @@ TEST(Certificates, BarelyFeasibleConvexPartIsRealizedNotProven) {
   EXPECT_TRUE(r) << r;
 }
 
+// The search's stopping test, refusing everything: it runs to the end.
+bool Never(const FarkasCertificate&) { return false; }
+
 struct ConvexCase {
   realize_internal::Model model;
   std::vector<ConvexRow> rows;
@@ -160,7 +163,7 @@ ConvexCase Build(const std::string& yaml) {
 TEST(Certificates, VerifierRejectsEveryCertificateOfAFeasibleProblem) {
   ConvexCase bad = Build(kConvexInfeasible);
   const FarkasCertificate found =
-      realize_internal::SearchFarkas(bad.model, bad.rows, bad.model.initial);
+      realize_internal::SearchFarkas(bad.model, bad.rows, bad.model.initial, Never);
   ASSERT_TRUE(realize_internal::VerifyFarkas(bad.model, bad.rows, found, nullptr));
   // The feasible variant has the same rows (the centroid point moved): the
   // certificate of the infeasible one, its flips and scalings, and what the
@@ -170,7 +173,7 @@ TEST(Certificates, VerifierRejectsEveryCertificateOfAFeasibleProblem) {
   ConvexCase good = Build(yaml);
   ASSERT_EQ(good.rows.size(), bad.rows.size());
   std::vector<FarkasCertificate> forged = {
-      found, realize_internal::SearchFarkas(good.model, good.rows, good.model.initial)};
+      found, realize_internal::SearchFarkas(good.model, good.rows, good.model.initial, Never)};
   for (double scale : {-1.0, 0.5, 1e6}) {
     FarkasCertificate c = found;
     for (auto& t : c.terms) t.lambda *= scale;
@@ -193,7 +196,7 @@ TEST(Certificates, NoConvexCertificateOnAnyPlantedScenario) {
     Error error;
     ASSERT_TRUE(realize_internal::BuildModel(p.scenario, RealizeOptions{}, &model, &error));
     const std::vector<ConvexRow> rows = realize_internal::ConvexRows(model);
-    const FarkasCertificate c = realize_internal::SearchFarkas(model, rows, model.initial);
+    const FarkasCertificate c = realize_internal::SearchFarkas(model, rows, model.initial, Never);
     EXPECT_FALSE(realize_internal::VerifyFarkas(model, rows, c, nullptr)) << "scenario " << i;
     EXPECT_FALSE(realize_internal::ProveInfeasible(model, geometry::ObstacleMap(model.polygons))
                      .proven())

@@ -77,6 +77,11 @@ struct RealizeOptions {
   int num_threads = 1;
   // Stop trying further starts after this many seconds.  Default 10.
   double max_seconds = 10.0;
+  // When a cheap proof applies before the search, still solve once so that
+  // the report and the picture show the best attempt.  false: return the
+  // proof at once, the constraints re-checked at the initial guesses (for
+  // callers that only need the status, e.g. numeric synergy).  Default true.
+  bool solve_when_proven = true;
   // Run mtmr::Check(scenario, {}) and report the cross-check.  Default true.
   bool symbolic_cross_check = true;
   // Warm start: initial guesses by robot id, used instead of the start (the
