@@ -113,7 +113,11 @@ CustomSettingTest NumericTest(const ExperimentOptions& options) {
   realize.max_starts = options.numeric_max_starts;
   realize.max_iterations = options.numeric_max_iterations;
   realize.max_seconds = 1e9;
-  realize.solve_when_proven = false;  // Only the status counts here.
+  realize.solve_when_proven = false;  // Only the status counts here,
+  realize.movement_weight = 0.0;      // not where the robots go,
+  realize.max_al_rounds = 2;          // and a decline costs a few rounds only.
+  realize.max_side_rounds = 1;
+  realize.max_pair_rounds = 2;
   auto last = std::make_shared<std::map<std::string, Vec2>>();
   return [realize, last](const Scenario& setting) {
     RealizeOptions warm = realize;

@@ -91,15 +91,32 @@ class Search {
 
   // Step 1: the convex part from `guess`: the movement phase (first start
   // only: later starts come from seeds, which it would pull back to the
-  // starts), then the hinges alone, with augmented-Lagrangian rounds until
-  // every convex row holds.
-  std::vector<Vec2> SolveConvex(const std::vector<Vec2>& guess, bool movement) {
+  // starts), then the hinges alone, then augmented-Lagrangian rounds until
+  // every convex row holds.  With `proof`, the hinges run in short chunks
+  // and the Farkas certificate of each iterate is tried (cheap): a clearly
+  // infeasible convex part is proven after a few iterations, and *proof set.
+  std::vector<Vec2> SolveConvex(const std::vector<Vec2>& guess, bool movement, Proof* proof) {
     convex_.ResetShifts();
     convex_.SetPositions(guess);
     if (movement && options_.movement_weight > 0.0) {
       convex_.Solve(std::sqrt(options_.movement_weight), true, &stats_);
     }
-    convex_.Solve(0.0, false, &stats_);
+    if (proof == nullptr) {
+      convex_.Solve(0.0, false, &stats_);
+    } else {
+      for (int cap : {4, 12, 0}) {
+        convex_.Solve(0.0, false, &stats_, cap);
+        const std::vector<Vec2> p = convex_.Positions();
+        if (ConvexHolds(p)) break;
+        Proof found;
+        if (realize_internal::VerifyFarkas(model_, rows_, realize_internal::CertificateAt(rows_, p),
+                                           &found.reason)) {
+          found.certificate = "convex_farkas";
+          *proof = std::move(found);
+          return p;
+        }
+      }
+    }
     DriveConvex();
     return convex_.Positions();
   }
@@ -120,12 +137,12 @@ class Search {
 
   // Step 1b: the non-convex constraints near `p` restricted to a chosen side
   // each (realize/sides.h), the convex problem with them solved, and the
-  // sides chosen again where the robots moved; up to 3 rounds, stopping when
-  // the re-check passes.  A side of a sight line between two robots that
+  // sides chosen again where the robots moved; up to max_side_rounds, stopping when
+  // the re-check passes (`max_side_rounds`).  A side of a sight line between two robots that
   // cannot be met is released (its line is left to the whole problem; the
   // other way past, the line through both robots, is not linear).
   std::vector<Vec2> SolveSides(std::vector<Vec2> p) {
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < options_.max_side_rounds; ++round) {
       std::vector<realize_internal::Side> sides =
           realize_internal::ChooseSides(model_, map_, p, cutoff_, rank_, true);
       if (sides.empty()) break;
@@ -379,6 +396,7 @@ bool RealizeOptions::IsValid(std::string* error) const {
   }
   if (max_pair_rounds < 1) return fail("max_pair_rounds must be >= 1");
   if (max_al_rounds < 0) return fail("max_al_rounds must be >= 0");
+  if (max_side_rounds < 0) return fail("max_side_rounds must be >= 0");
   if (dense_robot_limit < 0) return fail("dense_robot_limit must be >= 0");
   if (num_threads < 1) return fail("num_threads must be >= 1");
   if (!(max_seconds > 0.0)) return fail("max_seconds must be > 0");
@@ -526,13 +544,14 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
     ++stats.starts_tried;
     std::vector<Vec2> convex = guess;
     if (n > 0) {
-      convex = search.SolveConvex(guess, start == 0);
-      if (start == 0 && !proof.proven() && !search.ConvexHolds(convex)) {
+      const bool prove = start == 0 && !proof.proven();
+      convex = search.SolveConvex(guess, start == 0, prove ? &proof : nullptr);
+      if (prove && !proof.proven() && !search.ConvexHolds(convex)) {
         proof = search.ProveConvexInfeasible(convex);
-        if (proof.proven() && !options.solve_when_proven) {
-          best = search.Judge(convex);
-          break;
-        }
+      }
+      if (prove && proof.proven() && !options.solve_when_proven) {
+        best = search.Judge(convex);
+        break;
       }
     }
     Attempt attempt = n > 0 ? search.SolveAll(search.SolveSides(convex)) : search.Judge(convex);

@@ -123,7 +123,8 @@ int Solver::AddNearPairs(double cutoff) {
   return added;
 }
 
-void Solver::Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary) {
+void Solver::Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary,
+                   int max_iterations) {
   sqrt_weight_ = sqrt_weight;
   ceres::Solver::Options options;
   const bool dense = static_cast<int>(model_.ids.size()) <= options_.dense_robot_limit;
@@ -133,6 +134,9 @@ void Solver::Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary
   options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   options.max_num_iterations =
       first_phase ? options_.movement_iterations : options_.max_iterations;
+  if (max_iterations > 0) {
+    options.max_num_iterations = std::min(options.max_num_iterations, max_iterations);
+  }
   options.function_tolerance = first_phase ? 1e-6 : 1e-9;
   options.gradient_tolerance = 1e-16;
   options.parameter_tolerance = first_phase ? 1e-10 : 1e-14;
@@ -245,15 +249,12 @@ std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
   return pairs;
 }
 
-namespace {
-
-FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows, const std::vector<double>& x) {
+FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows,
+                                const std::vector<Vec2>& positions) {
   FarkasCertificate certificate;
   for (size_t k = 0; k < rows.size(); ++k) {
     Vec2 value = rows[k].constant;
-    for (const auto& [robot, c] : rows[k].terms) {
-      value = value + c * Vec2{x[2 * robot], x[2 * robot + 1]};
-    }
+    for (const auto& [robot, c] : rows[k].terms) value = value + c * positions[robot];
     const double norm = Norm(value);
     const double violation = norm - rows[k].radius;
     if (violation > 0.0 && norm > 0.0) {
@@ -261,6 +262,14 @@ FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows, const std::v
     }
   }
   return certificate;
+}
+
+namespace {
+
+std::vector<Vec2> PositionsOf(const std::vector<double>& x) {
+  std::vector<Vec2> out(x.size() / 2);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = {x[2 * i], x[2 * i + 1]};
+  return out;
 }
 
 }  // namespace
@@ -306,7 +315,7 @@ FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>&
         std::max(row.radius, std::numeric_limits<double>::min()), 0.0));
     problem.AddResidualBlock(costs.back().get(), nullptr, blocks);
   }
-  FarkasCertificate certificate = CertificateAt(rows, x);
+  FarkasCertificate certificate = CertificateAt(rows, PositionsOf(x));
   if (accept(certificate)) return certificate;
   ceres::Solver::Options options;
   options.linear_solver_type =
@@ -320,7 +329,7 @@ FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>&
     options.max_num_iterations = iterations;
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
-    certificate = CertificateAt(rows, x);
+    certificate = CertificateAt(rows, PositionsOf(x));
     if (accept(certificate) || summary.termination_type == ceres::CONVERGENCE) break;
   }
   return certificate;

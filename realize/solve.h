@@ -41,7 +41,9 @@ class Solver {
 
   // One Ceres solve: phase 1 (movement term on, few iterations) when
   // sqrt_weight > 0, else phase 2 (constraints only, tight tolerances).
-  void Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary);
+  // `max_iterations` > 0 caps the iterations of this solve below the option's.
+  void Solve(double sqrt_weight, bool first_phase, RealizeSummary* summary,
+             int max_iterations = 0);
 
   // Adds a chosen side (realize/sides.h) as a hinge; ClearSides removes
   // every side added so far.
@@ -97,6 +99,11 @@ std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
 // caller's independent verifier) accepts the certificate of the current
 // iterate; it returns the last certificate, which the caller must not
 // trust without that verification.
+// The certificate read off `positions` (multipliers = the rows'
+// violations, directions = their unit residuals); see SearchFarkas.
+FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows,
+                                const std::vector<Vec2>& positions);
+
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept);

@@ -70,6 +70,10 @@ struct RealizeOptions {
   // violated hinge by its violation (the multiplier update) and solves again.
   // Default 8.  Must be >= 0.
   int max_al_rounds = 8;
+  // Rounds of "choose the sides of the non-convex constraints near the
+  // robots, solve the convex problem with them" per start (docs/realize.md,
+  // "How it solves").  Default 3.  Must be >= 0 (0: no sides).
+  int max_side_rounds = 3;
   // Problems with more robots than this use the sparse normal Cholesky
   // solver (SuiteSparse), smaller ones dense QR.  Default 64.
   int dense_robot_limit = 64;
