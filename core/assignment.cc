@@ -63,6 +63,7 @@ const char* OfferKindName(OfferKind kind) {
   switch (kind) {
     case OfferKind::kMonitoring: return "monitoring";
     case OfferKind::kCentroid: return "centroid";
+    case OfferKind::kRelay: return "relay";
   }
   return "?";
 }
@@ -75,22 +76,40 @@ bool TaskOffer::IsValid(std::string* error) const {
     return false;
   };
   if (id.empty()) return fail("the id is empty");
+  const bool centroid_fields = at_point || !at_entity.empty() || tolerance;
   switch (kind) {
     case OfferKind::kMonitoring:
       if (coalition_size != 1) return fail("a monitoring offer needs coalition_size 1");
       if (target.empty()) return fail("a monitoring offer needs a target");
-      if (at_point || tolerance) return fail("at_point/tolerance are for centroid offers");
-      if (range && !(std::isfinite(*range) && *range > 0)) return fail("range must be > 0");
+      if (!between.empty()) return fail("between is for relay offers");
+      if (centroid_fields) return fail("at_point/at_entity/tolerance are for centroid offers");
       break;
     case OfferKind::kCentroid:
       if (coalition_size != 2 && coalition_size != 3)
         return fail("a centroid offer needs coalition_size 2 or 3");
-      if (!target.empty() || range) return fail("target/range are for monitoring offers");
+      if (!target.empty() || !between.empty() || range || line_of_sight)
+        return fail("target/between/range/line_of_sight are not for centroid offers");
       if (tolerance && !(std::isfinite(*tolerance) && *tolerance > 0))
         return fail("tolerance must be > 0");
       if (at_point && !(std::isfinite(at_point->x) && std::isfinite(at_point->y)))
         return fail("at_point must be finite");
+      if (at_point && !at_entity.empty()) return fail("at_point and at_entity exclude each other");
       break;
+    case OfferKind::kRelay:
+      if (coalition_size != 1) return fail("a relay offer needs coalition_size 1");
+      if (between.size() != 2 || between[0].empty() || between[1].empty() ||
+          between[0] == between[1])
+        return fail("a relay offer needs two distinct entities in between");
+      if (!target.empty()) return fail("target is for monitoring offers");
+      if (centroid_fields) return fail("at_point/at_entity/tolerance are for centroid offers");
+      break;
+  }
+  if (range && !(std::isfinite(*range) && *range > 0)) return fail("range must be > 0");
+  if (!robots.empty()) {
+    if (static_cast<int>(robots.size()) != coalition_size)
+      return fail("robots must name coalition_size robots");
+    if (std::set<std::string>(robots.begin(), robots.end()).size() != robots.size())
+      return fail("robots names a robot twice");
   }
   return true;
 }
@@ -98,7 +117,8 @@ bool TaskOffer::IsValid(std::string* error) const {
 bool operator==(const TaskOffer& a, const TaskOffer& b) {
   return a.id == b.id && a.kind == b.kind && a.coalition_size == b.coalition_size &&
          a.target == b.target && a.range == b.range && a.line_of_sight == b.line_of_sight &&
-         a.at_point == b.at_point && a.tolerance == b.tolerance;
+         a.at_point == b.at_point && a.tolerance == b.tolerance && a.between == b.between &&
+         a.robots == b.robots && a.at_entity == b.at_entity && a.location == b.location;
 }
 bool operator!=(const TaskOffer& a, const TaskOffer& b) { return !(a == b); }
 
@@ -107,11 +127,18 @@ std::ostream& operator<<(std::ostream& os, const TaskOffer& offer) {
   if (offer.kind == OfferKind::kCentroid) {
     os << " C" << offer.coalition_size;
     if (offer.at_point) os << " at " << *offer.at_point;
+    if (!offer.at_entity.empty()) os << " at " << offer.at_entity;
     if (offer.tolerance) os << " tolerance " << *offer.tolerance;
   } else {
-    os << " " << offer.target;
+    if (offer.kind == OfferKind::kMonitoring) os << " " << offer.target;
+    if (offer.kind == OfferKind::kRelay && offer.between.size() == 2)
+      os << " " << offer.between[0] << "-" << offer.between[1];
     if (offer.range) os << " range " << *offer.range;
     if (offer.line_of_sight) os << " sight";
+  }
+  if (!offer.robots.empty()) {
+    os << " by";
+    for (const std::string& r : offer.robots) os << " " << r;
   }
   return os;
 }
@@ -130,6 +157,15 @@ TaskOffer CentroidOffer(const std::string& id, int coalition_size) {
   offer.id = id;
   offer.kind = OfferKind::kCentroid;
   offer.coalition_size = coalition_size;
+  return offer;
+}
+
+TaskOffer RelayOffer(const std::string& id, const std::string& a, const std::string& b) {
+  TaskOffer offer;
+  offer.id = id;
+  offer.kind = OfferKind::kRelay;
+  offer.coalition_size = 1;
+  offer.between = {a, b};
   return offer;
 }
 
@@ -290,6 +326,7 @@ Task MakeTask(const TaskOffer& offer, const Team& team, const std::vector<int>& 
   Task task;
   task.id = offer.id;
   task.robots = robots;
+  task.location = offer.location;
   switch (offer.kind) {
     case OfferKind::kMonitoring: {
       task.type = TaskType::kMonitor;
@@ -306,10 +343,21 @@ Task MakeTask(const TaskOffer& offer, const Team& team, const std::vector<int>& 
     case OfferKind::kCentroid: {
       task.type = TaskType::kCentroid;
       task.at_point = offer.at_point;
+      task.at_entity = offer.at_entity;
       task.tolerance = offer.tolerance;
       Constraint c;
       c.instance = Instance{"C" + std::to_string(robots.size()), robots};
       task.constraints = {c};
+      break;
+    }
+    case OfferKind::kRelay: {
+      task.type = TaskType::kRelay;
+      task.between = offer.between;
+      task.range = offer.range;
+      task.line_of_sight = offer.line_of_sight;
+      Constraint m;
+      m.instance = Instance{"M", {offer.between[0], offer.between[1], robots[0]}};
+      task.constraints = {m};
       break;
     }
   }
@@ -332,21 +380,40 @@ Scenario MakeSetting(const Team& team, const std::vector<TaskOffer>& offers,
 // The online rules.
 
 struct Assigner::Impl {
+  // An accepted offer not removed yet.
+  struct HeldOffer {
+    int handle = -1;  // The exact checker's handle (exact test only).
+    std::vector<int> coalition;
+  };
+
   Impl(const Team& t, const AssignmentOptions& o)
       : team(t),
         options(o),
         checker(BuiltinUavDomain(), IdsOf(t.robots), IdsOf(t.targets)),
         loads(t.robots.size(), 0) {
-    // Only the graph and custom tests read the setting (copying the domain
-    // is most of a baseline run's cost).
-    if (options.rule == AssignmentRule::kSynergy && options.test != SettingTest::kExact)
-      setting = EmptySetting(t);
+    // Only the graph, custom and extra tests read the setting (copying the
+    // domain is most of a baseline run's cost).
+    keeps_setting = options.rule == AssignmentRule::kSynergy &&
+                    (options.test != SettingTest::kExact || options.extra_test);
+    if (keeps_setting) setting = EmptySetting(t);
+    for (const Robot& robot : team.robots) robot_index[robot.id] = static_cast<int>(robot_index.size());
     for (const Target& target : team.targets) target_ids.insert(target.id);
   }
 
-  // The coalitions of `size` robots in the order the preference tries them.
-  std::vector<std::vector<int>> Candidates(int size) const {
-    std::vector<std::vector<int>> all = Combinations(team.size(), size);
+  bool Knows(const std::string& id) const {
+    return robot_index.count(id) > 0 || target_ids.count(id) > 0;
+  }
+
+  // The coalitions of `offer` in the order the preference tries them: the
+  // offer's own robots when it names them, else every set of its size.
+  std::vector<std::vector<int>> Candidates(const TaskOffer& offer) const {
+    if (!offer.robots.empty()) {
+      std::vector<int> pinned;
+      for (const std::string& id : offer.robots) pinned.push_back(robot_index.at(id));
+      std::sort(pinned.begin(), pinned.end());
+      return {pinned};
+    }
+    std::vector<std::vector<int>> all = Combinations(team.size(), offer.coalition_size);
     if (options.preference == CoalitionPreference::kLowestIndex) return all;
     auto key = [&](const std::vector<int>& c) {
       int busy = 0, total = 0, largest = 0;
@@ -364,54 +431,75 @@ struct Assigner::Impl {
     return all;
   }
 
+  // `test` on the setting plus `task`.
+  bool OnSetting(const Task& task, const CustomSettingTest& test) {
+    setting.tasks.push_back(task);
+    const bool ok = test(setting);
+    setting.tasks.pop_back();
+    return ok;
+  }
+
   bool Acceptable(const Task& task) {
     ++summary.setting_tests;
+    bool ok = false;
     switch (options.test) {
       case SettingTest::kExact:
-        return checker.CanAdd(task);
+        ok = checker.CanAdd(task);
+        break;
       case SettingTest::kGraph: {
         CheckOptions check_options = options.graph_options;
         check_options.method = CheckMethod::kGraph;
-        setting.tasks.push_back(task);
-        const CheckResult result = Check(setting, check_options);
-        setting.tasks.pop_back();
-        if (result.verdict == Verdict::kLimitReached) ++summary.limit_reached;
-        return result.verdict == Verdict::kCompatible;
+        ok = OnSetting(task, [&](const Scenario& s) {
+          const CheckResult result = Check(s, check_options);
+          if (result.verdict == Verdict::kLimitReached) ++summary.limit_reached;
+          return result.verdict == Verdict::kCompatible;
+        });
+        break;
       }
-      case SettingTest::kCustom: {
-        setting.tasks.push_back(task);
-        const bool ok = options.custom_test(setting);
-        setting.tasks.pop_back();
-        return ok;
-      }
+      case SettingTest::kCustom:
+        ok = OnSetting(task, options.custom_test);
+        break;
     }
-    return false;
+    if (ok && options.extra_test) {
+      ++summary.setting_tests;
+      ok = OnSetting(task, options.extra_test);
+    }
+    return ok;
   }
 
-  void Take(const Task& task, const std::vector<int>& coalition, OfferDecision* decision) {
+  void Take(const TaskOffer& offer, const Task& task, const std::vector<int>& coalition,
+            OfferDecision* decision) {
     decision->accepted = true;
     decision->coalition = coalition;
     for (int r : coalition) ++loads[r];
     ++accepted_rows;
-    if (options.test == SettingTest::kExact) checker.Add(task);
-    if (options.rule == AssignmentRule::kSynergy && options.test != SettingTest::kExact)
-      setting.tasks.push_back(task);
+    HeldOffer held;
+    held.coalition = coalition;
+    if (options.test == SettingTest::kExact) held.handle = checker.Add(task);
+    if (keeps_setting) setting.tasks.push_back(task);
+    this->held[offer.id] = held;
   }
 
   const OfferDecision& Offer(const TaskOffer& offer) {
     const auto start = std::chrono::steady_clock::now();
     std::string error;
     Expects(offer.IsValid(&error), "Assigner::Offer: invalid offer");
-    Expects(offer_ids.insert(offer.id).second, "Assigner::Offer: offer id used twice");
+    Expects(held.count(offer.id) == 0, "Assigner::Offer: the offer id is held already");
     Expects(offer.kind != OfferKind::kMonitoring || target_ids.count(offer.target) > 0,
             "Assigner::Offer: the monitoring target is not one of the team's targets");
+    for (const std::string& id : offer.between)
+      Expects(Knows(id), "Assigner::Offer: a relay end is not one of the team's entities");
+    Expects(offer.at_entity.empty() || Knows(offer.at_entity),
+            "Assigner::Offer: at_entity is not one of the team's entities");
+    for (const std::string& id : offer.robots)
+      Expects(robot_index.count(id) > 0, "Assigner::Offer: robots names an unknown robot");
     OfferDecision decision;
     decision.offer = static_cast<int>(result.decisions.size());
-    const std::vector<std::vector<int>> candidates = Candidates(offer.coalition_size);
+    const std::vector<std::vector<int>> candidates = Candidates(offer);
     if (options.rule == AssignmentRule::kBaseline) {
       for (const std::vector<int>& c : candidates) {
         if (std::all_of(c.begin(), c.end(), [&](int r) { return loads[r] == 0; })) {
-          Take(MakeTask(offer, team, c), c, &decision);
+          Take(offer, MakeTask(offer, team, c), c, &decision);
           break;
         }
       }
@@ -427,7 +515,7 @@ struct Assigner::Impl {
         ++tried;
         const Task task = MakeTask(offer, team, c);
         if (Acceptable(task)) {
-          Take(task, c, &decision);
+          Take(offer, task, c, &decision);
           break;
         }
       }
@@ -439,14 +527,40 @@ struct Assigner::Impl {
     return result.decisions.back();
   }
 
+  void Remove(const std::string& id) {
+    const auto it = held.find(id);
+    Expects(it != held.end(), "Assigner::Remove: the offer is not held");
+    for (int r : it->second.coalition) --loads[r];
+    --accepted_rows;
+    if (it->second.handle >= 0) checker.Remove(it->second.handle);
+    if (keeps_setting) {
+      const auto task = std::find_if(setting.tasks.begin(), setting.tasks.end(),
+                                     [&](const Task& t) { return t.id == id; });
+      Expects(task != setting.tasks.end(), "Assigner::Remove: the task is not in the setting");
+      setting.tasks.erase(task);
+    }
+    held.erase(it);
+  }
+
+  void AddTarget(const Target& target) {
+    Expects(!target.id.empty() && !Knows(target.id), "Assigner::AddTarget: not a new id");
+    team.targets.push_back(target);
+    target_ids.insert(target.id);
+    checker.AddTarget(target.id);
+    if (keeps_setting) setting.targets.push_back(target);
+  }
+
   Team team;
   AssignmentOptions options;
   IncrementalChecker checker;  // The exact test's setting.
-  Scenario setting;  // Accepted tasks; built for the graph and custom tests only.
+  // Held tasks; built for the graph, custom and extra tests only.
+  bool keeps_setting = false;
+  Scenario setting;
   std::vector<int> loads;
-  int accepted_rows = 0;  // Robot rows of the accepted tasks (one each).
+  int accepted_rows = 0;  // Robot rows of the held tasks (one each).
+  std::map<std::string, int> robot_index;
   std::set<std::string> target_ids;
-  std::set<std::string> offer_ids;
+  std::map<std::string, HeldOffer> held;
   AssignmentResult result;
   AssignmentSummary summary;
 };
@@ -467,6 +581,13 @@ Assigner& Assigner::operator=(Assigner&&) noexcept = default;
 const OfferDecision& Assigner::Offer(const TaskOffer& offer) { return impl_->Offer(offer); }
 const AssignmentResult& Assigner::result() const { return impl_->result; }
 const std::vector<int>& Assigner::loads() const { return impl_->loads; }
+void Assigner::Remove(const std::string& id) { impl_->Remove(id); }
+void Assigner::AddTarget(const Target& target) { impl_->AddTarget(target); }
+bool Assigner::compatible() const {
+  return impl_->options.test != SettingTest::kExact || impl_->checker.compatible();
+}
+bool Assigner::Holds(const std::string& id) const { return impl_->held.count(id) > 0; }
+const Team& Assigner::team() const { return impl_->team; }
 const AssignmentSummary& Assigner::summary() const { return impl_->summary; }
 
 // ---------------------------------------------------------------------------
@@ -493,16 +614,34 @@ class OptimalSearch {
         options_(options),
         summary_(summary),
         checker_(BuiltinUavDomain(), IdsOf(team.robots), IdsOf(team.targets)) {
-    std::map<std::pair<int, int>, int> group_of;
+    // Relay offers are alike only with the same ends, and offers that name
+    // their robots only with the same robots.
+    using Key = std::tuple<int, int, std::vector<std::string>, std::vector<std::string>>;
+    std::map<Key, int> group_of;
+    std::set<std::string> robot_ids;
+    for (const Robot& r : team.robots) robot_ids.insert(r.id);
     for (int i = 0; i < static_cast<int>(offers.size()); ++i) {
-      const auto key = std::make_pair(static_cast<int>(offers[i].kind), offers[i].coalition_size);
+      const TaskOffer& offer = offers[i];
+      const Key key{static_cast<int>(offer.kind), offer.coalition_size, offer.between, offer.robots};
       auto [it, inserted] = group_of.emplace(key, static_cast<int>(groups_.size()));
       if (inserted) {
         Group group;
-        group.candidates = Combinations(team.size(), offers[i].coalition_size);
+        if (offer.robots.empty()) {
+          group.candidates = Combinations(team.size(), offer.coalition_size);
+        } else {
+          std::vector<int> pinned;
+          for (const std::string& id : offer.robots)
+            for (int r = 0; r < team.size(); ++r)
+              if (team.robots[r].id == id) pinned.push_back(r);
+          std::sort(pinned.begin(), pinned.end());
+          group.candidates = {pinned};
+        }
         groups_.push_back(std::move(group));
       }
       groups_[it->second].offers.push_back(i);
+      if (!offer.robots.empty()) robots_alike_ = false;
+      for (const std::string& id : offer.between)
+        if (robot_ids.count(id)) robots_alike_ = false;
     }
     suffix_offers_.assign(groups_.size() + 1, 0);
     for (int g = static_cast<int>(groups_.size()) - 1; g >= 0; --g)
@@ -558,7 +697,7 @@ class OptimalSearch {
       const int candidates = static_cast<int>(group.candidates.size());
       // Before anything is accepted every robot is alike: the first candidate
       // stands for all.
-      const int last = accepted == 0 ? std::min(next + 1, candidates) : candidates;
+      const int last = accepted == 0 && robots_alike_ ? std::min(next + 1, candidates) : candidates;
       for (int c = next; c < last && !Done(); ++c) {
         const int offer = group.offers[taken];
         const Task task = MakeTask(offers_[offer], team_, group.candidates[c]);
@@ -585,6 +724,9 @@ class OptimalSearch {
   std::vector<std::pair<int, std::vector<int>>> current_;
   std::vector<std::pair<int, std::vector<int>>> best_;
   bool stopped_ = false;
+  // No offer singles out a robot (names it, or relays to it): before anything
+  // is accepted all robots are alike.
+  bool robots_alike_ = true;
 };
 
 }  // namespace

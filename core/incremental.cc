@@ -109,6 +109,13 @@ void IncrementalChecker::Remove(int handle) {
   for (size_t i = index; i < held.size(); ++i) impl_->Insert(&held[i]);
 }
 
+void IncrementalChecker::AddTarget(const std::string& id) {
+  std::vector<std::string>& known = impl_->known;
+  const auto at = std::lower_bound(known.begin(), known.end(), id);
+  internal::Expects(at == known.end() || *at != id, "AddTarget: the id is known already");
+  known.insert(at, id);
+}
+
 bool IncrementalChecker::compatible() const { return impl_->dependent_tasks == 0; }
 int IncrementalChecker::size() const { return static_cast<int>(impl_->held.size()); }
 

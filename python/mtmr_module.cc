@@ -350,9 +350,16 @@ TaskOffer ToOffer(const py::dict& d) {
   const std::string kind = d["kind"].cast<std::string>();
   if (kind == "monitoring") offer.kind = OfferKind::kMonitoring;
   else if (kind == "centroid") offer.kind = OfferKind::kCentroid;
-  else ThrowValue("offer '" + offer.id + "': kind must be 'monitoring' or 'centroid', not '" + kind + "'");
+  else if (kind == "relay") offer.kind = OfferKind::kRelay;
+  else ThrowValue("offer '" + offer.id + "': kind must be 'monitoring', 'centroid' or 'relay', not '" + kind + "'");
   offer.coalition_size = d.contains("coalition_size") ? d["coalition_size"].cast<int>()
-                                                      : (offer.kind == OfferKind::kMonitoring ? 1 : 2);
+                                                      : (offer.kind == OfferKind::kCentroid ? 2 : 1);
+  if (d.contains("between") && !d["between"].is_none())
+    offer.between = d["between"].cast<std::vector<std::string>>();
+  if (d.contains("robots") && !d["robots"].is_none())
+    offer.robots = d["robots"].cast<std::vector<std::string>>();
+  if (d.contains("at_entity") && !d["at_entity"].is_none())
+    offer.at_entity = d["at_entity"].cast<std::string>();
   if (d.contains("target") && !d["target"].is_none()) offer.target = d["target"].cast<std::string>();
   if (d.contains("range") && !d["range"].is_none()) offer.range = d["range"].cast<double>();
   if (d.contains("line_of_sight")) offer.line_of_sight = d["line_of_sight"].cast<bool>();
@@ -376,9 +383,20 @@ py::dict RunAssign(const std::vector<std::string>& robots, const std::vector<std
   if (!team.IsValid(&problem)) ThrowValue(problem);
   {
     std::vector<std::string> ids;
+    const std::vector<std::string> robot_ids = IdsOf(team.robots), target_ids = IdsOf(team.targets);
+    auto known = [&](const std::vector<std::string>& among, const std::string& id) {
+      return std::find(among.begin(), among.end(), id) != among.end();
+    };
     for (const TaskOffer& o : offers) {
-      if (std::find(ids.begin(), ids.end(), o.id) != ids.end()) ThrowValue("offer id '" + o.id + "' is used twice");
+      if (known(ids, o.id)) ThrowValue("offer id '" + o.id + "' is used twice");
       ids.push_back(o.id);
+      for (const std::string& r : o.robots)
+        if (!known(robot_ids, r)) ThrowValue("offer '" + o.id + "': no robot '" + r + "'");
+      std::vector<std::string> entities = o.between;
+      if (!o.at_entity.empty()) entities.push_back(o.at_entity);
+      for (const std::string& e : entities)
+        if (!known(robot_ids, e) && !known(target_ids, e))
+          ThrowValue("offer '" + o.id + "': no robot or target '" + e + "'");
     }
   }
   AssignmentOptions options;

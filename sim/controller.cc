@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "geometry/geometry.h"
-#include "mtmr/incremental.h"
+#include "mtmr/assignment.h"
 #include "mtmr/info.h"
 #include "mtmr/simulation.h"
 
@@ -256,7 +256,6 @@ struct Controller::Impl {
     std::string target;              // monitoring tasks
     int size = 1;
     std::vector<int> coalition;      // robot indices; empty = unassigned
-    int handle = -1;
     double since = 0.0;
     double next_offer = 0.0;
   };
@@ -266,8 +265,14 @@ struct Controller::Impl {
     for (const VehicleSpec& v : config.vehicles) {
       (v.controlled ? robots : targets).push_back(v.id);
     }
-    checker = std::make_unique<IncrementalChecker>(BuiltinUavDomain(), robots, targets);
-    loads.assign(robots.size(), 0);
+    // Synergy with the exact test; targets join the team when first seen.
+    AssignmentOptions options;
+    options.rule = AssignmentRule::kSynergy;
+    options.test = SettingTest::kExact;
+    options.preference = CoalitionPreference::kLeastLoaded;
+    if (config.controller.numeric_offer_test)
+      options.extra_test = [this](const Scenario& setting) { return Realizable(setting); };
+    assigner = std::make_unique<Assigner>(MakeTeam(robots), options);
     base.file = config.file;
     base.domain = BuiltinUavDomain();
     base.obstacles = config.obstacles;
@@ -281,35 +286,38 @@ struct Controller::Impl {
     return -1;
   }
 
-  // The task `held` becomes with `coalition`; ranges and tolerances scaled by
-  // the plan fractions when `plan`.
-  Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan) const {
+  // The offer `held` is; ranges and tolerances scaled by the plan fractions
+  // when `plan`.
+  TaskOffer MakeOffer(const Held& held, bool plan) const {
     const ControllerOptions& o = config.controller;
-    Task task;
-    task.id = held.id;
-    task.type = held.type;
-    for (int r : coalition) task.robots.push_back(robots[r]);
+    TaskOffer offer;
+    offer.id = held.id;
+    offer.coalition_size = held.size;
+    offer.location = held.spec ? held.spec->location : Location{config.file, 0, 0};
+    if (held.spec != nullptr) offer.robots = held.spec->robots;
     if (held.type == TaskType::kMonitor) {
-      task.target = held.target;
-      task.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0);
-      task.line_of_sight = config.monitoring.line_of_sight;
-      task.constraints.push_back({Instance{"G", {held.target}}, std::nullopt, {}});
-      task.constraints.push_back({Instance{"R", {task.robots[0], held.target}}, std::nullopt, {}});
+      offer.kind = OfferKind::kMonitoring;
+      offer.coalition_size = 1;
+      offer.target = held.target;
+      offer.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0);
+      offer.line_of_sight = config.monitoring.line_of_sight;
     } else if (held.type == TaskType::kCentroid) {
-      task.at_entity = held.spec->at_entity;
-      task.at_point = held.spec->at_point;
-      task.tolerance = held.spec->tolerance * (plan ? o.tolerance_plan_fraction : 1.0);
-      task.constraints.push_back(
-          {Instance{"C" + std::to_string(task.robots.size()), task.robots}, std::nullopt, {}});
+      offer.kind = OfferKind::kCentroid;
+      offer.at_entity = held.spec->at_entity;
+      offer.at_point = held.spec->at_point;
+      offer.tolerance = held.spec->tolerance * (plan ? o.tolerance_plan_fraction : 1.0);
     } else {
-      task.between = held.spec->between;
-      task.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0);
-      task.line_of_sight = held.spec->line_of_sight;
-      task.constraints.push_back(
-          {Instance{"M", {task.between[0], task.between[1], task.robots[0]}}, std::nullopt, {}});
+      offer.kind = OfferKind::kRelay;
+      offer.between = held.spec->between;
+      offer.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0);
+      offer.line_of_sight = held.spec->line_of_sight;
     }
-    task.location = held.spec ? held.spec->location : Location{config.file, 0, 0};
-    return task;
+    return offer;
+  }
+
+  // The task `held` becomes with `coalition` (see MakeOffer).
+  Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan) const {
+    return mtmr::MakeTask(MakeOffer(held, plan), assigner->team(), coalition);
   }
 
   // The scenario of the assigned tasks (plus `extra`) at the observed
@@ -338,65 +346,38 @@ struct Controller::Impl {
     return s;
   }
 
-  // Coalitions of `size` robots in preference order: fewest robots that
-  // already have a task, then the smallest total load, then the smallest
-  // largest load, then the smallest indices.
-  std::vector<std::vector<int>> Candidates(int size) const {
-    std::vector<std::vector<int>> all;
-    const int n = static_cast<int>(robots.size());
-    std::vector<int> current;
-    std::function<void(int)> extend = [&](int first) {
-      if (static_cast<int>(current.size()) == size) {
-        all.push_back(current);
-        return;
-      }
-      for (int i = first; i < n; ++i) {
-        current.push_back(i);
-        extend(i + 1);
-        current.pop_back();
-      }
-    };
-    extend(0);
-    auto key = [&](const std::vector<int>& c) {
-      int busy = 0, total = 0, largest = 0;
-      for (int r : c) {
-        busy += loads[r] > 0;
-        total += loads[r];
-        largest = std::max(largest, loads[r]);
-      }
-      return std::make_tuple(busy, total, largest, c);
-    };
-    std::stable_sort(all.begin(), all.end(),
-                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
-    return all;
+  // The numeric offer test: the setting's last task (the candidate) with the
+  // tasks held now, realizable at the observed positions.
+  bool Realizable(const Scenario& setting) {
+    assert(offering.observed != nullptr && !setting.tasks.empty());
+    std::vector<int> coalition;
+    for (const std::string& id : setting.tasks.back().robots) coalition.push_back(RobotIndex(id));
+    const Scenario candidate = MakeScenario(*offering.observed, true, offering.held, &coalition);
+    RealizeSummary summary;
+    const Realization r = Realize(candidate, config.controller.realize, &summary);
+    offering.record->realize_solves += summary.solves;
+    return static_cast<bool>(r);
+  }
+
+  // Makes every target seen for the first time known to the assigner.
+  void AddSeenTargets(const WorldState& observed) {
+    for (const std::string& id : targets) {
+      if (known_targets.count(id) || observed.Find(id) == nullptr) continue;
+      Target target;
+      target.id = id;
+      assigner->AddTarget(target);
+      known_targets.insert(id);
+    }
   }
 
   void Offer(Held* held, const WorldState& observed, TickRecord* record) {
-    std::vector<std::vector<int>> candidates;
-    if (held->spec != nullptr && !held->spec->robots.empty()) {
-      std::vector<int> pinned;
-      for (const std::string& id : held->spec->robots) pinned.push_back(RobotIndex(id));
-      candidates.push_back(pinned);
-    } else {
-      candidates = Candidates(held->size);
-    }
-    for (const std::vector<int>& coalition : candidates) {
-      const Task task = MakeTask(*held, coalition, true);
-      if (!checker->CanAdd(task)) continue;
-      if (config.controller.numeric_offer_test) {
-        const Scenario candidate = MakeScenario(observed, true, held, &coalition);
-        RealizeSummary summary;
-        const Realization r = Realize(candidate, config.controller.realize, &summary);
-        record->realize_solves += summary.solves;
-        if (!r) continue;
-      }
-      held->coalition = coalition;
-      held->handle = checker->Add(task);
+    offering = {&observed, held, record};
+    const OfferDecision& decision = assigner->Offer(MakeOffer(*held, true));
+    offering = {};
+    if (decision.accepted) {
+      held->coalition = decision.coalition;
       std::string who;
-      for (int r : coalition) {
-        ++loads[r];
-        who += (who.empty() ? "" : ", ") + robots[r];
-      }
+      for (int r : held->coalition) who += (who.empty() ? "" : ", ") + robots[r];
       record->events.push_back("assigned " + held->id + " to " + who);
       return;
     }
@@ -406,10 +387,7 @@ struct Controller::Impl {
 
   void Remove(size_t index, TickRecord* record, const std::string& why) {
     Held& h = tasks[index];
-    if (!h.coalition.empty()) {
-      checker->Remove(h.handle);
-      for (int r : h.coalition) --loads[r];
-    }
+    if (!h.coalition.empty()) assigner->Remove(h.id);
     record->events.push_back("removed " + h.id + " (" + why + ")");
     tasks.erase(tasks.begin() + static_cast<long>(index));
   }
@@ -571,8 +549,14 @@ struct Controller::Impl {
   geometry::ObstacleMap map;
   std::vector<std::string> robots;   // controlled, config order
   std::vector<std::string> targets;  // uncontrolled, config order
-  std::unique_ptr<IncrementalChecker> checker;
-  std::vector<int> loads;
+  std::unique_ptr<Assigner> assigner;
+  std::set<std::string> known_targets;  // targets the assigner knows
+  // What the numeric offer test reads while an offer is decided.
+  struct Offering {
+    const WorldState* observed = nullptr;
+    const Held* held = nullptr;
+    TickRecord* record = nullptr;
+  } offering;
   std::vector<Held> tasks;
   Scenario base;
   Scenario scenario;                 // real ranges, of the last Step
@@ -601,10 +585,11 @@ const TickRecord& Controller::Step(const WorldState& observed) {
   record.tick = m.tick++;
   record.time = observed.time;
   record.observed = observed;
+  m.AddSeenTargets(observed);
   m.UpdateTasks(observed, &record);
   for (Impl::Held& h : m.tasks)
     if (h.coalition.empty() && observed.time >= h.next_offer - 1e-9) m.Offer(&h, observed, &record);
-  record.compatible = m.checker->compatible();
+  record.compatible = m.assigner->compatible();
   for (const Impl::Held& h : m.tasks) {
     TaskStatus status;
     status.id = h.id;

@@ -18,6 +18,8 @@
 #include "experiments/random.h"
 #include "mtmr/assignment.h"
 #include "mtmr/check.h"
+#include "mtmr/incremental.h"
+#include "mtmr/info.h"
 #ifdef MTMR_HAVE_REALIZE
 #include "mtmr/realize.h"
 #endif
@@ -75,8 +77,13 @@ int BruteForceOptimum(const Team& team, const std::vector<TaskOffer>& offers) {
     visit(k + 1);
     partial.decisions.pop_back();
     const int n = team.size(), size = offers[k].coalition_size;
+    int pinned = 0;  // the offer's own robots, when it names them
+    for (const std::string& id : offers[k].robots)
+      for (int r = 0; r < n; ++r)
+        if (team.robots[r].id == id) pinned |= 1 << r;
     for (int mask = 0; mask < (1 << n); ++mask) {
       if (__builtin_popcount(mask) != size) continue;
+      if (pinned != 0 && mask != pinned) continue;
       OfferDecision d;
       d.offer = static_cast<int>(k);
       d.accepted = true;
@@ -270,6 +277,137 @@ TEST(AssignmentTest, OptimalIsOptimalOnHandCases) {
 TEST(AssignmentTest, OptimalMatchesBruteForceOnRandomSmallCases) {
   for (uint64_t seed = 0; seed < 40; ++seed) {
     Problem p = RandomProblem(5000 + seed, 4, 5);
+    const int optimal = Assign(p.team, p.offers, Rule(AssignmentRule::kOptimal), nullptr).assigned();
+    EXPECT_EQ(optimal, BruteForceOptimum(p.team, p.offers)) << p;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The online assigner over time: tasks end, targets appear, offers name
+// their robots, relays, an extra test.
+
+TEST(Assigner, RemoveFreesTheRobotsForALaterOffer) {
+  Assigner assigner(MakeTeam({"v1", "v2"}), AssignmentOptions{});
+  EXPECT_TRUE(assigner.Offer(CentroidOffer("a", 2)).accepted);
+  // C2(v1, v2) twice is a duplicate row: declined while "a" is held.
+  EXPECT_FALSE(assigner.Offer(CentroidOffer("b", 2)).accepted);
+  EXPECT_TRUE(assigner.Holds("a"));
+  EXPECT_EQ(assigner.loads(), (std::vector<int>{1, 1}));
+  assigner.Remove("a");
+  EXPECT_FALSE(assigner.Holds("a"));
+  EXPECT_EQ(assigner.loads(), (std::vector<int>{0, 0}));
+  const OfferDecision& again = assigner.Offer(CentroidOffer("b", 2));
+  EXPECT_TRUE(again.accepted) << again;
+  EXPECT_TRUE(assigner.compatible());
+  // The history keeps every decision, the removed one included.
+  EXPECT_EQ(assigner.result().decisions.size(), 3u);
+  EXPECT_EQ(assigner.summary().assigned, 2);
+}
+
+TEST(Assigner, RemovedTaskLeavesTheSettingOfTheGraphTest) {
+  // The graph test sees the held tasks only: after Remove, the duplicate
+  // centroid is no longer one.
+  Assigner assigner(MakeTeam({"v1", "v2"}), Rule(AssignmentRule::kSynergy, SettingTest::kGraph));
+  EXPECT_TRUE(assigner.Offer(CentroidOffer("a", 2)).accepted);
+  EXPECT_FALSE(assigner.Offer(CentroidOffer("b", 2)).accepted);
+  assigner.Remove("a");
+  EXPECT_TRUE(assigner.Offer(CentroidOffer("b", 2)).accepted);
+}
+
+TEST(Assigner, AddTargetLetsLaterOffersNameIt) {
+  Assigner assigner(MakeTeam({"v1", "v2"}), AssignmentOptions{});
+  Target t1;
+  t1.id = "t1";
+  assigner.AddTarget(t1);
+  ASSERT_EQ(assigner.team().targets.size(), 1u);
+  const OfferDecision& d = assigner.Offer(MonitoringOffer("m1", "t1"));
+  EXPECT_TRUE(d.accepted);
+  EXPECT_EQ(d.coalition, std::vector<int>{0});
+  // A relay between the new target and a robot: M(t1, v1, v2) is v2's row.
+  const OfferDecision& relay = assigner.Offer(RelayOffer("r", "t1", "v1"));
+  EXPECT_TRUE(relay.accepted) << relay;
+  EXPECT_EQ(relay.coalition, std::vector<int>{1});
+}
+
+TEST(IncrementalChecker, AddTargetMakesTasksOnItCheckable) {
+  IncrementalChecker checker(BuiltinUavDomain(), {"v1"}, {});
+  checker.AddTarget("t9");
+  Task task = MakeTask(MonitoringOffer("m", "t9"), MakeTeam({"v1"}), {0});
+  EXPECT_TRUE(checker.CanAdd(task));
+  checker.Add(task);
+  EXPECT_FALSE(checker.CanAdd(task));  // R(v1, t9) twice
+}
+
+TEST(Assigner, OfferWithItsOwnRobotsTriesOnlyThem) {
+  AssignmentOptions options;
+  Assigner assigner(MakeTeam({"v1", "v2", "v3"}), options);
+  TaskOffer c = CentroidOffer("c", 2);
+  c.robots = {"v3", "v2"};
+  const OfferDecision& d = assigner.Offer(c);
+  EXPECT_TRUE(d.accepted);
+  EXPECT_EQ(d.coalition, (std::vector<int>{1, 2}));
+  TaskOffer same = CentroidOffer("d", 2);
+  same.robots = {"v2", "v3"};
+  EXPECT_FALSE(assigner.Offer(same).accepted);  // its only coalition is taken
+  std::ostringstream os;
+  os << c;
+  EXPECT_EQ(os.str(), "c: centroid C2 by v3 v2");
+}
+
+TEST(Assigner, RelayOffersBuildMAndAreValidated) {
+  Team team = MakeTeam({"v1", "v2"});
+  TaskOffer relay = RelayOffer("r", "a", "b");
+  relay.range = 30.0;
+  const Task task = MakeTask(relay, team, {1});
+  ASSERT_EQ(task.constraints.size(), 1u);
+  EXPECT_EQ(task.constraints[0].instance.ToString(), "M(a, b, v2)");
+  EXPECT_EQ(task.type, TaskType::kRelay);
+  EXPECT_EQ(task.between, (std::vector<std::string>{"a", "b"}));
+  std::string error;
+  EXPECT_TRUE(relay.IsValid(&error)) << error;
+  EXPECT_FALSE(RelayOffer("r", "a", "a").IsValid(&error));
+  TaskOffer two = RelayOffer("r", "a", "b");
+  two.coalition_size = 2;
+  EXPECT_FALSE(two.IsValid(&error));
+  TaskOffer both = CentroidOffer("c", 2);
+  both.at_point = Vec2{0, 0};
+  both.at_entity = "base";
+  EXPECT_FALSE(both.IsValid(&error));
+  EXPECT_NE(error.find("exclude"), std::string::npos) << error;
+}
+
+TEST(Assigner, ExtraTestMustAlsoAccept) {
+  AssignmentOptions options;
+  int asked = 0;
+  // Refuses every setting in which v1 holds the candidate task.
+  options.extra_test = [&asked](const Scenario& setting) {
+    ++asked;
+    const Task& candidate = setting.tasks.back();
+    return std::find(candidate.robots.begin(), candidate.robots.end(), "v1") ==
+           candidate.robots.end();
+  };
+  Assigner assigner(MakeTeam({"v1", "v2", "v3"}), options);
+  const OfferDecision& d = assigner.Offer(CentroidOffer("c", 2));
+  EXPECT_TRUE(d.accepted);
+  EXPECT_EQ(d.coalition, (std::vector<int>{1, 2}));
+  EXPECT_EQ(asked, 3);  // {v1, v2}, {v1, v3} refused, then {v2, v3}
+  EXPECT_EQ(assigner.summary().setting_tests, 6);
+}
+
+TEST(AssignmentTest, OptimalMatchesBruteForceWithRelaysAndOwnRobots) {
+  for (uint64_t seed = 0; seed < 30; ++seed) {
+    Problem p = RandomProblem(7000 + seed, 4, 5);
+    Random random(seed);
+    for (TaskOffer& offer : p.offers) {
+      if (offer.kind == OfferKind::kMonitoring && random.UniformInt(0, 2) == 0) {
+        // A relay between the target and a robot.
+        const std::string robot = p.team.robots[random.UniformInt(0, p.team.size() - 1)].id;
+        offer = RelayOffer(offer.id, offer.target, robot);
+      } else if (random.UniformInt(0, 3) == 0) {
+        offer.robots.clear();
+        for (int r = 0; r < offer.coalition_size; ++r) offer.robots.push_back(p.team.robots[r].id);
+      }
+    }
     const int optimal = Assign(p.team, p.offers, Rule(AssignmentRule::kOptimal), nullptr).assigned();
     EXPECT_EQ(optimal, BruteForceOptimum(p.team, p.offers)) << p;
   }

@@ -41,28 +41,43 @@ namespace mtmr {
 enum class OfferKind {
   kMonitoring,  // {G(t), R(v, t)}: one robot v near its own target t.
   kCentroid,    // {C2(a, b)} or {C3(a, b, c)}: a coalition holds its centroid.
+  kRelay,       // {M(a, b, v)}: one robot v keeps a link between entities a and b.
 };
-const char* OfferKindName(OfferKind kind);  // "monitoring", "centroid"
+const char* OfferKindName(OfferKind kind);  // "monitoring", "centroid", "relay"
 std::ostream& operator<<(std::ostream& os, OfferKind kind);
 
-// A generated task: what it needs, not who does it.
+// A task offered to the team: what it needs, and who may do it.
 struct TaskOffer {
-  std::string id;  // Unique among the offers of one run: "o3".
+  // Unique among the offers an Assigner currently holds: "o3".  An id whose
+  // offer was declined or removed may be offered again.
+  std::string id;
   OfferKind kind = OfferKind::kMonitoring;
-  // Monitoring: 1.  Centroid: 2 or 3 (C2 / C3).
+  // Monitoring and relay: 1.  Centroid: 2 or 3 (C2 / C3).
   int coalition_size = 1;
   // Monitoring: the id of the monitored target, an uncontrolled entity of the
-  // Team.  Empty for centroid offers.
+  // Team.  Empty for the other kinds.
   std::string target;
-  // Physical data, read only by a custom setting test (numeric synergy via
-  // Realize); the symbolic tests ignore them.
-  std::optional<double> range;         // Monitoring: metres; unset = none.
-  bool line_of_sight = false;          // Monitoring.
+  // Relay: the two entities (robots or targets of the Team) the robot links.
+  // Empty for the other kinds.
+  std::vector<std::string> between;
+  // When not empty: the coalition, by robot id, coalition_size of them; the
+  // rules try only it.  Default empty: the rule chooses.
+  std::vector<std::string> robots;
+  // Physical data, read only by custom and extra setting tests (numeric
+  // synergy via Realize); the symbolic tests ignore them.
+  std::optional<double> range;         // Monitoring, relay: metres; unset = none.
+  bool line_of_sight = false;          // Monitoring, relay.
   std::optional<Vec2> at_point;        // Centroid: the point to hold.
+  std::string at_entity;               // Centroid: or the entity whose position to hold.
   std::optional<double> tolerance;     // Centroid: metres.
+  // Where the offer was written (a scenario file's task), copied into the
+  // Task for messages.  Default: no location.
+  Location location;
 
   // True when the fields fit the kind (size 1 and a target for monitoring,
-  // size 2 or 3 and no target for a centroid, positive range/tolerance);
+  // size 2 or 3 and no target for a centroid, size 1 and two distinct
+  // `between` ids for a relay, positive range/tolerance, at most one of
+  // at_point/at_entity, `robots` empty or coalition_size distinct ids);
   // otherwise false and *error (if not null) says why.
   bool IsValid(std::string* error) const;
 };
@@ -74,6 +89,7 @@ std::ostream& operator<<(std::ostream& os, const TaskOffer& offer);
 // Shorthands for offers without physical data.
 TaskOffer MonitoringOffer(const std::string& id, const std::string& target);
 TaskOffer CentroidOffer(const std::string& id, int coalition_size);
+TaskOffer RelayOffer(const std::string& id, const std::string& a, const std::string& b);
 
 // The team and the world it works in: the robots the offers go to, and the
 // uncontrolled entities (targets), obstacles and workspace the tasks refer
@@ -131,6 +147,10 @@ struct AssignmentOptions {
   SettingTest test = SettingTest::kExact;
   // Synergy with test == kCustom: the test.  Must be set then.  Default empty.
   CustomSettingTest custom_test;
+  // Synergy: when set, a candidate the setting test accepts must pass this
+  // test too (e.g. the simulation's numeric test at the robots' current
+  // positions after the exact test).  Default empty: none.
+  CustomSettingTest extra_test;
   // Baseline and synergy: the order in which coalitions are tried.  Default
   // kLeastLoaded.  (For the baseline every free coalition is alike, so this
   // only chooses which free robots take the task.)
@@ -207,11 +227,14 @@ Scenario MakeSetting(const Team& team, const std::vector<TaskOffer>& offers,
                      const AssignmentResult& result);
 
 // The online assigner of the baseline and synergy rules: offers arrive one at
-// a time and each is decided at once, for good.
+// a time and each is decided at once.  A task taken may later end (Remove),
+// and targets may join the team as they appear (AddTarget); the experiments,
+// the simulation and the AMASE bridge all assign through it.
 //
 //   mtmr::Assigner assigner(team, options);
 //   for (const mtmr::TaskOffer& offer : offers) assigner.Offer(offer);
 //   int n = assigner.result().assigned();
+//   assigner.Remove("o3");  // o3's robots are free of it again
 class Assigner {
  public:
   // Asserts team.IsValid() and options.IsValid(), and that the rule is
@@ -222,13 +245,28 @@ class Assigner {
   Assigner(Assigner&&) noexcept;
   Assigner& operator=(Assigner&&) noexcept;
 
-  // Decides `offer` (asserts offer.IsValid(), a fresh id, and that a
-  // monitoring target is one of the team's targets) and returns the decision.
+  // Decides `offer` (asserts offer.IsValid(), an id not currently held, and
+  // that every entity it names is one of the team's robots or targets) and
+  // returns the decision.
   const OfferDecision& Offer(const TaskOffer& offer);
+  // Ends the held offer `id` (asserts it is held): its task leaves the
+  // setting and its robots' loads drop.  Its decision stays in result().
+  void Remove(const std::string& id);
+  // Adds a target to the team (asserts a new, non-empty id), so that later
+  // offers may name it.
+  void AddTarget(const Target& target);
 
+  // Whether the held tasks together are compatible by the exact checker
+  // (test kExact).  With the graph or a custom test: true, each held task
+  // having been accepted by that test.
+  bool compatible() const;
+  // Whether offer `id` is currently held (accepted and not removed).
+  bool Holds(const std::string& id) const;
+  // Every decision in the order made, removed offers included.
   const AssignmentResult& result() const;
-  // Tasks per robot so far.
+  // Tasks per robot now (removed offers no longer count).
   const std::vector<int>& loads() const;
+  const Team& team() const;
   const AssignmentSummary& summary() const;
 
  private:

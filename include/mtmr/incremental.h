@@ -40,6 +40,10 @@ class IncrementalChecker {
   // Removes a task added earlier.  Cost: re-adds the tasks added after it.
   void Remove(int handle);
 
+  // Makes a further target known (asserts a new id), so that tasks added
+  // later may refer to it.  Targets add no unknowns: nothing else changes.
+  void AddTarget(const std::string& id);
+
   // Whether the current setting is compatible.
   bool compatible() const;
   // Number of tasks currently held.

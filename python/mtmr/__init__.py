@@ -31,7 +31,7 @@ __all__ = [
     "Scenario", "Task", "ScenarioError", "load_scenario",
     "CheckResult", "check", "IncrementalChecker",
     "ConstraintReport", "Realization", "realize",
-    "monitoring_offer", "centroid_offer", "AssignmentResult", "assign",
+    "monitoring_offer", "centroid_offer", "relay_offer", "AssignmentResult", "assign",
     "SimulationResult", "simulate",
 ]
 __version__ = "0.1.0"
@@ -392,6 +392,17 @@ def centroid_offer(id: str, coalition_size: int, *, at=None,
             "tolerance": tolerance}
 
 
+def relay_offer(id: str, a: str, b: str, *, range: _typing.Optional[float] = None,
+                line_of_sight: bool = False) -> dict:
+    """An offer {M(a, b, v)}: one robot v keeps a link between entities a and b.
+
+    Any offer dict may also name its coalition with "robots": [ids]; the rule
+    then tries only those robots.
+    """
+    return {"id": id, "kind": "relay", "coalition_size": 1, "between": [a, b],
+            "range": range, "line_of_sight": line_of_sight}
+
+
 class AssignmentResult:
     """The decisions of assign(), one per offer in offer order.
 
@@ -428,7 +439,8 @@ def assign(robots, offers, *, targets=(), rule: str = "synergy", test: str = "ex
            ) -> AssignmentResult:
     """Offers tasks one at a time to a team of robots (mtmr::Assign).
 
-    robots: robot ids.  offers: dicts from monitoring_offer()/centroid_offer().
+    robots: robot ids.  offers: dicts from monitoring_offer()/centroid_offer()/
+    relay_offer(); an offer with "robots": [ids] is tried with those only.
     Monitored targets are added to the team.  rule: "baseline" (single-
     tasking), "synergy" (a robot may take further tasks while the setting
     stays compatible) or "optimal".  test (synergy): "exact", "graph" or

@@ -26,6 +26,20 @@ def test_synergy_declines_what_would_make_the_setting_incompatible():
     assert optimal.assigned == 1 and optimal.proven_optimal
 
 
+def test_relay_offers_and_offers_that_name_their_robots():
+    relay = mtmr.relay_offer("r1", "a", "b", range=30.0)
+    pinned = dict(mtmr.centroid_offer("c1", 2), robots=["v3", "v2"])
+    result = mtmr.assign(["v1", "v2", "v3"], [relay, pinned], targets=["a", "b"])
+    assert [d["accepted"] for d in result.decisions] == [True, True]
+    assert result.decisions[0]["coalition"] == ["v1"]
+    assert result.decisions[1]["coalition"] == ["v2", "v3"]
+    assert "M(a, b, v1)" in result.setting.tasks[0].constraints
+    with pytest.raises(ValueError, match="no robot or target 'z'"):
+        mtmr.assign(["v1"], [mtmr.relay_offer("r", "a", "z")], targets=["a"])
+    with pytest.raises(ValueError, match="no robot 'v9'"):
+        mtmr.assign(["v1"], [dict(mtmr.monitoring_offer("m", "t"), robots=["v9"])])
+
+
 def test_a_custom_test_decides_with_the_candidate_setting():
     seen = []
 
