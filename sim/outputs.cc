@@ -270,30 +270,44 @@ std::string SnapshotSvg(const SimulationConfig& config, const SimulationResult& 
   return os.str();
 }
 
-std::string AnimationSvg(const SimulationConfig& config, const SimulationResult& result,
-                         double speedup) {
-  assert(speedup > 0.0);
-  const Canvas c(config.area);
-  // One frame per simulated second (or per tick when ticks are longer).
+namespace {
+
+// The frames of the animation (one per simulated second, or per tick when
+// ticks are longer) and the SMIL timing attributes all its animations share.
+struct AnimationClock {
+  std::vector<int> frames;  // tick indices
+  double span = 0.0;        // simulated seconds from the first frame to the last
+  double duration = 0.0;    // seconds the animation plays
+  std::string timing;       // dur, repeatCount and keyTimes
+};
+
+AnimationClock MakeAnimationClock(const SimulationConfig& config, const SimulationResult& result,
+                                  double speedup) {
+  AnimationClock clock;
   const int stride = std::max(1, static_cast<int>(std::lround(1.0 / config.time_step)));
-  std::vector<int> frames;
-  for (int k = 0; k < static_cast<int>(result.ticks.size()); k += stride) frames.push_back(k);
-  if (frames.empty()) return "";
-  const double span = result.ticks[frames.back()].time - result.ticks[frames.front()].time;
-  const double duration = std::max(span / speedup, 1.0);
+  for (int k = 0; k < static_cast<int>(result.ticks.size()); k += stride) clock.frames.push_back(k);
+  if (clock.frames.empty()) return clock;
+  const std::vector<int>& frames = clock.frames;
+  clock.span = result.ticks[frames.back()].time - result.ticks[frames.front()].time;
+  clock.duration = std::max(clock.span / speedup, 1.0);
   std::string key_times;
   for (size_t i = 0; i < frames.size(); ++i) {
-    const double f = span > 0.0 ? (result.ticks[frames[i]].time - result.ticks[0].time) / span : 0;
+    const double f =
+        clock.span > 0.0 ? (result.ticks[frames[i]].time - result.ticks[0].time) / clock.span : 0;
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.5f", frames.size() == 1 ? 0.0 : f);
     key_times += (i ? ";" : "") + std::string(buffer);
   }
-  const std::string timing = "dur=\"" + F(duration) + "s\" repeatCount=\"indefinite\" keyTimes=\"" +
-                             key_times + "\"";
-  std::ostringstream os;
-  os << c.Header("convoy simulation, animated (" + F(speedup) + "x)");
-  os << Obstacles(config, c);
-  // Links: one line per task end ever seen, hidden while absent.
+  clock.timing = "dur=\"" + F(clock.duration) + "s\" repeatCount=\"indefinite\" keyTimes=\"" +
+                 key_times + "\"";
+  return clock;
+}
+
+// Links: one line per task end ever seen, hidden while absent, red while broken.
+void AnimateLinks(const SimulationConfig& config, const SimulationResult& result,
+                  const AnimationClock& clock, const Canvas& c, std::ostream& os) {
+  const std::vector<int>& frames = clock.frames;
+  const std::string& timing = clock.timing;
   std::vector<std::string> keys;
   std::map<std::string, std::string> colours;
   std::vector<std::map<std::string, Link>> per_frame;
@@ -337,7 +351,12 @@ std::string AnimationSvg(const SimulationConfig& config, const SimulationResult&
        << "<animate attributeName=\"stroke\" calcMode=\"discrete\" values=\"" << stroke << "\" "
        << timing << "/></line>\n";
   }
-  // Goals.
+}
+
+// Goals: a dot per controlled vehicle (its position while it has none).
+void AnimateGoals(const SimulationConfig& config, const SimulationResult& result,
+                  const AnimationClock& clock, const Canvas& c, std::ostream& os) {
+  const std::vector<int>& frames = clock.frames;
   for (size_t v = 0; v < config.vehicles.size(); ++v) {
     if (!config.vehicles[v].controlled) continue;
     std::string cx, cy;
@@ -350,10 +369,17 @@ std::string AnimationSvg(const SimulationConfig& config, const SimulationResult&
       cy += (i ? ";" : "") + F(c.Y(g.y));
     }
     os << "<circle r=\"4\" fill=\"" << Colour(config, v) << "\" stroke=\"#000000\""
-       << " stroke-width=\"0.5\"><animate attributeName=\"cx\" values=\"" << cx << "\" " << timing
-       << "/><animate attributeName=\"cy\" values=\"" << cy << "\" " << timing << "/></circle>\n";
+       << " stroke-width=\"0.5\"><animate attributeName=\"cx\" values=\"" << cx << "\" "
+       << clock.timing << "/><animate attributeName=\"cy\" values=\"" << cy << "\" "
+       << clock.timing << "/></circle>\n";
   }
-  // Vehicles: translate and (unwrapped) rotate, hidden while absent.
+}
+
+// Vehicles: translate and (unwrapped) rotate, hidden while absent.
+void AnimateVehicles(const SimulationConfig& config, const SimulationResult& result,
+                     const AnimationClock& clock, const Canvas& c, std::ostream& os) {
+  const std::vector<int>& frames = clock.frames;
+  const std::string& timing = clock.timing;
   for (size_t v = 0; v < config.vehicles.size(); ++v) {
     std::string translate, rotate, opacity;
     double previous = 0.0, unwrapped = 0.0;
@@ -383,14 +409,17 @@ std::string AnimationSvg(const SimulationConfig& config, const SimulationResult&
        << "<text x=\"9\" y=\"-8\" font-size=\"13\" font-weight=\"bold\" fill=\""
        << Colour(config, v) << "\">" << Escape(config.vehicles[v].id) << "</text></g>\n";
   }
-  // A progress bar (SMIL cannot animate text) and the legend.
+}
+
+// A progress bar (SMIL cannot animate text) and the legend.
+void AnimationLegend(const AnimationClock& clock, double speedup, std::ostream& os) {
   const double x = kWidth + 2 * kPad + 4;
   os << "<text x=\"" << F(x) << "\" y=\"" << F(kPad + 14) << "\" font-size=\"14\">"
-     << F(span) << " s at " << F(speedup) << "x</text>\n"
+     << F(clock.span) << " s at " << F(speedup) << "x</text>\n"
      << "<rect x=\"" << F(x) << "\" y=\"" << F(kPad + 22) << "\" width=\"160\" height=\"8\""
      << " fill=\"none\" stroke=\"#000000\"/>\n"
      << "<rect x=\"" << F(x) << "\" y=\"" << F(kPad + 22) << "\" height=\"8\" fill=\"#1f77b4\">"
-     << "<animate attributeName=\"width\" values=\"0;160\" dur=\"" << F(duration)
+     << "<animate attributeName=\"width\" values=\"0;160\" dur=\"" << F(clock.duration)
      << "s\" repeatCount=\"indefinite\"/></rect>\n";
   double y = kPad + 50;
   for (const char* text :
@@ -400,6 +429,23 @@ std::string AnimationSvg(const SimulationConfig& config, const SimulationResult&
        << text << "</text>\n";
     y += 15;
   }
+}
+
+}  // namespace
+
+std::string AnimationSvg(const SimulationConfig& config, const SimulationResult& result,
+                         double speedup) {
+  assert(speedup > 0.0);
+  const Canvas c(config.area);
+  const AnimationClock clock = MakeAnimationClock(config, result, speedup);
+  if (clock.frames.empty()) return "";
+  std::ostringstream os;
+  os << c.Header("convoy simulation, animated (" + F(speedup) + "x)");
+  os << Obstacles(config, c);
+  AnimateLinks(config, result, clock, c, os);
+  AnimateGoals(config, result, clock, c, os);
+  AnimateVehicles(config, result, clock, c, os);
+  AnimationLegend(clock, speedup, os);
   os << c.ScaleBar(500.0) << "</svg>\n";
   return os.str();
 }
