@@ -65,9 +65,11 @@ namespace {
 
 using internal::YamlReader;
 
-// "task m1" for a named task; a default id already reads "task 3".
+// "task m1"; a default id "task3" (the third task, unnamed) reads "task 3".
 std::string TaskName(const std::string& id) {
-  return id.rfind("task ", 0) == 0 ? id : "task " + id;
+  const bool numbered = id.size() > 4 && id.rfind("task", 0) == 0 &&
+                        id.find_first_not_of("0123456789", 4) == std::string::npos;
+  return "task " + (numbered ? id.substr(4) : id);
 }
 
 class ScenarioReader {
@@ -134,14 +136,7 @@ class ScenarioReader {
   }
 
   std::string ReadId(const YAML::Node& node, const std::string& what) {
-    const std::string id = reader_.String(node, what);
-    std::string problem;
-    std::optional<Instance> probe = Instance::Parse("G(" + id + ")", &problem);
-    if (id.empty() || !probe || probe->referents.size() != 1 || probe->referents[0] != id)
-      reader_.Fail(node, what + " '" + id +
-                             "' is not a valid id (letters, digits, '_', '-', '.', "
-                             "starting with a letter or '_')");
-    return id;
+    return reader_.Id(node, what);
   }
 
   void ClaimId(const YAML::Node& node, const std::string& id, const std::string& kind) {
@@ -323,13 +318,12 @@ class ScenarioReader {
       Task task;
       task.location = reader_.At(node);
       const YAML::Node id = YamlReader::Get(node, "id");
-      task.id = id.IsDefined() ? reader_.String(id, "task id") : "task " + std::to_string(k + 1);
-      if (task.id.empty()) reader_.Fail(id, "task id must not be empty");
+      task.id = id.IsDefined() ? reader_.Id(id, "task id") : "task" + std::to_string(k + 1);
       if (!task_ids.insert(task.id).second)
         reader_.Fail(id.IsDefined() ? id : node, "task id '" + task.id + "' is used twice");
       const YAML::Node type = YamlReader::Get(node, "type");
       const std::string type_name = type.IsDefined() ? reader_.String(type, "task type") : "raw";
-      const std::string what = id.IsDefined() ? "task " + task.id : task.id;
+      const std::string what = id.IsDefined() ? "task " + task.id : TaskName(task.id);
       if (type_name == "monitor") {
         task.type = TaskType::kMonitor;
         reader_.ExpectKeys(node, {"id", "type", "robot", "target", "range", "line_of_sight"}, what);

@@ -5,6 +5,8 @@
 #include <yaml-cpp/depthguard.h>
 #include <sstream>
 
+#include "mtmr/info.h"
+
 namespace mtmr {
 namespace internal {
 
@@ -129,6 +131,17 @@ void YamlReader::ExpectKeys(const YAML::Node& node,
 std::string YamlReader::String(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) Fail(node, what + " must be a string");
   return node.Scalar();
+}
+
+std::string YamlReader::Id(const YAML::Node& node, const std::string& what) const {
+  const std::string id = String(node, what);
+  std::string problem;
+  std::optional<Instance> probe = Instance::Parse("G(" + id + ")", &problem);
+  if (id.empty() || !probe || probe->referents.size() != 1 || probe->referents[0] != id)
+    Fail(node, what + " '" + id +
+                   "' is not a valid id (letters, digits, '_', '-', '.', "
+                   "starting with a letter or '_')");
+  return id;
 }
 
 double YamlReader::Number(const YAML::Node& node, const std::string& what) const {

@@ -42,6 +42,10 @@ class YamlReader {
                   const std::string& what) const;
 
   std::string String(const YAML::Node& node, const std::string& what) const;
+  // An id of a robot, target, vehicle or task: letters, digits, '_', '-' and
+  // '.', starting with a letter or '_' (what an information instance's
+  // referent may be).
+  std::string Id(const YAML::Node& node, const std::string& what) const;
   double Number(const YAML::Node& node, const std::string& what) const;  // finite
   double NonNegative(const YAML::Node& node, const std::string& what) const;
   double Positive(const YAML::Node& node, const std::string& what) const;

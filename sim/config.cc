@@ -147,7 +147,7 @@ class ConfigParser {
       VehicleSpec spec;
       spec.location = reader_.At(v);
       const YAML::Node id = reader_.Require(v, "id", "a vehicle");
-      spec.id = reader_.String(id, "vehicle id");
+      spec.id = reader_.Id(id, "vehicle id");
       ClaimId(id, spec.id, "vehicle");
       const std::string what = "vehicle " + spec.id;
       if (v["controlled"].IsDefined()) spec.controlled = reader_.Bool(v["controlled"], "controlled");
@@ -243,7 +243,7 @@ class ConfigParser {
       TaskSpec spec;
       spec.location = reader_.At(t);
       const YAML::Node id = reader_.Require(t, "id", "a task");
-      spec.id = reader_.String(id, "task id");
+      spec.id = reader_.Id(id, "task id");
       ClaimId(id, spec.id, "task");
       const std::string what = "task " + spec.id;
       const std::string type = reader_.String(reader_.Require(t, "type", what), "type of " + what);

@@ -35,7 +35,7 @@ TEST_P(BothMethods, OneRobotMonitoringTwoTargetsIsIncompatible) {
   const Scenario s = testing::RawScenario({"v"}, {"t1", "t2"}, {{"R(v, t1)"}, {"R(v, t2)"}});
   const CheckResult r = Check(s, With(GetParam()));
   EXPECT_EQ(r.verdict, Verdict::kIncompatible);
-  EXPECT_EQ(r.conflicting_tasks, (std::vector<std::string>{"task 1", "task 2"}));
+  EXPECT_EQ(r.conflicting_tasks, (std::vector<std::string>{"task1", "task2"}));
   if (r.exact_witness) EXPECT_TRUE(testing::ExactWitnessHolds(s, *r.exact_witness));
   if (r.graph_witness) EXPECT_TRUE(testing::GraphWitnessHolds(s, *r.graph_witness));
 }
@@ -136,7 +136,7 @@ TEST(Check, JsonHasTheVerdictAndBothWitnesses) {
   EXPECT_EQ(j["graph_witness"]["instance"], r.graph_witness->instance.ToString());
   EXPECT_EQ(j["graph_witness"]["first_footprint"].size(), 1u);
   EXPECT_EQ(j["graph_witness"]["second_footprint"].size(), 1u);
-  EXPECT_EQ(j["conflicting_tasks"], nlohmann::json({"task 1", "task 2"}));
+  EXPECT_EQ(j["conflicting_tasks"], nlohmann::json({"task1", "task2"}));
 }
 
 TEST(CheckOptions, RejectsNonPositiveLimits) {

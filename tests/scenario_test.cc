@@ -68,6 +68,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"RobotAndTarget", "robots: [v1]\ntargets: [v1]\ntasks: []\n", 2, 11,
                  "both as robot and as target"},
         BadInput{"BadId", "robots: [\"v 1\"]\ntasks: []\n", 1, 10, "not a valid id"},
+        BadInput{"BadTaskId", kHead + "  - {id: \"m 1\", constraints: [\"G(t1)\"]}\n", 4, 10,
+                 "task id 'm 1' is not a valid id"},
+        BadInput{"EmptyTaskId", kHead + "  - {id: \"\", constraints: [\"G(t1)\"]}\n", 4, 10,
+                 "task id '' is not a valid id"},
         BadInput{"NoConstraints", kHead + "  - {id: x, constraints: []}\n", 4, 5, "has no constraints"},
         BadInput{"UnknownTaskType", kHead + "  - {id: x, type: patrol, robot: v1}\n", 4, 19,
                  "unknown task type 'patrol'"},
@@ -158,7 +162,7 @@ tasks:
   EXPECT_EQ(s.tasks[1].constraints[0].instance.ToString(), "C3(v1, v2, v3)");
   EXPECT_EQ(*s.tasks[1].at_point, (Vec2{50, 50}));
   EXPECT_EQ(s.tasks[2].constraints[0].instance.ToString(), "M(v1, v2, v3)");
-  EXPECT_EQ(s.tasks[3].id, "task 4");
+  EXPECT_EQ(s.tasks[3].id, "task4");
   EXPECT_EQ(*s.tasks[3].constraints[1].value, (Vec2{1, 0}));
   EXPECT_EQ(s.robots[1].radius, 0.25);
   EXPECT_EQ(*s.robots[1].start, (Vec2{1, 2}));

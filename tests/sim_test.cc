@@ -188,6 +188,11 @@ TEST(SimulationTest, BadConfigIsLocated) {
               "bad.yaml:5:22: obstacle o: outer boundary is not simple");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\nmonitoring: {targets: [v2]}\n",
               "bad.yaml:4:24: monitoring target: vehicle 'v2' is controlled");
+  ExpectError(head + "vehicles:\n  - {id: \"v 2\", start: [1, 1]}\n",
+              "bad.yaml:3:10: vehicle id 'v 2' is not a valid id");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
+                     "tasks:\n  - {id: \"e/1\", type: centroid, at: [1, 1], tolerance: 1}\n",
+              "bad.yaml:5:10: task id 'e/1' is not a valid id");
   ExpectError(head + "controller: {goal_speed_fraction: 1.5}\n",
               "goal_speed_fraction must be at most 1");
   Error error;
