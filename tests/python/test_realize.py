@@ -20,7 +20,7 @@ def cli_like(r):
     d = r.to_dict()
     return {
         "status": d["status"], "realized": d["realized"], "reason": d["reason"],
-        "positions": d["positions"],
+        "certificate": d["certificate"], "positions": d["positions"],
         "constraints": [{"task": c["task"], "kind": c["kind"], "satisfied": c["holds"],
                          "margin": c["margin"], "detail": c["detail"]} for c in d["constraints"]],
         "violated": d["violated"],
