@@ -298,6 +298,167 @@ bool ObstacleMap::SegmentBlocked(Vec2 a, Vec2 b, int* obstacle) const {
 // 0 exactly when SegmentBlocked is false (gated by the exact test).
 // Gradients are the analytic derivatives of the active (minimal) term.
 // A degenerate segment (|b - a| ~ 0) scores the depth of a inside obstacles.
+namespace {
+
+// The segment a-b in its local frame: t = u.(x - a) along, s = n.(x - a)
+// across.
+struct SegmentFrame {
+  Vec2 a;
+  Vec2 u;
+  Vec2 n;
+  double len;
+};
+
+// Step: a degenerate segment scores the depth of a inside obstacle o, its
+// gradient shared by both ends.
+Term DegenerateDepth(const Obstacle& o, Vec2 a) {
+  Vec2 nearest;
+  int edge = -1;
+  const double depth = BoundaryDistance(o, a, &nearest, &edge);
+  const Vec2 g = depth > 0 ? (1.0 / depth) * (a - nearest) : Vec2{0.0, 0.0};
+  return Term{depth, 0.5 * g, 0.5 * g};
+}
+
+// Step: S+ and S- (as -S+ and -S- maxima: value = the largest s, resp. -s,
+// over the outer ring inside the slab 0 <= t <= L), from the outer vertices
+// in the slab and the outer edges' crossings of the slab lines.
+void SidewaysTerms(const Obstacle& o, const SegmentFrame& f, Term* plus, Term* minus) {
+  plus->value = minus->value = -kInf;
+  auto offer = [](Term* term, double value, Vec2 ga, Vec2 gb) {
+    if (value > term->value) *term = Term{value, ga, gb};
+  };
+  const double len = f.len;
+  const std::vector<Vec2>& outer = o.rings_d[0];
+  const int n_outer = static_cast<int>(outer.size());
+  for (int k = 0; k < n_outer; ++k) {
+    const Vec2 r = outer[k] - f.a;
+    const double t = Dot(f.u, r), s = Dot(f.n, r);
+    if (t >= 0.0 && t <= len) {
+      const Vec2 ga = (-(1.0 - t / len)) * f.n;
+      const Vec2 gb = (-(t / len)) * f.n;
+      offer(plus, s, ga, gb);
+      offer(minus, -s, -1.0 * ga, -1.0 * gb);
+    }
+    const Vec2 r2 = outer[(k + 1) % n_outer] - f.a;
+    const double t2 = Dot(f.u, r2), s2 = Dot(f.n, r2);
+    for (int end = 0; end < 2; ++end) {
+      const double c = end == 0 ? 0.0 : len;
+      if (!((t - c) * (t2 - c) < 0.0)) continue;
+      const double lambda = (c - t) / (t2 - t);
+      const double sc = s + lambda * (s2 - s);
+      const double slope = (s2 - s) / (t2 - t);  // ds/dt along the edge
+      const double fc = c / len + slope * sc / len;
+      Vec2 ga = (fc - 1.0) * f.n;
+      Vec2 gb = (-fc) * f.n;
+      if (end == 0) {
+        ga = ga + slope * f.u;
+      } else {
+        gb = gb + slope * f.u;
+      }
+      offer(plus, sc, ga, gb);
+      offer(minus, -sc, -1.0 * ga, -1.0 * gb);
+    }
+  }
+}
+
+// Step: where the segment crosses the rings of o (all rings), sorted by t.
+void Breakpoints(const Obstacle& o, const SegmentFrame& f, std::vector<Breakpoint>* breaks) {
+  breaks->clear();
+  for (const BoundaryEdge& e : o.edges) {
+    const Vec2 rp = e.p - f.a, rq = e.q - f.a;
+    const double tp = Dot(f.u, rp), sp = Dot(f.n, rp);
+    const double tq = Dot(f.u, rq), sq = Dot(f.n, rq);
+    if (sp == 0.0 && tp > 0.0 && tp < f.len) breaks->push_back({tp, 1, 0.0});
+    if ((sp > 0.0 && sq < 0.0) || (sp < 0.0 && sq > 0.0)) {
+      const double lambda = sp / (sp - sq);
+      const double t = tp + lambda * (tq - tp);
+      if (t > 0.0 && t < f.len) breaks->push_back({t, 0, (tq - tp) / (sq - sp)});
+    }
+  }
+  std::sort(breaks->begin(), breaks->end(),
+            [](const Breakpoint& x, const Breakpoint& y) { return x.t < y.t; });
+}
+
+// t of breakpoint index idx: -1 stands for t = 0, breaks.size() for t = L.
+double BreakT(const std::vector<Breakpoint>& breaks, const SegmentFrame& f, int idx) {
+  const int num = static_cast<int>(breaks.size());
+  return idx < 0 ? 0.0 : (idx >= num ? f.len : breaks[idx].t);
+}
+
+// d(t_break)/da, d(t_break)/db of a breakpoint index.
+void BreakGradient(const std::vector<Breakpoint>& breaks, const SegmentFrame& f, int idx,
+                   Vec2* ga, Vec2* gb) {
+  const int num = static_cast<int>(breaks.size());
+  if (idx < 0) {  // t = 0, measured from a
+    *ga = {0.0, 0.0};
+    *gb = {0.0, 0.0};
+  } else if (idx >= num) {  // t = L
+    *ga = -1.0 * f.u;
+    *gb = f.u;
+  } else if (breaks[idx].kind == 1) {  // through a fixed vertex
+    *ga = -1.0 * f.u;
+    *gb = {0.0, 0.0};
+  } else {
+    const double t = breaks[idx].t, m = breaks[idx].m;
+    *ga = (m * (1.0 - t / f.len)) * f.n - f.u;
+    *gb = (m * t / f.len) * f.n;
+  }
+}
+
+// Step: the axial terms Ab (pull b back to where the segment first enters
+// obstacle o) and Aa (pull a forward to where it last leaves it);
+// inside(x) tells whether x is strictly inside o (exact).
+template <typename Inside>
+void AxialTerms(const Obstacle& o, const SegmentFrame& f, Inside inside, Term* pull_a,
+                Term* pull_b) {
+  thread_local std::vector<Breakpoint> breaks;
+  Breakpoints(o, f, &breaks);
+  const int num_breaks = static_cast<int>(breaks.size());
+  int first = -2, last = -2;  // breakpoint index of first entry / last exit
+  for (int j = -1; j < num_breaks; ++j) {
+    const double t0 = BreakT(breaks, f, j), t1 = BreakT(breaks, f, j + 1);
+    if (!(t1 > t0)) continue;
+    const Vec2 mid = f.a + (0.5 * (t0 + t1)) * f.u;
+    if (inside(mid)) {
+      if (first == -2) first = j;
+      last = j + 1;
+    }
+  }
+  if (first == -2) {  // Numerically invisible sliver: whole segment.
+    first = -1;
+    last = num_breaks;
+  }
+  Vec2 ga, gb;
+  BreakGradient(breaks, f, first, &ga, &gb);
+  *pull_b = Term{f.len - BreakT(breaks, f, first), -1.0 * f.u - ga, f.u - gb};
+  BreakGradient(breaks, f, last, &ga, &gb);
+  *pull_a = Term{BreakT(breaks, f, last), ga, gb};
+}
+
+}  // namespace
+
+// SightViolation, per blocking obstacle O (exact test), in segment-local
+// coordinates t = u.(x - a) along the segment (u = (b - a)/L) and
+// s = n.(x - a) across it (n = u rotated +90 degrees):
+//
+//   S+ = max s over (outer ring of O) ∩ slab{0 <= t <= L}
+//   S- = max -s over the same set
+//        Shifting the segment sideways by S+ along +n (or S- along -n) makes
+//        it a supporting line of the part of O it spans, so it no longer meets
+//        O's interior.  The maximum is attained at an outer vertex inside the
+//        slab or where an outer edge crosses the slab lines t = 0 or t = L.
+//   Ab = L - t_first   (pull b back to where the segment first enters O)
+//   Aa = t_last        (pull a forward to where the segment last leaves O)
+//
+//   violation(O) = min(S+, S-, Aa, Ab).
+//
+// The sideways terms alone jump when an endpoint slips into an obstacle (the
+// segment is then blocked with S± large); the axial terms make the measure go
+// to 0 there.  The total is continuous for convex obstacles; for non-convex
+// ones it can jump when the segment grazes a reflex part tangentially.  It is
+// 0 exactly when SegmentBlocked is false (gated by the exact test).
+// Gradients are the analytic derivatives of the active (minimal) term.
+// A degenerate segment (|b - a| ~ 0) scores the depth of a inside obstacles.
 double ObstacleMap::SightViolation(Vec2 a, Vec2 b, Vec2* grad_a,
                                    Vec2* grad_b) const {
   Vec2 total_ga{0.0, 0.0}, total_gb{0.0, 0.0};
@@ -313,122 +474,23 @@ double ObstacleMap::SightViolation(Vec2 a, Vec2 b, Vec2* grad_a,
   }
   const bool degenerate = !(len > 1e-12 * impl_->scale);
   const Vec2 u = degenerate ? Vec2{1.0, 0.0} : (1.0 / len) * d;
-  const Vec2 n = Perp(u);
-  thread_local std::vector<Breakpoint> breaks;
+  const SegmentFrame frame{a, u, Perp(u), len};
 
   for (int i = 0; i < num; ++i) {
     const Obstacle& o = impl_->obstacles[i];
     if (!impl_->Blocks(i, pa, pb)) continue;
     if (degenerate) {
-      Vec2 nearest;
-      int edge = -1;
-      const double depth = BoundaryDistance(o, a, &nearest, &edge);
-      const Vec2 g = depth > 0 ? (1.0 / depth) * (a - nearest)
-                               : Vec2{0.0, 0.0};
-      total += depth;
-      total_ga = total_ga + 0.5 * g;
-      total_gb = total_gb + 0.5 * g;
+      const Term depth = DegenerateDepth(o, a);
+      total += depth.value;
+      total_ga = total_ga + depth.ga;
+      total_gb = total_gb + depth.gb;
       continue;
     }
-    Term plus, minus;  // value = -S± while searching for the maximum
-    plus.value = minus.value = -kInf;
-    auto offer = [](Term* term, double value, Vec2 ga, Vec2 gb) {
-      if (value > term->value) *term = Term{value, ga, gb};
-    };
-    const std::vector<Vec2>& outer = o.rings_d[0];
-    const int n_outer = static_cast<int>(outer.size());
-    for (int k = 0; k < n_outer; ++k) {
-      const Vec2 r = outer[k] - a;
-      const double t = Dot(u, r), s = Dot(n, r);
-      if (t >= 0.0 && t <= len) {
-        const Vec2 ga = (-(1.0 - t / len)) * n;
-        const Vec2 gb = (-(t / len)) * n;
-        offer(&plus, s, ga, gb);
-        offer(&minus, -s, -1.0 * ga, -1.0 * gb);
-      }
-      const Vec2 r2 = outer[(k + 1) % n_outer] - a;
-      const double t2 = Dot(u, r2), s2 = Dot(n, r2);
-      for (int end = 0; end < 2; ++end) {
-        const double c = end == 0 ? 0.0 : len;
-        if (!((t - c) * (t2 - c) < 0.0)) continue;
-        const double lambda = (c - t) / (t2 - t);
-        const double sc = s + lambda * (s2 - s);
-        const double slope = (s2 - s) / (t2 - t);  // ds/dt along the edge
-        const double f = c / len + slope * sc / len;
-        Vec2 ga = (f - 1.0) * n;
-        Vec2 gb = (-f) * n;
-        if (end == 0) {
-          ga = ga + slope * u;
-        } else {
-          gb = gb + slope * u;
-        }
-        offer(&plus, sc, ga, gb);
-        offer(&minus, -sc, -1.0 * ga, -1.0 * gb);
-      }
-    }
-
-    // Where the segment is inside O: breakpoints on all rings.
-    breaks.clear();
-    for (const BoundaryEdge& e : o.edges) {
-      const Vec2 rp = e.p - a, rq = e.q - a;
-      const double tp = Dot(u, rp), sp = Dot(n, rp);
-      const double tq = Dot(u, rq), sq = Dot(n, rq);
-      if (sp == 0.0 && tp > 0.0 && tp < len) breaks.push_back({tp, 1, 0.0});
-      if ((sp > 0.0 && sq < 0.0) || (sp < 0.0 && sq > 0.0)) {
-        const double lambda = sp / (sp - sq);
-        const double t = tp + lambda * (tq - tp);
-        if (t > 0.0 && t < len) {
-          breaks.push_back({t, 0, (tq - tp) / (sq - sp)});
-        }
-      }
-    }
-    std::sort(breaks.begin(), breaks.end(),
-              [](const Breakpoint& x, const Breakpoint& y) { return x.t < y.t; });
-    // Sub-interval j spans [start(j), end(j)]; index -1 stands for t = 0 and
-    // breaks.size() for t = L.
-    const int num_breaks = static_cast<int>(breaks.size());
-    auto t_at = [&](int idx) {
-      return idx < 0 ? 0.0 : (idx >= num_breaks ? len : breaks[idx].t);
-    };
-    int first = -2, last = -2;  // breakpoint index of first entry / last exit
-    for (int j = -1; j < num_breaks; ++j) {
-      const double t0 = t_at(j), t1 = t_at(j + 1);
-      if (!(t1 > t0)) continue;
-      const Vec2 mid = a + (0.5 * (t0 + t1)) * u;
-      if (impl_->StrictlyInside(i, ToPoint(mid))) {
-        if (first == -2) first = j;
-        last = j + 1;
-      }
-    }
-    if (first == -2) {  // Numerically invisible sliver: whole segment.
-      first = -1;
-      last = num_breaks;
-    }
-    // d(t_break)/da, d(t_break)/db for a breakpoint index.
-    auto break_grad = [&](int idx, Vec2* ga, Vec2* gb) {
-      if (idx < 0) {  // t = 0, measured from a
-        *ga = {0.0, 0.0};
-        *gb = {0.0, 0.0};
-      } else if (idx >= num_breaks) {  // t = L
-        *ga = -1.0 * u;
-        *gb = u;
-      } else if (breaks[idx].kind == 1) {  // through a fixed vertex
-        *ga = -1.0 * u;
-        *gb = {0.0, 0.0};
-      } else {
-        const double t = breaks[idx].t, m = breaks[idx].m;
-        *ga = (m * (1.0 - t / len)) * n - u;
-        *gb = (m * t / len) * n;
-      }
-    };
-    Term pull_b, pull_a;
-    {
-      Vec2 ga, gb;
-      break_grad(first, &ga, &gb);
-      pull_b = Term{len - t_at(first), -1.0 * u - ga, u - gb};
-      break_grad(last, &ga, &gb);
-      pull_a = Term{t_at(last), ga, gb};
-    }
+    Term plus, minus, pull_a, pull_b;
+    SidewaysTerms(o, frame, &plus, &minus);
+    AxialTerms(
+        o, frame, [&](Vec2 x) { return impl_->StrictlyInside(i, ToPoint(x)); }, &pull_a,
+        &pull_b);
     Term best = plus;
     if (minus.value < best.value) best = minus;
     if (pull_a.value < best.value) best = pull_a;
