@@ -388,17 +388,15 @@ def solve_slsqp_planted(d, rng, max_starts=3, max_seconds=math.inf):
 
 def run_planted(directory, limit):
     import glob
-    import yaml
     files = sorted(glob.glob(f"{directory}/planted_*.yaml"))[:limit or None]
     bands = [(4, 10), (11, 20), (21, 30)]
     rows = {b: {"n": 0, "mtmr_ok": 0, "scipy_ok": 0, "mtmr_s": [], "scipy_s": []} for b in bands}
     rng = np.random.default_rng(1)
     for path in files:
-        with open(path) as f:
-            d = yaml.safe_load(f)
+        s = mtmr.load_scenario(path)
+        d = s.to_dict()
         n = len(d["robots"])
         band = next(b for b in bands if b[0] <= n <= b[1])
-        s = mtmr.Scenario.from_dict(d)
         t0 = time.perf_counter()
         r = mtmr.realize(s)
         t1 = time.perf_counter()
