@@ -217,6 +217,42 @@ class Search {
     return attempt;
   }
 
+  // The starts (steps 1 to 4), until one passes the re-check, a proof is
+  // found, or nothing changes; the best attempt.  `elapsed` gives the
+  // seconds since Realize began (for max_seconds).
+  template <typename Clock>
+  Attempt Run(const Clock& elapsed, Proof* proof) {
+    std::vector<Vec2> guess = model_.initial;
+    Attempt best;
+    bool have_best = false;
+    const int n = static_cast<int>(model_.ids.size());
+    const int max_starts =
+        !proof->proven() ? options_.max_starts : options_.solve_when_proven ? 1 : 0;
+    if (max_starts == 0) return Judge(guess);
+    for (int start = 0; start < max_starts; ++start) {
+      ++stats_.starts_tried;
+      std::vector<Vec2> convex = guess;
+      if (n > 0) {
+        const bool prove = start == 0 && !proof->proven();
+        convex = SolveConvex(guess, start == 0, prove ? proof : nullptr);
+        if (prove && !proof->proven() && !ConvexHolds(convex)) {
+          *proof = ProveConvexInfeasible(convex);
+        }
+        if (prove && proof->proven() && !options_.solve_when_proven) return Judge(convex);
+      }
+      Attempt attempt = n > 0 ? SolveAll(SolveSides(convex)) : Judge(convex);
+      if (!have_best || Better(attempt, best)) {
+        best = std::move(attempt);
+        have_best = true;
+      }
+      if (best.violated == 0 || proof->proven() || start + 1 >= options_.max_starts ||
+          elapsed() > options_.max_seconds || !NextGuess(best, start, &guess)) {
+        break;
+      }
+    }
+    return best;
+  }
+
   Attempt Judge(std::vector<Vec2> positions) const {
     std::vector<CheckedConstraint> checks =
         realize_internal::Recheck(model_, map_, positions);
@@ -534,36 +570,7 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
   Proof proof = realize_internal::ProveInfeasible(model, map);
 
   Search search(model, map, options, &stats);
-  std::vector<Vec2> guess = model.initial;
-  Attempt best;
-  bool have_best = false;
-  const int n = static_cast<int>(model.ids.size());
-  const int max_starts = !proof.proven() ? options.max_starts : options.solve_when_proven ? 1 : 0;
-  if (max_starts == 0) best = search.Judge(guess);
-  for (int start = 0; start < max_starts; ++start) {
-    ++stats.starts_tried;
-    std::vector<Vec2> convex = guess;
-    if (n > 0) {
-      const bool prove = start == 0 && !proof.proven();
-      convex = search.SolveConvex(guess, start == 0, prove ? &proof : nullptr);
-      if (prove && !proof.proven() && !search.ConvexHolds(convex)) {
-        proof = search.ProveConvexInfeasible(convex);
-      }
-      if (prove && proof.proven() && !options.solve_when_proven) {
-        best = search.Judge(convex);
-        break;
-      }
-    }
-    Attempt attempt = n > 0 ? search.SolveAll(search.SolveSides(convex)) : search.Judge(convex);
-    if (!have_best || Better(attempt, best)) {
-      best = std::move(attempt);
-      have_best = true;
-    }
-    if (best.violated == 0 || proof.proven() || start + 1 >= options.max_starts ||
-        elapsed() > options.max_seconds || !search.NextGuess(best, start, &guess)) {
-      break;
-    }
-  }
+  Attempt best = search.Run(elapsed, &proof);
 
   Realization result;
   Classify(model, std::move(best), proof, stats.starts_tried, &result);
