@@ -76,9 +76,10 @@ struct ExperimentArguments {
   std::string method = "exact";
   std::string out = ".";
   bool no_plot = false;
-  bool numeric = false;
+  bool numeric = experiments::HaveNumericSynergy();
   int numeric_ratio_iterations = 20;
   double centroid3_probability = 0.5;
+  int threads = 0;
 };
 
 int RunExperimentCommand(const ExperimentArguments& arguments) {
@@ -89,6 +90,7 @@ int RunExperimentCommand(const ExperimentArguments& arguments) {
   options.numeric = arguments.numeric;
   options.generation.centroid3_probability = arguments.centroid3_probability;
   options.numeric_ratio_iterations = arguments.numeric_ratio_iterations;
+  options.threads = arguments.threads;
   if (arguments.numeric && !experiments::HaveNumericSynergy()) {
     std::cerr << "mtmr experiment: --numeric needs the numeric stage (mtmr_realize), which "
                  "this build lacks\n";
@@ -187,12 +189,17 @@ void AddExperiment(CLI::App& app, int* status) {
                       "probability that a centroid task is over 3 robots (else 2); default 0.5")
       ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--no-plot", arguments->no_plot, "write the CSVs only");
-  command->add_flag("--numeric", arguments->numeric,
-                    "add the numeric-synergy column (Realize finds positions; slow)");
+  command->add_flag("--numeric,!--no-numeric", arguments->numeric,
+                    "the numeric-synergy column (Realize finds positions): on by default "
+                    "(when the build has the numeric stage); --no-numeric leaves it out");
   command->add_option("--numeric-ratio-iterations", arguments->numeric_ratio_iterations,
                       "fig2-ratio: numeric synergy on the first N iterations of each ratio; "
                       "0 = all; default 20")
       ->check(CLI::Range(0, 1000000));
+  command->add_option("--threads", arguments->threads,
+                      "problems evaluated at once; 0 = one per core (default); the CSVs do "
+                      "not depend on it")
+      ->check(CLI::Range(0, 256));
   command->callback([arguments, status] { *status = RunExperimentCommand(*arguments); });
 }
 

@@ -3,7 +3,8 @@
 # The assignment rules themselves live in mtmr_core (core/assignment.cc).
 add_library(mtmr_experiments STATIC generation.cc output.cc runs.cc)
 target_include_directories(mtmr_experiments PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(mtmr_experiments PUBLIC mtmr_core)
+find_package(Threads REQUIRED)
+target_link_libraries(mtmr_experiments PUBLIC mtmr_core PRIVATE Threads::Threads)
 target_compile_definitions(mtmr_experiments PRIVATE
   MTMR_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot.py")
 # Numeric synergy (Realize) when the numeric stage is part of the build.

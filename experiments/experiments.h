@@ -152,7 +152,14 @@ struct ExperimentOptions {
   // Everything else about a problem (centroid sizes, physical data).
   GenerationOptions generation;
 
-  // Called after each unit of work with (done, total); may be empty.
+  // Problems are evaluated on this many threads at once; 0 = one per core
+  // (std::thread::hardware_concurrency).  The tables do not depend on it:
+  // every problem has its own seed and results are gathered in order.
+  // Default 0.  Must be >= 0.
+  int threads = 0;
+
+  // Called after each unit of work with (done, total), from one thread at a
+  // time (not always the caller's); may be empty.
   std::function<void(int64_t, int64_t)> progress;
 
   bool IsValid(std::string* error) const;

@@ -1,12 +1,15 @@
 // The paper's experiment configurations (Fig. 1, Fig. 2) and the runner: each
 // problem assigned by every method, the counts gathered into a table.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiments/experiments.h"
@@ -56,6 +59,7 @@ bool ExperimentOptions::IsValid(std::string* error) const {
   if (numeric_max_starts < 1) return fail("numeric_max_starts must be >= 1");
   if (numeric_max_iterations < 1) return fail("numeric_max_iterations must be >= 1");
   if (numeric_ratio_iterations < 0) return fail("numeric_ratio_iterations must be >= 0");
+  if (threads < 0) return fail("threads must be >= 0");
   if (min_vehicles < 3 || min_vehicles > max_vehicles || max_vehicles > 12)
     return fail("vehicles must satisfy 3 <= min <= max <= 12");
   if (fig2_vehicles < 3 || fig2_vehicles > 12) return fail("fig2_vehicles must be in 3..12");
@@ -205,8 +209,37 @@ void Collect(const std::vector<std::vector<int>>& counts, int at,
     if (!counts[m].empty()) (*samples)[m].push_back(counts[m][at]);
 }
 
-void Progress(const ExperimentOptions& options, int64_t done, int64_t total) {
-  if (options.progress) options.progress(done, total);
+// What Evaluate gave for one problem, and the row (bucket) it belongs to.
+struct Evaluation {
+  int bucket = 0;
+  std::vector<std::vector<int>> counts;
+};
+
+// evaluate(0), ..., evaluate(count - 1) on options.threads threads, in index
+// order; progress after each, counted from `done` of `total`.
+std::vector<Evaluation> EvaluateAll(int64_t count, const ExperimentOptions& options,
+                                    int64_t done, int64_t total,
+                                    const std::function<Evaluation(int64_t)>& evaluate) {
+  std::vector<Evaluation> results(static_cast<size_t>(count));
+  std::atomic<int64_t> next{0};
+  std::mutex progress_mutex;
+  auto work = [&] {
+    for (int64_t i = next++; i < count; i = next++) {
+      results[static_cast<size_t>(i)] = evaluate(i);
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if (options.progress) options.progress(done, total);
+    }
+  };
+  const int threads = std::max<int64_t>(
+      1, std::min<int64_t>(count, options.threads > 0
+                                      ? options.threads
+                                      : std::max(1u, std::thread::hardware_concurrency())));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  return results;
 }
 
 std::string CountsNote(const char* what, const TaskCounts& c) {
@@ -255,18 +288,19 @@ ExperimentTable RunFig1(const std::string& name, const TaskCounts& counts, const
   // samples[bucket][method] = tasks assigned per iteration.
   std::vector<std::vector<std::vector<double>>> samples(
       buckets, std::vector<std::vector<double>>(table.methods.size()));
-  for (int i = 0; i < options.iterations; ++i) {
-    Random random(IterationSeed(options, name, i));
-    GenerationOptions g = options.generation;
-    g.vehicles = static_cast<int>(random.UniformInt(options.min_vehicles, options.max_vehicles));
-    g.monitoring_tasks = counts.Monitoring(g.vehicles);
-    g.centroid_tasks = counts.Centroid(g.vehicles);
-    const Problem problem = GenerateProblem(g, &random);
-    const std::vector<std::vector<int>> result =
-        Evaluate(problem, table.methods, options, false, true);
-    Collect(result, 0, &samples[g.vehicles - options.min_vehicles]);
-    Progress(options, i + 1, options.iterations);
-  }
+  const std::vector<Evaluation> evaluations =
+      EvaluateAll(options.iterations, options, 0, options.iterations, [&](int64_t i) {
+        Random random(IterationSeed(options, name, i));
+        GenerationOptions g = options.generation;
+        g.vehicles =
+            static_cast<int>(random.UniformInt(options.min_vehicles, options.max_vehicles));
+        g.monitoring_tasks = counts.Monitoring(g.vehicles);
+        g.centroid_tasks = counts.Centroid(g.vehicles);
+        const Problem problem = GenerateProblem(g, &random);
+        return Evaluation{g.vehicles - options.min_vehicles,
+                          Evaluate(problem, table.methods, options, false, true)};
+      });
+  for (const Evaluation& e : evaluations) Collect(e.counts, 0, &samples[e.bucket]);
   for (int b = 0; b < buckets; ++b)
     if (!samples[b][0].empty()) table.rows.push_back(MakeRow(options.min_vehicles + b, samples[b]));
   table.notes = CommonNotes(options);
@@ -290,17 +324,18 @@ ExperimentTable RunFig2Growth(const ExperimentOptions& options) {
   const int tasks = options.fig2_tasks;
   std::vector<std::vector<std::vector<double>>> samples(
       tasks, std::vector<std::vector<double>>(table.methods.size()));
-  for (int i = 0; i < options.iterations; ++i) {
-    Random random(IterationSeed(options, name, i));
-    GenerationOptions g = options.generation;
-    g.vehicles = options.fig2_vehicles;
-    g.monitoring_tasks = tasks / 2;
-    g.centroid_tasks = tasks - tasks / 2;
-    const Problem problem = GenerateProblem(g, &random);
-    const std::vector<std::vector<int>> result = Evaluate(problem, table.methods, options, true, true);
-    for (int k = 0; k < tasks; ++k) Collect(result, k, &samples[k]);
-    Progress(options, i + 1, options.iterations);
-  }
+  const std::vector<Evaluation> evaluations =
+      EvaluateAll(options.iterations, options, 0, options.iterations, [&](int64_t i) {
+        Random random(IterationSeed(options, name, i));
+        GenerationOptions g = options.generation;
+        g.vehicles = options.fig2_vehicles;
+        g.monitoring_tasks = tasks / 2;
+        g.centroid_tasks = tasks - tasks / 2;
+        const Problem problem = GenerateProblem(g, &random);
+        return Evaluation{0, Evaluate(problem, table.methods, options, true, true)};
+      });
+  for (const Evaluation& e : evaluations)
+    for (int k = 0; k < tasks; ++k) Collect(e.counts, k, &samples[k]);
   for (int k = 0; k < tasks; ++k) table.rows.push_back(MakeRow(k + 1, samples[k]));
   table.notes = CommonNotes(options);
   table.notes.push_back(std::to_string(options.fig2_vehicles) + " vehicles, " +
@@ -322,24 +357,28 @@ ExperimentTable RunFig2Ratio(const ExperimentOptions& options) {
   table.x_label = "monitoring : centroid tasks";
   table.methods = Methods(options);
   table.synergy_test = SettingTestName(options.method);
+  // Unit u: the ratio with tasks - u / iterations monitoring tasks, its
+  // iteration u % iterations.
   const int64_t total = static_cast<int64_t>(tasks + 1) * options.iterations;
-  int64_t done = 0;
+  const std::vector<Evaluation> evaluations = EvaluateAll(total, options, 0, total, [&](int64_t u) {
+    const int monitoring = tasks - static_cast<int>(u / options.iterations);
+    const int i = static_cast<int>(u % options.iterations);
+    Random random(
+        IterationSeed(options, name, static_cast<int64_t>(monitoring) * options.iterations + i));
+    GenerationOptions g = options.generation;
+    g.vehicles = options.fig2_vehicles;
+    g.monitoring_tasks = monitoring;
+    g.centroid_tasks = tasks - monitoring;
+    const Problem problem = GenerateProblem(g, &random);
+    return Evaluation{
+        tasks - monitoring,
+        Evaluate(problem, table.methods, options, false,
+                 options.numeric_ratio_iterations == 0 || i < options.numeric_ratio_iterations)};
+  });
   for (int monitoring = tasks; monitoring >= 0; --monitoring) {
     std::vector<std::vector<double>> samples(table.methods.size());
-    for (int i = 0; i < options.iterations; ++i) {
-      Random random(IterationSeed(options, name,
-                                  static_cast<int64_t>(monitoring) * options.iterations + i));
-      GenerationOptions g = options.generation;
-      g.vehicles = options.fig2_vehicles;
-      g.monitoring_tasks = monitoring;
-      g.centroid_tasks = tasks - monitoring;
-      const Problem problem = GenerateProblem(g, &random);
-      const std::vector<std::vector<int>> result =
-          Evaluate(problem, table.methods, options, false,
-                   options.numeric_ratio_iterations == 0 || i < options.numeric_ratio_iterations);
-      Collect(result, 0, &samples);
-      Progress(options, ++done, total);
-    }
+    for (const Evaluation& e : evaluations)
+      if (e.bucket == tasks - monitoring) Collect(e.counts, 0, &samples);
     table.rows.push_back(MakeRow(monitoring, samples));
   }
   table.notes = CommonNotes(options);

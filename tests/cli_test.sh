@@ -73,6 +73,24 @@ check_derived uav.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
 check_derived uav-p3.yaml --max-premises 3 --max-variables 5 --reduce
 check_derived uav-p2.yaml --reduce
 
+# The experiments: the numeric column by default, --no-numeric without it,
+# and the same CSV bytes on one thread and on two.
+expect_status 0 "experiment on one thread" -- "$mtmr" experiment fig1-balanced --iterations 6 --no-plot --threads 1 --out "$tmp/exp1"
+expect_status 0 "experiment on two threads" -- "$mtmr" experiment fig1-balanced --iterations 6 --no-plot --threads 2 --out "$tmp/exp2"
+if ! cmp -s "$tmp/exp1/fig1-balanced.csv" "$tmp/exp2/fig1-balanced.csv"; then
+  echo "FAIL: mtmr experiment writes other CSV bytes on two threads"
+  failures=$((failures + 1))
+fi
+if ! head -1 "$tmp/exp1/fig1-balanced.csv" | grep -q numeric_mean; then
+  echo "FAIL: mtmr experiment has no numeric column by default"
+  failures=$((failures + 1))
+fi
+expect_status 0 "experiment without the numeric column" -- "$mtmr" experiment fig1-balanced --iterations 6 --no-plot --no-numeric --out "$tmp/exp3"
+if head -1 "$tmp/exp3/fig1-balanced.csv" | grep -q numeric; then
+  echo "FAIL: mtmr experiment --no-numeric still writes a numeric column"
+  failures=$((failures + 1))
+fi
+
 expect_status 0 "amase export of the convoy simulation" -- "$mtmr" amase export "$src/data/scenarios/convoy.yaml"
 expect_in out "AMASE id 1: robot v2" "simulation ids line up with amase run"
 expect_status 0 "amase export of a scenario" -- "$mtmr" amase export "$src/data/scenarios/fig1_obstacle.yaml"

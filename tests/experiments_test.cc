@@ -655,6 +655,24 @@ TEST(NumericSynergyTest, ColumnIsReproducibleAndRealized) {
   EXPECT_EQ(a->ToCsv(), b->ToCsv());
   EXPECT_NE(a->ToCsv().find("numeric_mean"), std::string::npos);
 }
+
+TEST(NumericSynergyTest, TablesDoNotDependOnTheNumberOfThreads) {
+  ExperimentOptions options = SmallRun(6, 3);
+  options.numeric = true;
+  options.fig2_tasks = 6;
+  options.numeric_ratio_iterations = 2;
+  std::string error;
+  for (const char* name : {"fig1-saturated", "fig2-growth", "fig2-ratio"}) {
+    options.threads = 1;
+    const auto one = experiments::RunExperiment(name, options, &error);
+    options.threads = 3;
+    const auto three = experiments::RunExperiment(name, options, &error);
+    ASSERT_TRUE(one && three) << error;
+    EXPECT_EQ(one->ToCsv(), three->ToCsv()) << name;
+  }
+  options.threads = -1;
+  EXPECT_FALSE(options.IsValid(&error));
+}
 #endif
 
 }  // namespace
