@@ -6,5 +6,5 @@ if(TARGET mtmr_sim AND TARGET mtmr_lmcp)
     bridge.cc
     export.cc)
   target_include_directories(mtmr_amase PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(mtmr_amase PUBLIC mtmr_lmcp mtmr_sim)
+  target_link_libraries(mtmr_amase PUBLIC mtmr_lmcp mtmr_sim PRIVATE nlohmann_json::nlohmann_json)
 endif()

@@ -7,10 +7,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
+#include <system_error>
+#include <thread>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "lmcp/cmasi.h"
 #include "lmcp/tcp.h"
@@ -35,6 +41,7 @@ using lmcp::MakeMessage;
 using lmcp::Message;
 using lmcp::MissionCommand;
 using lmcp::Object;
+using lmcp::ReadError;
 using lmcp::ReadResult;
 using lmcp::SessionStatus;
 using lmcp::SimulationStatusType;
@@ -52,8 +59,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTimeEpsilon = 1e-9;
-// At most this many warnings of one kind (unknown vehicle, bad frame).
+// At most this many warnings of one kind (bad frames, mismatches).
 constexpr int kMaxWarnings = 5;
+// Times later than this past options.duration are out of range.
+constexpr double kMaxLateSeconds = 60.0;
 
 // Where a scripted uncontrolled vehicle is at time 0.
 Vec2 InitialPosition(const sim::VehicleSpec& spec) {
@@ -66,6 +75,14 @@ std::string FormatSeconds(double seconds) {
   std::snprintf(buffer, sizeof buffer, "%.2f", seconds);
   return buffer;
 }
+
+std::string FormatMetres(double metres) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f", metres);
+  return buffer;
+}
+
+std::string FormatPoint(Vec2 p) { return "(" + FormatMetres(p.x) + ", " + FormatMetres(p.y) + ")"; }
 
 }  // namespace
 
@@ -190,13 +207,16 @@ const char* UncontrolledSourceName(UncontrolledSource source) {
 const char* BridgeStopName(BridgeStop stop) {
   switch (stop) {
     case BridgeStop::kNone: return "none";
+    case BridgeStop::kScenarioEnd: return "scenario end";
     case BridgeStop::kSessionStopped: return "session stopped";
-    case BridgeStop::kConnectionClosed: return "connection closed";
-    case BridgeStop::kInterrupted: return "interrupted";
     case BridgeStop::kMaxTicks: return "tick limit";
-    case BridgeStop::kIdleTimeout: return "idle timeout";
     case BridgeStop::kConnectFailed: return "connection failed";
+    case BridgeStop::kNoAnswer: return "no answer";
+    case BridgeStop::kConnectionClosed: return "connection closed";
+    case BridgeStop::kIdleTimeout: return "idle timeout";
     case BridgeStop::kLogFailed: return "log failed";
+    case BridgeStop::kScenarioMismatch: return "scenario mismatch";
+    case BridgeStop::kInterrupted: return "interrupted";
   }
   return "?";
 }
@@ -229,24 +249,62 @@ bool BridgeOptions::IsValid(std::string* error) const {
   if (max_ticks < 0) return fail("the tick limit must be >= 0");
   if (!std::isfinite(idle_timeout) || idle_timeout < 0.0)
     return fail("the idle timeout must be >= 0");
+  if (!std::isfinite(duration) || duration <= 0.0)
+    return fail("the scenario duration must be positive");
+  if (!std::isfinite(wait) || wait < 0.0) return fail("the wait must be >= 0 seconds");
+  if (!std::isfinite(answer_timeout) || answer_timeout <= 0.0)
+    return fail("the answer timeout must be positive");
+  if (!std::isfinite(mismatch_distance) || mismatch_distance <= 0.0)
+    return fail("the mismatch distance must be positive");
+  if (max_frame_size < 1024 || max_frame_size > (size_t{64} << 20))
+    return fail("the frame size limit must be in 1 KiB..64 MiB");
   return true;
+}
+
+double MaxAmaseSpeed(const sim::SimulationConfig& config, const BridgeOptions& options) {
+  double speed = 2.0 * options.speed;
+  for (const sim::VehicleSpec& v : config.vehicles) {
+    double own = v.speed;
+    if (v.controlled) own = std::max(own, v.model.max_speed);
+    if (v.route) own = std::max(own, v.route->speed);
+    speed = std::max(speed, own * options.frame.scale);
+  }
+  return speed;
 }
 
 int BridgeSummary::ExitStatus() const {
   switch (stop) {
-    case BridgeStop::kConnectFailed:
-    case BridgeStop::kLogFailed:
-      return 1;
-    case BridgeStop::kConnectionClosed:
-    case BridgeStop::kIdleTimeout:
-      return ran() ? 0 : 1;
-    case BridgeStop::kNone:
+    case BridgeStop::kScenarioEnd:
     case BridgeStop::kSessionStopped:
-    case BridgeStop::kInterrupted:
     case BridgeStop::kMaxTicks:
       return 0;
+    case BridgeStop::kNone:
+    case BridgeStop::kConnectFailed:
+    case BridgeStop::kNoAnswer:
+    case BridgeStop::kConnectionClosed:
+    case BridgeStop::kIdleTimeout:
+    case BridgeStop::kLogFailed:
+      return 1;
+    case BridgeStop::kScenarioMismatch:
+      return 3;
+    case BridgeStop::kInterrupted:
+      return 130;
   }
   return 1;
+}
+
+std::string CommandToJson(const SentCommand& command) {
+  std::ostringstream lmcp;
+  lmcp << command.message;
+  const nlohmann::json doc = {{"vehicle", command.vehicle},
+                              {"amase_id", command.amase_id},
+                              {"command_id", command.command_id},
+                              {"tick", command.tick},
+                              {"time", command.time},
+                              {"type", command.message.object.TypeName()},
+                              {"goal", {command.goal.x, command.goal.y}},
+                              {"lmcp", lmcp.str()}};
+  return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 // ------------------------------------------------------------------ bridge --
@@ -268,15 +326,13 @@ struct Bridge::Impl {
   };
 
   Impl(const sim::SimulationConfig& c, const BridgeOptions& o)
-      : config(c), options(o), controller(c), script(std::make_unique<sim::KinematicWorld>(c)) {
+      : config(c), options(o), controller(c), script(std::make_unique<sim::KinematicWorld>(c)),
+        reach_speed(MaxAmaseSpeed(c, o)) {
     const std::vector<AmaseEntity> entities = AmaseEntities(SimulationScenario(c));
     for (const AmaseEntity& e : entities) {
       by_amase_id[e.id] = e.name;
       amase_id[e.name] = e.id;
-    }
-    if (!o.log_path.empty()) {
-      log.open(o.log_path, std::ios::binary | std::ios::trunc);
-      if (!log) FailLog("cannot write " + o.log_path);
+      exported[e.name] = e;
     }
   }
 
@@ -284,10 +340,35 @@ struct Bridge::Impl {
     if (options.messages != nullptr) *options.messages << line << "\n" << std::flush;
   }
 
+  void Stop(BridgeStop why, const std::string& message) {
+    stop = why;
+    summary.stop = why;
+    summary.message = message;
+  }
+
   void FailLog(const std::string& why) {
     log_ok = false;
-    summary.stop = BridgeStop::kLogFailed;
-    summary.message = why;
+    Stop(BridgeStop::kLogFailed, why);
+  }
+
+  // Opens the log (and creates its directory) at the first tick, so that a
+  // run that never ticks leaves nothing behind.  False once it failed.
+  bool EnsureLog() {
+    if (!log_ok) return false;
+    if (options.log_path.empty() || log.is_open()) return true;
+    const std::filesystem::path parent = std::filesystem::path(options.log_path).parent_path();
+    std::error_code code;
+    if (!parent.empty()) std::filesystem::create_directories(parent, code);
+    if (code) {
+      FailLog("cannot create " + parent.string() + ": " + code.message());
+      return false;
+    }
+    log.open(options.log_path, std::ios::binary | std::ios::trunc);
+    if (!log) {
+      FailLog("cannot write " + options.log_path);
+      return false;
+    }
+    return true;
   }
 
   // The time a message carries, if it carries one.
@@ -303,16 +384,35 @@ struct Bridge::Impl {
     return std::nullopt;
   }
 
+  bool TimeInRange(double t) const {
+    return t >= 0.0 && t <= options.duration + kMaxLateSeconds;
+  }
+
+  static bool StateInRange(const EntityState& state) {
+    const Location3D& l = *state.location;
+    return std::isfinite(l.latitude) && std::fabs(l.latitude) <= 90.0 &&
+           std::isfinite(l.longitude) && std::fabs(l.longitude) <= 180.0 &&
+           std::isfinite(l.altitude) && std::isfinite(state.heading) &&
+           std::isfinite(state.groundspeed) && std::fabs(state.groundspeed) <= 1000.0;
+  }
+
   bool TickDue() const {
     return have_time && any_state && stop == BridgeStop::kNone &&
            now >= next_tick - kTimeEpsilon;
   }
 
+  bool Ended() const { return now >= options.duration - kTimeEpsilon; }
+
   void Handle(const Message& message, std::vector<Message>* commands) {
     if (stop != BridgeStop::kNone) return;
     ++summary.messages;
     const std::optional<double> t = TimeOf(message);
-    if (t && have_time && *t > now + kTimeEpsilon && TickDue()) Tick(commands);
+    if (t && !TimeInRange(*t)) return Invalid();
+    if (t && have_time && *t > now + kTimeEpsilon) {
+      // The instant `now` is complete: stop on a mismatch, else tick.
+      if (mismatch_count > 0) return Stop(BridgeStop::kScenarioMismatch, MismatchMessage());
+      if (TickDue()) Tick(commands);
+    }
     if (stop != BridgeStop::kNone) return;
     if (t && (!have_time || *t > now)) {
       now = *t;
@@ -323,29 +423,33 @@ struct Bridge::Impl {
     if (o.type == kSessionStatusType) {
       const std::optional<SessionStatus> status = As<SessionStatus>(o);
       if (!status) return Ignore();
+      answered = true;
       if (status->state == SimulationStatusType::kRunning) {
         if (!running) Say("AMASE session running at t = " + FormatSeconds(now) + " s");
         running = true;
       } else if ((status->state == SimulationStatusType::kStopped ||
                   status->state == SimulationStatusType::kReset) &&
                  (running || summary.ticks > 0)) {
-        stop = BridgeStop::kSessionStopped;
-        summary.stop = stop;
-        summary.message = std::string("AMASE ") +
-                          (status->state == SimulationStatusType::kReset ? "reset" : "stopped") +
-                          " the session at t = " + FormatSeconds(now) + " s";
+        if (status->state == SimulationStatusType::kStopped &&
+            now >= options.duration - kEndTolerance) {
+          return Stop(BridgeStop::kScenarioEnd, ScenarioEndMessage());
+        }
+        Stop(BridgeStop::kSessionStopped,
+             std::string("AMASE ") +
+                 (status->state == SimulationStatusType::kReset ? "reset" : "stopped") +
+                 " the session at t = " + FormatSeconds(now) + " s");
       }
       return;
     }
     if (o.type == kAirVehicleStateType) {
       const std::optional<AirVehicleState> state = As<AirVehicleState>(o);
       if (!state) return Ignore();
-      return Observe(*state);
+      return Observe(*state, /*air=*/true);
     }
     if (o.type == kEntityStateType) {
       const std::optional<EntityState> state = As<EntityState>(o);
       if (!state) return Ignore();
-      return Observe(*state);
+      return Observe(*state, /*air=*/false);
     }
     if (o.type == kAirVehicleConfigurationType || o.type == kEntityConfigurationType) {
       EntityConfiguration configuration;
@@ -362,10 +466,9 @@ struct Bridge::Impl {
       const auto it = by_amase_id.find(configuration.id);
       if (it != by_amase_id.end() && !configuration.label.empty() &&
           configuration.label != it->second) {
-        Say("warning: AMASE vehicle " + std::to_string(configuration.id) + " is labelled '" +
-            configuration.label + "' but vehicle " + std::to_string(configuration.id) + " of " +
-            config.file + " is " + it->second +
-            " (was the AMASE scenario exported from this file?)");
+        Mismatch("AMASE vehicle " + std::to_string(configuration.id) + " is labelled '" +
+                 configuration.label + "', but vehicle " + std::to_string(configuration.id) +
+                 " of the export is " + it->second);
       }
       return;
     }
@@ -373,22 +476,77 @@ struct Bridge::Impl {
   }
 
   void Ignore() { ++summary.ignored; }
+  void Invalid() { ++summary.invalid; }
 
-  void Observe(const EntityState& state) {
+  // Records evidence that AMASE runs another scenario; the next tick stops.
+  void Mismatch(const std::string& what) {
+    if (++mismatch_count <= kMaxWarnings) summary.mismatches.push_back(what);
+  }
+
+  std::string MismatchMessage() const {
+    std::string text = "AMASE runs another scenario than " + config.file + " (" +
+                       (summary.ticks == 0 ? "no command was sent"
+                                           : "stopped at t = " + FormatSeconds(now) + " s") +
+                       "): ";
+    for (size_t i = 0; i < summary.mismatches.size(); ++i)
+      text += (i > 0 ? "; " : "") + summary.mismatches[i];
+    if (mismatch_count > kMaxWarnings)
+      text += "; and " + std::to_string(mismatch_count - kMaxWarnings) + " more";
+    return text + ".  Start AMASE with the scenario `mtmr amase export " + config.file +
+           "` writes, with the same --lat, --lon and --scale as this run";
+  }
+
+  std::string ScenarioEndMessage() const {
+    return "the scenario's end was reached at t = " + FormatSeconds(now) + " s (duration " +
+           FormatSeconds(options.duration) + " s)";
+  }
+
+  // A vehicle state: checked against the export (ids, kinds, positions),
+  // then kept as the vehicle's latest.
+  void Observe(const EntityState& state, bool air) {
+    if (!state.location) return Ignore();
+    if (!StateInRange(state)) return Invalid();
+    answered = true;
     const auto it = by_amase_id.find(state.id);
     if (it == by_amase_id.end()) {
-      if (unknown_ids.insert(state.id).second && unknown_ids.size() <= kMaxWarnings)
-        Say("warning: AMASE vehicle " + std::to_string(state.id) + " is not in " + config.file +
-            ": ignored");
+      if (unknown_ids.insert(state.id).second) {
+        Mismatch("AMASE reports vehicle " + std::to_string(state.id) + ", for which " +
+                 config.file + " has no vehicle (its AMASE ids are 1.." +
+                 std::to_string(by_amase_id.size()) + ")");
+      }
       return Ignore();
     }
-    if (!state.location) return Ignore();
+    const AmaseEntity& expected = exported.at(it->second);
+    const std::string who = "AMASE vehicle " + std::to_string(state.id) + " (" + it->second + ")";
+    if (air != expected.controlled) {
+      if (wrong_kind_ids.insert(state.id).second) {
+        Mismatch(who + " is reported as " +
+                 (air ? "an air vehicle (AirVehicleState)" : "an entity (EntityState)") +
+                 ", but the export makes it " +
+                 (expected.controlled ? "an air vehicle" : "an entity"));
+      }
+      return Ignore();
+    }
+    const Vec2 position = options.frame.FromGeo({state.location->latitude,
+                                                 state.location->longitude});
     Observed& v = observed[it->second];
     if (!v.seen) {
+      // How far from the export's position it may be: the tolerance plus
+      // what it can have flown since time 0.
+      const double distance = Norm(position - expected.position) * options.frame.scale;
+      const double reach = options.mismatch_distance + reach_speed * now;
+      if (distance > reach) {
+        Mismatch(who + " is first reported at t = " + FormatSeconds(now) + " s at " +
+                 FormatPoint(position) + ", " + FormatMetres(distance) +
+                 " AMASE m from where the export puts it, " + FormatPoint(expected.position) +
+                 " (at most " + FormatMetres(options.mismatch_distance) + " m + " +
+                 FormatMetres(reach_speed) + " m/s x " + FormatSeconds(now) + " s)");
+        return Ignore();
+      }
       Say("AMASE vehicle " + std::to_string(state.id) + " is " + it->second);
     }
     v.seen = true;
-    v.position = options.frame.FromGeo({state.location->latitude, state.location->longitude});
+    v.position = position;
     v.heading = HeadingFromAmase(state.heading);
     v.speed = state.groundspeed / options.frame.scale;
     v.location = state.location;
@@ -497,8 +655,11 @@ struct Bridge::Impl {
     return options.resend_period > 0.0 && elapsed >= options.resend_period - kTimeEpsilon;
   }
 
-  // One controller tick at `now`; `commands` null = log only.
+  // One controller tick at `now`; `commands` null = log only.  A recorded
+  // mismatch stops the bridge instead, before anything is commanded.
   void Tick(std::vector<Message>* commands) {
+    if (mismatch_count > 0) return Stop(BridgeStop::kScenarioMismatch, MismatchMessage());
+    if (!EnsureLog()) return;
     const sim::WorldState world = Observation();
     const sim::TickRecord& record = controller.Step(world);
     ++summary.ticks;
@@ -506,13 +667,9 @@ struct Bridge::Impl {
     if (summary.ticks == 1) Say("first tick at t = " + FormatSeconds(now) + " s");
     for (const std::string& event : record.events)
       Say("t = " + FormatSeconds(now) + " s: " + event);
-    if (log.is_open() && log_ok) {
-      log << sim::TickToJson(record) << '\n';
-      log.flush();
-      if (!log) FailLog("cannot write " + options.log_path);
-    }
     // The next grid point after `now`.
     next_tick = (std::floor(now * options.rate + kTimeEpsilon) + 1.0) / options.rate;
+    const size_t first_command = summary.commands.size();
     if (commands != nullptr) {
       for (const sim::VehicleSpec& spec : config.vehicles) {
         if (!spec.controlled) continue;
@@ -536,13 +693,28 @@ struct Bridge::Impl {
         summary.commands.push_back(std::move(sent));
       }
     }
-    if (!log_ok) {
-      stop = BridgeStop::kLogFailed;
+    WriteLogLine(record, first_command);
+    if (!log_ok) return;
+    if (Ended()) {
+      Stop(BridgeStop::kScenarioEnd, ScenarioEndMessage());
     } else if (options.max_ticks > 0 && summary.ticks >= options.max_ticks) {
-      stop = BridgeStop::kMaxTicks;
-      summary.stop = stop;
-      summary.message = "stopped after " + std::to_string(summary.ticks) + " ticks (the limit)";
+      Stop(BridgeStop::kMaxTicks,
+           "stopped after " + std::to_string(summary.ticks) + " ticks (the limit)");
     }
+  }
+
+  // The tick's line: sim::TickToJson plus "commands", the commands of this
+  // tick from summary.commands[first_command] on.
+  void WriteLogLine(const sim::TickRecord& record, size_t first_command) {
+    if (!log.is_open() || !log_ok) return;
+    nlohmann::json line = nlohmann::json::parse(sim::TickToJson(record));
+    nlohmann::json sent = nlohmann::json::array();
+    for (size_t i = first_command; i < summary.commands.size(); ++i)
+      sent.push_back(nlohmann::json::parse(CommandToJson(summary.commands[i])));
+    line["commands"] = sent;
+    log << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    log.flush();
+    if (!log) FailLog("cannot write " + options.log_path);
   }
 
   const sim::SimulationConfig& config;
@@ -554,9 +726,14 @@ struct Bridge::Impl {
   std::map<std::string, int64_t> amase_id;
   std::map<std::string, Observed> observed;
   std::map<std::string, LastCommand> last_command;
+  std::map<std::string, AmaseEntity> exported;  // By simulation id.
+  double reach_speed;                           // MaxAmaseSpeed, AMASE m/s.
   std::set<int64_t> unknown_ids;
+  std::set<int64_t> wrong_kind_ids;
+  int mismatch_count = 0;
   std::ofstream log;
   bool log_ok = true;
+  bool answered = false;
   bool have_time = false;
   bool any_state = false;
   bool running = false;
@@ -571,7 +748,6 @@ Bridge::Bridge(const sim::SimulationConfig& config, const BridgeOptions& options
   std::string error;
   assert(options.IsValid(&error));
   impl_ = std::make_unique<Impl>(config, options);
-  if (!impl_->log_ok) impl_->stop = BridgeStop::kLogFailed;
 }
 Bridge::~Bridge() = default;
 
@@ -580,9 +756,30 @@ void Bridge::Handle(const Message& message, std::vector<Message>* commands) {
   impl_->Handle(message, commands);
 }
 
-void Bridge::Finish() {
-  if (impl_->TickDue()) impl_->Tick(nullptr);
+void Bridge::CountBadFrame(const ReadResult& result) {
+  FrameCounts& counts = impl_->summary.frames;
+  switch (result.kind) {
+    case ReadError::kGarbage: ++counts.garbage; return;
+    case ReadError::kBadFrame: ++counts.bad_frames; return;
+    case ReadError::kOversized: ++counts.oversized; return;
+    case ReadError::kChecksum: ++counts.checksum; return;
+    case ReadError::kUndecodable: ++counts.undecodable; return;
+    case ReadError::kTruncated: ++counts.truncated; return;
+    case ReadError::kNone: break;
+  }
+  assert(false && "CountBadFrame of a message");
 }
+
+void Bridge::Finish() {
+  if (impl_->stop != BridgeStop::kNone) return;
+  if (impl_->mismatch_count > 0) {
+    impl_->Stop(BridgeStop::kScenarioMismatch, impl_->MismatchMessage());
+  } else if (impl_->TickDue()) {
+    impl_->Tick(nullptr);
+  }
+}
+
+bool Bridge::answered() const { return impl_->answered; }
 
 BridgeStop Bridge::stop() const { return impl_->stop; }
 
@@ -597,85 +794,201 @@ bool Bridge::log_ok() const { return impl_->log_ok; }
 
 // ------------------------------------------------------------------ socket --
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Clock::time_point After(Clock::time_point from, double seconds) {
+  return from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// One run of RunBridge: the connection attempts, then the message loop.
+class Session {
+ public:
+  Session(const sim::SimulationConfig& config, const BridgeOptions& options,
+          BridgeSummary* summary)
+      : options_(options),
+        summary_(summary),
+        bridge_(config, options),
+        where_(options.host + ":" + std::to_string(options.port)),
+        wait_until_(After(Clock::now(), options.wait)) {}
+
+  int Run() {
+    while (true) {
+      std::optional<LmcpConnection> amase = Connect();
+      if (!amase && Interrupted())
+        return Finish(BridgeStop::kInterrupted, "interrupted while connecting to " + where_);
+      if (!amase) return Finish(BridgeStop::kConnectFailed, connect_error_);
+      const Outcome outcome = Pump(&*amase);
+      if (outcome == Outcome::kDone) return summary_->ExitStatus();
+      Say(where_ + " closed the connection before AMASE answered; retrying");
+      Sleep(0.5);
+    }
+  }
+
+ private:
+  enum class Outcome { kDone, kRetry };
+
+  void Say(const std::string& line) {
+    if (options_.messages != nullptr) *options_.messages << line << "\n" << std::flush;
+  }
+  bool Interrupted() const { return options_.stop != nullptr && options_.stop->load(); }
+  bool Waiting() const { return Clock::now() < wait_until_; }
+
+  void Sleep(double seconds) {
+    const Clock::time_point until = After(Clock::now(), seconds);
+    while (Clock::now() < until && !Interrupted())
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+
+  // Fills *summary_ from the bridge; `why` applies unless the bridge stopped
+  // by itself.  Returns the exit status.
+  int Finish(BridgeStop why, const std::string& message) {
+    *summary_ = bridge_.summary();
+    if (summary_->stop == BridgeStop::kNone) {
+      summary_->stop = why;
+      summary_->message = message;
+    }
+    return summary_->ExitStatus();
+  }
+
+  // TCP connection, retried every 0.5 s while options.wait lasts.
+  std::optional<LmcpConnection> Connect() {
+    bool said = false;
+    while (!Interrupted()) {
+      Error error;
+      std::optional<LmcpConnection> amase =
+          LmcpConnection::Connect(options_.host, options_.port, &error, options_.max_frame_size);
+      if (amase) {
+        Say("TCP connection to " + where_ + " open; waiting for AMASE to answer");
+        return amase;
+      }
+      if (!Waiting()) {
+        connect_error_ = "cannot connect to AMASE at " + where_ + ": " + error.message +
+                         (options_.wait > 0.0
+                              ? " (retried for " + FormatSeconds(options_.wait) + " s)"
+                              : " (is AMASE running?  --wait SECONDS retries until it is)");
+        return std::nullopt;
+      }
+      if (!said) Say("waiting up to " + FormatSeconds(options_.wait) + " s for AMASE at " + where_);
+      said = true;
+      Sleep(0.5);
+    }
+    return std::nullopt;
+  }
+
+  // How the connection closing ends the run.
+  int Closed(const std::string& how) {
+    bridge_.Finish();  // The last instant's tick.
+    const double t = bridge_.summary().time;
+    if (t >= options_.duration - kEndTolerance) {
+      return Finish(BridgeStop::kScenarioEnd,
+                    "the scenario's end was reached: " + how + " at t = " + FormatSeconds(t) +
+                        " s (duration " + FormatSeconds(options_.duration) + " s)");
+    }
+    return Finish(BridgeStop::kConnectionClosed,
+                  how + " at t = " + FormatSeconds(t) + " s, before the scenario's end at " +
+                      FormatSeconds(options_.duration) + " s" +
+                      (bridge_.summary().ran() ? "" : " and before the first tick"));
+  }
+
+  // Before AMASE answered, a closed connection is retried while the wait lasts.
+  Outcome NotAnswered(const std::string& what) {
+    if (Waiting()) return Outcome::kRetry;
+    Finish(BridgeStop::kNoAnswer, where_ + " " + what +
+                                      " without sending a SessionStatus or vehicle state (is "
+                                      "it AMASE, with its simulation started?)");
+    return Outcome::kDone;
+  }
+
+  Outcome Pump(LmcpConnection* amase) {
+    const Clock::time_point opened = Clock::now();
+    const Clock::time_point answer_until =
+        std::max(After(opened, options_.answer_timeout), wait_until_);
+    Clock::time_point last_message = Clock::now();
+    std::vector<ReadResult> results;
+    std::vector<Message> commands;
+    Error error;
+    while (true) {
+      if (Interrupted()) {
+        Finish(BridgeStop::kInterrupted,
+               "interrupted at t = " + FormatSeconds(bridge_.summary().time) + " s");
+        return Outcome::kDone;
+      }
+      results.clear();
+      if (!amase->Poll(100, &results, &error)) {
+        if (!bridge_.answered()) return NotAnswered("dropped the connection (" + error.message + ")");
+        Closed("the connection to AMASE dropped (" + error.message + ")");
+        return Outcome::kDone;
+      }
+      if (!results.empty()) last_message = Clock::now();
+      for (const ReadResult& result : results) {
+        if (!result.ok()) {
+          bridge_.CountBadFrame(result);
+          if (bridge_.summary().frames.Total() <= kMaxWarnings)
+            Say("warning: skipped: " + result.error.ToString());
+          continue;
+        }
+        const bool answered_before = bridge_.answered();
+        commands.clear();
+        bridge_.Handle(*result.message, &commands);
+        if (!answered_before && bridge_.answered()) {
+          bridge_.mutable_summary()->connected = true;
+          Say("connected to AMASE at " + where_);
+        }
+        for (const Message& command : commands) {
+          if (!amase->Send(command, &error)) {
+            Closed("the connection to AMASE dropped while sending (" + error.message + ")");
+            return Outcome::kDone;
+          }
+        }
+        if (bridge_.stop() != BridgeStop::kNone) {
+          Finish(bridge_.stop(), bridge_.summary().message);
+          return Outcome::kDone;
+        }
+      }
+      if (amase->closed()) {
+        if (!bridge_.answered()) return NotAnswered("closed the connection");
+        Closed("AMASE closed the connection");
+        return Outcome::kDone;
+      }
+      const Clock::time_point now = Clock::now();
+      if (!bridge_.answered() && now >= answer_until) {
+        Finish(BridgeStop::kNoAnswer,
+               where_ + " accepted the connection but sent no SessionStatus or vehicle state "
+                        "within " +
+                   FormatSeconds(std::chrono::duration<double>(now - opened).count()) +
+                   " s (is it AMASE, with its simulation started?)");
+        return Outcome::kDone;
+      }
+      if (bridge_.answered() && options_.idle_timeout > 0.0 &&
+          std::chrono::duration<double>(now - last_message).count() >= options_.idle_timeout) {
+        Finish(BridgeStop::kIdleTimeout,
+               "no message from AMASE for " + FormatSeconds(options_.idle_timeout) +
+                   " s (last at t = " + FormatSeconds(bridge_.summary().time) +
+                   " s, before the scenario's end at " + FormatSeconds(options_.duration) + " s)");
+        return Outcome::kDone;
+      }
+    }
+  }
+
+  const BridgeOptions& options_;
+  BridgeSummary* summary_;
+  Bridge bridge_;
+  const std::string where_;
+  const Clock::time_point wait_until_;
+  std::string connect_error_;
+};
+
+}  // namespace
+
 int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
               BridgeSummary* summary) {
   assert(summary != nullptr);
   std::string invalid;
   assert(options.IsValid(&invalid));
-  auto say = [&options](const std::string& line) {
-    if (options.messages != nullptr) *options.messages << line << "\n" << std::flush;
-  };
-  Bridge bridge(config, options);
-  auto finish = [&](BridgeStop stop, const std::string& message) {
-    *summary = bridge.summary();
-    if (summary->stop == BridgeStop::kNone || stop == BridgeStop::kLogFailed) {
-      summary->stop = stop;
-      summary->message = message;
-    }
-    return summary->ExitStatus();
-  };
-  if (!bridge.log_ok()) return finish(BridgeStop::kLogFailed, bridge.summary().message);
-
-  const std::string where = options.host + ":" + std::to_string(options.port);
-  Error error;
-  std::optional<LmcpConnection> amase = LmcpConnection::Connect(options.host, options.port, &error);
-  if (!amase) {
-    return finish(BridgeStop::kConnectFailed,
-                  "cannot connect to AMASE: " + error.message);
-  }
-  bridge.mutable_summary()->connected = true;
-  say("connected to AMASE at " + where);
-
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point last_message = Clock::now();
-  std::vector<ReadResult> results;
-  std::vector<Message> commands;
-  while (true) {
-    if (options.stop != nullptr && options.stop->load()) {
-      return finish(BridgeStop::kInterrupted, "interrupted at t = " +
-                                                  FormatSeconds(bridge.summary().time) + " s");
-    }
-    results.clear();
-    if (!amase->Poll(100, &results, &error)) {
-      bridge.Finish();
-      return finish(BridgeStop::kConnectionClosed,
-                    "the connection to AMASE dropped: " + error.message);
-    }
-    if (!results.empty()) last_message = Clock::now();
-    for (const ReadResult& result : results) {
-      if (!result.ok()) {
-        BridgeSummary* s = bridge.mutable_summary();
-        if (++s->frame_errors <= kMaxWarnings) say("warning: " + result.error.ToString());
-        continue;
-      }
-      commands.clear();
-      bridge.Handle(*result.message, &commands);
-      for (const Message& command : commands) {
-        if (!amase->Send(command, &error)) {
-          bridge.Finish();
-          return finish(BridgeStop::kConnectionClosed,
-                        "the connection to AMASE dropped: " + error.message);
-        }
-      }
-      if (bridge.stop() != BridgeStop::kNone) {
-        return finish(bridge.stop(), bridge.summary().message);
-      }
-    }
-    if (amase->closed()) {
-      bridge.Finish();
-      if (bridge.stop() == BridgeStop::kLogFailed)
-        return finish(BridgeStop::kLogFailed, bridge.summary().message);
-      return finish(BridgeStop::kConnectionClosed,
-                    "AMASE closed the connection at t = " + FormatSeconds(bridge.summary().time) +
-                        " s" + (bridge.summary().ran() ? "" : ", before the first tick"));
-    }
-    if (options.idle_timeout > 0.0 &&
-        std::chrono::duration<double>(Clock::now() - last_message).count() >=
-            options.idle_timeout) {
-      return finish(BridgeStop::kIdleTimeout,
-                    "no message from AMASE for " + FormatSeconds(options.idle_timeout) + " s");
-    }
-  }
+  Session session(config, options, summary);
+  return session.Run();
 }
 
 }  // namespace amase

@@ -27,10 +27,11 @@
 //   BridgeSummary summary;
 //   RunBridge(*config, options, &summary);
 //   return summary.ExitStatus();
-#ifndef MTMR_LMCP_BRIDGE_H_
-#define MTMR_LMCP_BRIDGE_H_
+#ifndef MTMR_AMASE_BRIDGE_H_
+#define MTMR_AMASE_BRIDGE_H_
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -41,6 +42,7 @@
 
 #include "amase/export.h"
 #include "lmcp/codec.h"
+#include "lmcp/frame_reader.h"
 #include "mtmr/error.h"
 #include "mtmr/scenario.h"
 #include "mtmr/simulation.h"
@@ -98,6 +100,30 @@ struct BridgeOptions {
   // Scenario metres <-> latitude/longitude; must equal the export's
   // (defaults: `amase export`'s --lat, --lon, --scale).
   GeoFrame frame;
+  // AMASE's ScenarioDuration, seconds of simulation time (the export's
+  // --duration): the run's normal end.  The bridge stops by itself after the
+  // tick at this time, and the connection closing within kEndTolerance of it
+  // is a normal end too (headless AMASE exits there without a Stopped
+  // status).  Default 600 (the export's default).  > 0.
+  double duration = 600.0;
+  // Connecting: while nothing listens on host:port, retry every 0.5 s for
+  // this many wall-clock seconds (AMASE still starting).  Default 0: one try.
+  // >= 0.
+  double wait = 0.0;
+  // After the TCP connection opened, AMASE must answer with a SessionStatus,
+  // AirVehicleState or EntityState within this many wall-clock seconds (or
+  // within what is left of `wait`, if longer); otherwise the run ends
+  // (BridgeStop::kNoAnswer).  Default 10.  > 0.
+  double answer_timeout = 10.0;
+  // Scenario check (BridgeStop::kScenarioMismatch): a vehicle's first state
+  // must lie within this many AMASE metres of where the export puts it, plus
+  // the distance it can have flown since time 0 (MaxAmaseSpeed).  Default
+  // 300.  > 0.
+  double mismatch_distance = 300.0;
+  // Frames whose body is longer than this many bytes are counted and skipped
+  // unread (AMASE's messages are a few kilobytes).  Default 1 MiB.  In
+  // [1 KiB, 64 MiB].
+  size_t max_frame_size = size_t{1} << 20;
   // Controller ticks per second of AMASE simulation time.  Default 2 (the
   // convoy file's time_step is 0.5 s).  Must be in (0, 100].
   double rate = 2.0;
@@ -122,13 +148,16 @@ struct BridgeOptions {
   double resend_period = 10.0;
   double min_command_interval = 1.0;
   UncontrolledSource uncontrolled = UncontrolledSource::kAuto;
-  // Where the JSON lines (one per tick, sim::TickToJson, as `mtmr simulate`'s
-  // log.jsonl) go, written and flushed as the ticks happen.  "" = no log.
+  // Where the JSON lines go: one per tick, sim::TickToJson (as `mtmr
+  // simulate`'s log.jsonl) plus "commands", every command sent that tick
+  // (CommandToJson).  Written and flushed as the ticks happen; the file and
+  // its directory are created at the first tick, so a run that never ticks
+  // (no AMASE, no answer, a scenario mismatch) leaves nothing.  "" = no log.
   std::string log_path;
   // Stop after this many ticks (for tests).  0 = no limit.  >= 0.
   int max_ticks = 0;
-  // Stop when no message arrived for this many wall-clock seconds.  0 = wait
-  // forever.  >= 0.
+  // Stop when no message arrived for this many wall-clock seconds, once
+  // AMASE has answered.  0 = wait forever.  >= 0.
   double idle_timeout = 0.0;
   // When non-null and set, RunBridge stops within ~0.1 s (SIGINT).
   const std::atomic<bool>* stop = nullptr;
@@ -138,19 +167,36 @@ struct BridgeOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The connection closing at an AMASE time within this many seconds of
+// options.duration is the scenario's normal end (AMASE publishes its
+// SessionStatus twice a second and may exit before its last one is sent).
+constexpr double kEndTolerance = 2.0;
+
+// An upper bound on how fast anything in the AMASE scenario exported from
+// `config` moves, AMASE m/s: the fastest of twice options.speed (the
+// export's maximum speed is 1.6 times its nominal one), the controlled
+// vehicles' model.max_speed and the routes' speeds, scaled by frame.scale.
+double MaxAmaseSpeed(const sim::SimulationConfig& config, const BridgeOptions& options);
+
 // ---------------------------------------------------------------- summary --
 
+// How a run ended.  Exit statuses (BridgeSummary::ExitStatus, docs/amase.md
+// "What the bridge guarantees"): 0 normal end, 1 AMASE failed us, 3 another
+// scenario, 130 interrupted.
 enum class BridgeStop {
   kNone,              // still running (Bridge) / not started
-  kSessionStopped,    // SessionStatus Stopped or Reset after Running
-  kConnectionClosed,  // AMASE closed or dropped the connection
-  kInterrupted,       // options.stop was set
-  kMaxTicks,          // options.max_ticks reached
-  kIdleTimeout,       // options.idle_timeout passed without a message
-  kConnectFailed,     // could not connect
-  kLogFailed,         // could not open or write the log
+  kScenarioEnd,       // 0: AMASE's time reached options.duration
+  kSessionStopped,    // 0: SessionStatus Stopped or Reset after Running
+  kMaxTicks,          // 0: options.max_ticks reached
+  kConnectFailed,     // 1: nothing accepted the connection (within options.wait)
+  kNoAnswer,          // 1: the peer accepted but sent no SessionStatus/state
+  kConnectionClosed,  // 1: AMASE closed or dropped the connection before the end
+  kIdleTimeout,       // 1: options.idle_timeout passed without a message
+  kLogFailed,         // 1: could not create or write the log
+  kScenarioMismatch,  // 3: AMASE runs another scenario (summary.mismatches)
+  kInterrupted,       // 130: options.stop was set
 };
-const char* BridgeStopName(BridgeStop stop);  // "session stopped", ...
+const char* BridgeStopName(BridgeStop stop);  // "scenario end", ...
 
 // One command the bridge sent.
 struct SentCommand {
@@ -163,23 +209,50 @@ struct SentCommand {
   lmcp::Message message;        // As sent.
 };
 
+// The log's record of a command: {"vehicle", "amase_id", "command_id",
+// "time", "type" (the LMCP type name), "goal" [x, y] (scenario metres),
+// "lmcp" (the whole message as lmcp's operator<< prints it)}, one line.
+std::string CommandToJson(const SentCommand& command);
+
+// Bad input from the socket, counted by kind (lmcp::ReadError) and skipped.
+struct FrameCounts {
+  int garbage = 0;      // Runs of bytes outside any frame.
+  int bad_frames = 0;   // Malformed size, markers or checksum text.
+  int oversized = 0;    // Bodies longer than options.max_frame_size.
+  int checksum = 0;     // Frame checksum mismatches.
+  int undecodable = 0;  // Well-framed bodies that are not valid LMCP.
+  int truncated = 0;    // A partial frame when the connection closed.
+  int Total() const {
+    return garbage + bad_frames + oversized + checksum + undecodable + truncated;
+  }
+};
+
 struct BridgeSummary {
   BridgeStop stop = BridgeStop::kNone;
   std::string message;     // Why it stopped, for the user.
+  // AMASE answered (a SessionStatus or a vehicle state arrived): only then
+  // does RunBridge say "connected".
   bool connected = false;
   int ticks = 0;
   int messages = 0;        // Decoded messages.
   int states = 0;          // Vehicle states used.
-  int ignored = 0;         // Messages of other types or of unknown vehicles.
-  int frame_errors = 0;    // Undecodable bytes on the stream.
+  int ignored = 0;         // Messages of other types.
+  // Decoded messages with values out of range (a non-finite or out-of-range
+  // position, heading or speed; a negative time, or one more than 60 s past
+  // options.duration): counted and skipped.
+  int invalid = 0;
+  FrameCounts frames;      // Undecodable bytes on the stream, by kind.
+  // What showed AMASE runs another scenario (unknown ids, other entity
+  // types, vehicles far from the export), at most a few, for the user.
+  std::vector<std::string> mismatches;
   double time = 0.0;       // Last AMASE time seen, seconds.
   std::vector<SentCommand> commands;
   std::map<std::string, Vec2> goals;  // Of the last tick.
 
   bool ran() const { return ticks > 0; }
-  // 0 when it ran and stopped for any reason but a failure to log, or was
-  // interrupted; 1 on a connection failure, a connection closed before the
-  // first tick, or a log failure.
+  // 0 on kScenarioEnd, kSessionStopped, kMaxTicks; 1 on kConnectFailed,
+  // kNoAnswer, kConnectionClosed, kIdleTimeout, kLogFailed (and kNone);
+  // 3 on kScenarioMismatch; 130 on kInterrupted.
   int ExitStatus() const;
 };
 
@@ -196,10 +269,16 @@ class Bridge {
   Bridge& operator=(const Bridge&) = delete;
 
   // Handles one message from AMASE (running a due tick first when its time
-  // is later than the current one) and appends the commands to send.
+  // is later than the current one) and appends the commands to send.  A
+  // state that shows another scenario is recorded; the next tick then stops
+  // the bridge (kScenarioMismatch) instead of running, so no command follows.
   void Handle(const lmcp::Message& message, std::vector<lmcp::Message>* commands);
+  // Counts a frame the reader could not decode (by result.kind).
+  void CountBadFrame(const lmcp::ReadResult& result);
   // The stream ended: runs a due tick (logged; it sends nothing).
   void Finish();
+  // True once a SessionStatus, AirVehicleState or EntityState arrived.
+  bool answered() const;
   // Set once the session stopped or max_ticks ticks ran.
   BridgeStop stop() const;
   // The AMASE id of a simulation vehicle, 0 if none.
@@ -214,9 +293,12 @@ class Bridge {
   std::unique_ptr<Impl> impl_;
 };
 
-// Connects to options.host:options.port and runs the bridge until AMASE
-// stops the session or closes the connection, options.stop is set, or a
-// test limit is reached.  Fills *summary (never null); returns
+// Connects to options.host:options.port (retrying for options.wait), waits
+// for AMASE to answer (options.answer_timeout), then runs the bridge until
+// the scenario's duration is reached, AMASE stops the session or closes the
+// connection, a scenario mismatch shows, options.stop is set, or a limit is
+// reached.  Says "connected to AMASE at HOST:PORT" on options.messages only
+// once AMASE answered.  Fills *summary (never null); returns
 // summary->ExitStatus().  Asserts options.IsValid().
 int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
               BridgeSummary* summary);
@@ -224,4 +306,4 @@ int RunBridge(const sim::SimulationConfig& config, const BridgeOptions& options,
 }  // namespace amase
 }  // namespace mtmr
 
-#endif  // MTMR_LMCP_BRIDGE_H_
+#endif  // MTMR_AMASE_BRIDGE_H_

@@ -3,6 +3,7 @@
 //   mtmr amase export SCENARIO.yaml [--lat D] [--lon D] [--scale S]
 //                    [--duration SECONDS] [--altitude M] [--speed M/S] > scenario.xml
 //
+// The options it shares with `amase run` are set up in apps/amase_options.h.
 // Further sub-subcommands attach to the "amase" subcommand this file creates.
 // Registrations run in name order, so a file apps/amase_run_command.cc that
 // registers itself as "amase_run" runs after this one and can do
@@ -16,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/amase_options.h"
 #include "apps/commands.h"
 #include "amase/export.h"
 #include "amase/bridge.h"
@@ -27,7 +29,8 @@ namespace {
 
 struct ExportArguments {
   std::string file;
-  amase::AmaseExportOptions options;
+  AmaseCommonOptions common;
+  std::string name;
 };
 
 // A simulation file (data/scenarios/convoy.yaml) has a top-level
@@ -43,9 +46,10 @@ bool IsSimulationFile(const std::string& path) {
 int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ostream& err) {
   Error error;
   std::optional<Scenario> scenario;
+  std::optional<sim::SimulationConfig> config;
   if (IsSimulationFile(arguments.file)) {
     // Export the vehicles with the ids `mtmr amase run` gives them.
-    std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(arguments.file, &error);
+    config = sim::LoadSimulationConfig(arguments.file, &error);
     if (config) scenario = amase::SimulationScenario(*config);
   } else {
     scenario = LoadScenario(arguments.file, &error);
@@ -54,8 +58,14 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
     err << error << "\n";
     return 2;
   }
+  amase::AmaseExportOptions options;
+  options.frame = arguments.common.frame;
+  options.altitude = arguments.common.altitude;
+  options.speed = arguments.common.speed;
+  options.duration = arguments.common.DurationFor(config ? &*config : nullptr);
+  options.name = arguments.name;
   amase::AmaseExport exported;
-  if (!amase::ExportAmaseScenario(*scenario, arguments.options, &exported, &error)) {
+  if (!amase::ExportAmaseScenario(*scenario, options, &exported, &error)) {
     err << "mtmr amase export: " << error.message << "\n";
     return 2;
   }
@@ -74,25 +84,9 @@ void AddExport(CLI::App& amase, int* status) {
                            "scenario: robots as air vehicles, targets as entities, obstacles as "
                            "keep-out zones");
   auto arguments = std::make_shared<ExportArguments>();
-  amase::AmaseExportOptions& options = arguments->options;
   command->add_option("SCENARIO", arguments->file, "scenario file (YAML)")->required();
-  command
-      ->add_option("--lat", options.frame.origin_latitude,
-                   "latitude of the scenario origin, degrees")
-      ->capture_default_str();
-  command
-      ->add_option("--lon", options.frame.origin_longitude,
-                   "longitude of the scenario origin, degrees")
-      ->capture_default_str();
-  command->add_option("--scale", options.frame.scale, "AMASE metres per scenario metre")
-      ->capture_default_str();
-  command->add_option("--duration", options.duration, "simulated time of the scenario, seconds")
-      ->capture_default_str();
-  command->add_option("--altitude", options.altitude, "altitude of the robots, metres MSL")
-      ->capture_default_str();
-  command->add_option("--speed", options.speed, "nominal airspeed of the robots, m/s")
-      ->capture_default_str();
-  command->add_option("--name", options.name, "scenario name (default: the file's stem)");
+  AddAmaseCommonOptions(command, &arguments->common);
+  command->add_option("--name", arguments->name, "scenario name (default: the file's stem)");
   command->callback(
       [arguments, status] { *status = RunAmaseExport(*arguments, std::cout, std::cerr); });
 }

@@ -7,10 +7,12 @@
 // Registered as "amase_run" so that it runs after "amase" (apps/amase_command.cc)
 // and can attach itself to that subcommand.
 //
-// Exit status: 0 when it ran and AMASE stopped the session or closed the
-// connection, or on SIGINT; 1 when it could not connect, AMASE closed the
-// connection before the first tick, or the log could not be written; 2 on bad
-// usage (a bad HOST:PORT or option, an invalid simulation file).
+// Exit status (docs/amase.md, "What the bridge guarantees"): 0 the scenario's
+// end was reached, AMASE stopped the session, or --max-ticks; 1 no AMASE
+// (within --wait), no answer, the connection closed before the scenario's
+// end, --idle-timeout, or the log could not be written; 2 bad usage (a bad
+// HOST:PORT or option, an invalid simulation file); 3 AMASE runs another
+// scenario; 130 interrupted (SIGINT).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -23,6 +25,7 @@
 #include <string>
 #include <system_error>
 
+#include "apps/amase_options.h"
 #include "apps/commands.h"
 #include "amase/bridge.h"
 #include "mtmr/simulation.h"
@@ -40,6 +43,7 @@ struct RunArguments {
   std::string connect = "localhost:5555";
   std::string out = "amase-run";
   bool no_log = false;
+  AmaseCommonOptions common;
   amase::BridgeOptions options;
 };
 
@@ -50,6 +54,10 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
     err << "mtmr amase run: --connect " << message << "\n";
     return 2;
   }
+  options.frame = arguments.common.frame;
+  options.altitude = arguments.common.altitude;
+  options.speed = arguments.common.speed;
+  if (arguments.common.duration) options.duration = *arguments.common.duration;
   if (!options.IsValid(&message)) {
     err << "mtmr amase run: " << message << "\n";
     return 2;
@@ -60,12 +68,14 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
     err << error << "\n";
     return 2;
   }
+  options.duration = arguments.common.DurationFor(&*config);
   if (!arguments.no_log) {
+    // Created at the first tick (a run that never ticks leaves nothing).
     std::error_code code;
-    std::filesystem::create_directories(arguments.out, code);
-    if (code) {
-      err << "mtmr amase run: cannot create " << arguments.out << ": " << code.message() << "\n";
-      return 1;
+    if (std::filesystem::exists(arguments.out, code) &&
+        !std::filesystem::is_directory(arguments.out, code)) {
+      err << "mtmr amase run: --out " << arguments.out << " is not a directory\n";
+      return 2;
     }
     options.log_path = (std::filesystem::path(arguments.out) / "log.jsonl").string();
   }
@@ -84,10 +94,16 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
   std::ostream& report = status == 0 ? out : err;
   report << "mtmr amase run: " << summary.message << "\n";
   if (summary.connected) {
+    const amase::FrameCounts& f = summary.frames;
     out << "ticks " << summary.ticks << "; commands " << summary.commands.size() << "; states "
-        << summary.states << "; ignored messages " << summary.ignored << "; bad frames "
-        << summary.frame_errors;
-    if (!options.log_path.empty()) out << "; log " << options.log_path;
+        << summary.states << "; ignored messages " << summary.ignored << "; invalid messages "
+        << summary.invalid << "; bad frames " << f.Total();
+    if (f.Total() > 0) {
+      out << " (garbage " << f.garbage << ", malformed " << f.bad_frames << ", oversized "
+          << f.oversized << ", checksum " << f.checksum << ", undecodable " << f.undecodable
+          << ", truncated " << f.truncated << ")";
+    }
+    if (!options.log_path.empty() && summary.ran()) out << "; log " << options.log_path;
     out << "\n";
   }
   return status;
@@ -108,17 +124,24 @@ void AddAmaseRun(CLI::App& app, int* status) {
   command->add_option("--out", arguments->out, "output directory for log.jsonl (created)")
       ->capture_default_str();
   command->add_flag("--no-log", arguments->no_log, "do not write log.jsonl");
+  AddAmaseCommonOptions(command, &arguments->common);
   command
-      ->add_option("--lat", options.frame.origin_latitude,
-                   "latitude of the scenario origin, degrees (as given to amase export)")
+      ->add_option("--wait", options.wait,
+                   "retry the connection for this many seconds until AMASE is up (0: one try)")
       ->capture_default_str();
   command
-      ->add_option("--lon", options.frame.origin_longitude,
-                   "longitude of the scenario origin, degrees (as given to amase export)")
+      ->add_option("--answer-timeout", options.answer_timeout,
+                   "seconds AMASE has to send its first SessionStatus or vehicle state once "
+                   "connected (at least what is left of --wait)")
       ->capture_default_str();
   command
-      ->add_option("--scale", options.frame.scale,
-                   "AMASE metres per scenario metre (as given to amase export)")
+      ->add_option("--mismatch-distance", options.mismatch_distance,
+                   "a vehicle first reported farther than this (AMASE metres, plus what it "
+                   "can have flown since t = 0) from the export means another scenario")
+      ->capture_default_str();
+  command
+      ->add_option("--max-frame", options.max_frame_size,
+                   "frames with a longer body (bytes) are counted and skipped")
       ->capture_default_str();
   command->add_option("--rate", options.rate, "controller ticks per second of simulation time")
       ->capture_default_str();
@@ -141,11 +164,6 @@ void AddAmaseRun(CLI::App& app, int* status) {
                    "(the file's routes at AMASE time), auto (AMASE once reported, else script)")
       ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case))
       ->option_text("auto|amase|script [auto]");
-  command
-      ->add_option("--altitude", options.altitude,
-                   "commanded altitude, metres MSL, for a vehicle that reported none")
-      ->capture_default_str();
-  command->add_option("--speed", options.speed, "commanded airspeed, m/s")->capture_default_str();
   command->add_option("--loiter-radius", options.loiter_radius, "--command loiter: radius, m")
       ->capture_default_str();
   command

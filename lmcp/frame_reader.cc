@@ -35,6 +35,19 @@ NumberStatus ParseNumber(std::string_view text, size_t* pos, std::string_view te
 
 }  // namespace
 
+const char* ReadErrorName(ReadError kind) {
+  switch (kind) {
+    case ReadError::kNone: return "none";
+    case ReadError::kGarbage: return "garbage";
+    case ReadError::kBadFrame: return "bad frame";
+    case ReadError::kOversized: return "oversized frame";
+    case ReadError::kChecksum: return "checksum mismatch";
+    case ReadError::kUndecodable: return "undecodable message";
+    case ReadError::kTruncated: return "truncated frame";
+  }
+  return "?";
+}
+
 std::ostream& operator<<(std::ostream& os, const ReadResult& result) {
   os << "ReadResult{offset: " << result.offset << ", size: " << result.size << ", ";
   if (result.message) return os << *result.message << "}";
@@ -59,9 +72,10 @@ void FrameReader::Consume(size_t bytes) {
   consumed_ += bytes;
 }
 
-void FrameReader::MakeError(uint64_t offset, size_t size, const std::string& message,
+void FrameReader::MakeError(ReadError kind, uint64_t offset, size_t size, const std::string& message,
                             ReadResult* result) const {
   *result = ReadResult();
+  result->kind = kind;
   result->offset = offset;
   result->size = size;
   result->error.location.file = source_;
@@ -110,8 +124,8 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     resyncing_ = false;
     const uint64_t frame_offset = consumed_;
     // A bad frame: report it and resume the search one byte further on.
-    auto bad_frame = [&](const std::string& message) {
-      MakeError(frame_offset, 1, message + "; skipping to the next frame", result);
+    auto bad_frame = [&](const std::string& message, ReadError kind = ReadError::kBadFrame) {
+      MakeError(kind, frame_offset, 1, message + "; skipping to the next frame", result);
       Consume(1);
       resyncing_ = true;
       return Step::kDone;
@@ -122,7 +136,7 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     if (size_status == NumberStatus::kNeedMore) return Step::kNeedMore;
     // Skipped bytes are reported once the frame start is certain.
     if (garbage_size_ > 0) {
-      MakeError(garbage_offset_, garbage_size_,
+      MakeError(ReadError::kGarbage, garbage_offset_, garbage_size_,
                 "skipped " + std::to_string(garbage_size_) + " bytes that are not part of a frame",
                 result);
       garbage_size_ = 0;
@@ -139,7 +153,8 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     }
     if (body_size > max_body_size_) {
       return bad_frame("frame size " + std::to_string(body_size) + " exceeds the limit of " +
-                       std::to_string(max_body_size_) + " bytes");
+                       std::to_string(max_body_size_) + " bytes",
+                       ReadError::kOversized);
     }
     const size_t body_start = pos;
     const size_t body_end = body_start + body_size;
@@ -166,7 +181,7 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     const uint32_t sum = ByteSum(body);
     if (checksum != sum) {
       // The frame is well delimited: skip all of it.
-      MakeError(frame_offset, frame_size,
+      MakeError(ReadError::kChecksum, frame_offset, frame_size,
                 "frame checksum " + std::to_string(checksum) +
                     " does not match the body's byte sum " + std::to_string(sum) +
                     "; frame skipped",
@@ -177,7 +192,8 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     Message message;
     std::string error;
     if (!DecodeFrameBody(body, &message, &error)) {
-      MakeError(frame_offset, frame_size, error + "; frame skipped", result);
+      MakeError(ReadError::kUndecodable, frame_offset, frame_size, error + "; frame skipped",
+                result);
       Consume(frame_size);
       return Step::kDone;
     }
@@ -196,7 +212,7 @@ bool FrameReader::Finish(ReadResult* result) {
   const uint64_t offset = garbage_size_ > 0 ? garbage_offset_ : consumed_;
   const size_t size = garbage_size_ + left;
   const bool starts_frame = left > 0 && Pending().substr(0, 1) == "+";
-  MakeError(offset, size,
+  MakeError(ReadError::kTruncated, offset, size,
             std::to_string(size) + (starts_frame && garbage_size_ == 0
                                         ? " bytes of a truncated frame at the end of the stream"
                                         : " bytes left over at the end of the stream"),

@@ -28,9 +28,22 @@
 namespace mtmr {
 namespace lmcp {
 
+// What was wrong with the bytes a failed ReadResult covers.
+enum class ReadError {
+  kNone,         // Not an error: a message.
+  kGarbage,      // Bytes outside any frame (before a frame start marker).
+  kBadFrame,     // A frame start whose size, markers or checksum text is malformed.
+  kOversized,    // A frame announcing a body longer than the reader's limit.
+  kChecksum,     // A well-delimited frame whose checksum does not match its body.
+  kUndecodable,  // A well-formed frame whose body is not a valid LMCP message.
+  kTruncated,    // Bytes left at the end of the stream (Finish).
+};
+const char* ReadErrorName(ReadError kind);  // "garbage", "bad frame", ...
+
 struct ReadResult {
   std::optional<Message> message;  // Set on success ...
-  Error error;                     // ... otherwise the error.
+  Error error;                     // ... otherwise the error ...
+  ReadError kind = ReadError::kNone;  // ... and its kind.
   uint64_t offset = 0;             // Stream offset where the frame (or bad bytes) began.
   size_t size = 0;                 // Bytes of the stream the result covers.
   bool ok() const { return message.has_value(); }
@@ -41,7 +54,9 @@ std::ostream& operator<<(std::ostream& os, const ReadResult& result);
 class FrameReader {
  public:
   // `source` names the stream in error locations; a frame body longer than
-  // `max_body_size` bytes is reported as a bad size.
+  // `max_body_size` bytes is reported (kOversized) and skipped without being
+  // buffered, so the reader never holds much more than `max_body_size` plus
+  // the last Feed.
   explicit FrameReader(std::string source = "<stream>", size_t max_body_size = kDefaultMaxBodySize);
 
   static constexpr size_t kDefaultMaxBodySize = 16 << 20;
@@ -64,7 +79,7 @@ class FrameReader {
   enum class Step { kNeedMore, kDone };
   Step Parse(ReadResult* result);
   void Consume(size_t bytes);
-  void MakeError(uint64_t offset, size_t size, const std::string& message,
+  void MakeError(ReadError kind, uint64_t offset, size_t size, const std::string& message,
                  ReadResult* result) const;
   std::string_view Pending() const;
 

@@ -174,10 +174,10 @@ std::optional<TcpStream> TcpListener::Accept(int timeout_ms, Error* error) {
 }
 
 std::optional<LmcpConnection> LmcpConnection::Connect(const std::string& host, int port,
-                                                      Error* error) {
+                                                      Error* error, size_t max_frame_size) {
   std::optional<TcpStream> stream = TcpStream::Connect(host, port, error);
   if (!stream) return std::nullopt;
-  return LmcpConnection(std::move(*stream), host + ":" + std::to_string(port));
+  return LmcpConnection(std::move(*stream), host + ":" + std::to_string(port), max_frame_size);
 }
 
 bool LmcpConnection::Send(const Message& message, Error* error) {

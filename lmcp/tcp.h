@@ -74,10 +74,15 @@ class TcpListener {
 // Framed LMCP messages over a TcpStream.
 class LmcpConnection {
  public:
-  LmcpConnection(TcpStream stream, std::string source)
-      : stream_(std::move(stream)), reader_(std::move(source)) {}
+  // Frames whose body is longer than `max_frame_size` bytes are reported
+  // (ReadError::kOversized) and skipped (FrameReader).
+  LmcpConnection(TcpStream stream, std::string source,
+                 size_t max_frame_size = FrameReader::kDefaultMaxBodySize)
+      : stream_(std::move(stream)), reader_(std::move(source), max_frame_size) {}
 
-  static std::optional<LmcpConnection> Connect(const std::string& host, int port, Error* error);
+  static std::optional<LmcpConnection> Connect(
+      const std::string& host, int port, Error* error,
+      size_t max_frame_size = FrameReader::kDefaultMaxBodySize);
 
   bool Send(const Message& message, Error* error);
   // Waits up to `timeout_ms` for bytes, then appends every complete message

@@ -558,6 +558,37 @@ TEST(LmcpBadInput, GarbageBeforeAFrame) {
   EXPECT_EQ(Times(slow), (std::vector<int64_t>{1, 2}));
 }
 
+// Each failed result says what kind of bad input it covers.
+TEST(LmcpBadInput, ErrorsHaveKinds) {
+  auto kinds_of = [](const std::string& bytes, size_t limit = FrameReader::kDefaultMaxBodySize) {
+    FrameReader reader("test", limit);
+    reader.Feed(bytes);
+    std::vector<ReadError> kinds;
+    ReadResult result;
+    while (reader.Next(&result)) kinds.push_back(result.kind);
+    if (reader.Finish(&result)) kinds.push_back(result.kind);
+    return kinds;
+  };
+  using K = std::vector<ReadError>;
+  const std::string good = SessionFrame(1);
+  EXPECT_EQ(kinds_of(good), K{ReadError::kNone});
+  EXPECT_EQ(kinds_of("junk" + good), (K{ReadError::kGarbage, ReadError::kNone}));
+  EXPECT_EQ(kinds_of(std::string(kFrameStart) + "12x" + good),
+            (K{ReadError::kBadFrame, ReadError::kNone}));
+  EXPECT_EQ(kinds_of(good + good, good.size() - 60),
+            (K{ReadError::kOversized, ReadError::kOversized}));
+  std::string checksum = good;
+  checksum[checksum.size() - 10] = checksum[checksum.size() - 10] == '1' ? '2' : '1';
+  EXPECT_EQ(kinds_of(checksum + good), (K{ReadError::kChecksum, ReadError::kNone}));
+  const std::string body = "afrl.cmasi.SessionStatus$lmcp|afrl.cmasi.SessionStatus||0|0$LMCPxx";
+  const std::string undecodable = std::string(kFrameStart) + std::to_string(body.size()) +
+                                  std::string(kSizeEnd) + body + std::string(kBodyEnd) +
+                                  std::to_string(ByteSum(body)) + std::string(kFrameEnd);
+  EXPECT_EQ(kinds_of(undecodable + good), (K{ReadError::kUndecodable, ReadError::kNone}));
+  EXPECT_EQ(kinds_of(good + good.substr(0, 30)), (K{ReadError::kNone, ReadError::kTruncated}));
+  EXPECT_STREQ(ReadErrorName(ReadError::kOversized), "oversized frame");
+}
+
 // A well-framed body whose LMCP content is bad: the frame checksum is right,
 // the decoder reports the problem and the reader goes on.
 TEST(LmcpBadInput, BadLmcpContent) {
@@ -659,41 +690,14 @@ TEST(LmcpBadInput, RandomDamageResynchronises) {
 // command back; the client sees every message and the server the command.
 TEST(LmcpTcp, LoopbackReplayOfTheCapture) {
   MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
-  Error error;
-  std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
-  ASSERT_TRUE(listener.has_value()) << error.message;
-  std::vector<ReadResult> server_results;
-  std::string server_error;
-  std::thread server([&] {
-    Error e;
-    std::optional<TcpStream> client = listener->Accept(10000, &e);
-    if (!client) {
-      server_error = e.message;
-      return;
-    }
-    size_t sent = 0, piece = 1;
-    while (sent < capture->size()) {
-      const size_t n = std::min(piece, capture->size() - sent);
-      if (!client->SendAll(std::string_view(*capture).substr(sent, n), &e)) {
-        server_error = e.message;
-        return;
-      }
-      sent += n;
-      piece = piece * 3 % 5000 + 1;
-    }
-    FrameReader reader("client");
-    ReadResult result;
-    while (server_results.empty()) {
-      std::string bytes;
-      bool closed = false;
-      if (!client->Receive(10000, &bytes, &closed, &e) || closed) break;
-      reader.Feed(bytes);
-      while (reader.Next(&result)) server_results.push_back(result);
-    }
-    client->Close();
+  testing::LoopbackServer server;
+  server.Start([&](testing::LoopbackServer* self, TcpStream* client) {
+    self->SendInPieces(client, *capture);
+    self->WaitForMessages(client, 1, 10000);
   });
+  Error error;
   std::optional<LmcpConnection> connection =
-      LmcpConnection::Connect("127.0.0.1", listener->port(), &error);
+      LmcpConnection::Connect("127.0.0.1", server.port(), &error);
   ASSERT_TRUE(connection.has_value()) << error.message;
   std::vector<ReadResult> results;
   while (CountMessages(results) < 153) {
@@ -705,14 +709,45 @@ TEST(LmcpTcp, LoopbackReplayOfTheCapture) {
   for (int i = 0; i < 100 && !connection->closed(); ++i) {
     ASSERT_TRUE(connection->Poll(100, &results, &error)) << error.message;
   }
-  server.join();
-  EXPECT_TRUE(server_error.empty()) << server_error;
   EXPECT_TRUE(connection->closed());
+  connection.reset();  // The server reads until we close.
+  const std::vector<Message>& received = server.Join();
+  for (const std::string& f : server.failures()) ADD_FAILURE() << f;
   EXPECT_EQ(results.size(), 153u);
   EXPECT_EQ(CountErrors(results), 0);
-  ASSERT_EQ(server_results.size(), 1u);
-  ASSERT_TRUE(server_results[0].ok()) << server_results[0].error;
-  EXPECT_EQ(As<MissionCommand>(server_results[0].message->object), MakeMissionCommand());
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_EQ(As<MissionCommand>(received[0].object), MakeMissionCommand());
+}
+
+// A frame announcing more than the connection's limit is reported as
+// oversized and skipped; the frames after it still arrive.
+TEST(LmcpTcp, OversizedFramesAreSkippedNotBuffered) {
+  SessionStatus status;
+  status.scenario_time = 1500;
+  const std::string good = EncodeFrame(MakeMessage(ToObject(status)));
+  // A frame header announcing 10 MB, followed by 5000 bytes of its "body".
+  const std::string oversized = "+=+=+=+=10000000#@#@#@#@" + std::string(5000, 'x');
+  testing::LoopbackServer server;
+  server.Start([&](testing::LoopbackServer* self, TcpStream* client) {
+    self->Send(client, good + oversized + good);
+  });
+  Error error;
+  std::optional<LmcpConnection> connection =
+      LmcpConnection::Connect("127.0.0.1", server.port(), &error, 4096);
+  ASSERT_TRUE(connection.has_value()) << error.message;
+  std::vector<ReadResult> results;
+  for (int i = 0; i < 200 && !connection->closed(); ++i) {
+    ASSERT_TRUE(connection->Poll(100, &results, &error)) << error.message;
+  }
+  ASSERT_TRUE(connection->closed());
+  connection.reset();
+  server.Join();
+  ASSERT_EQ(CountMessages(results), 2);
+  std::vector<ReadError> kinds;
+  for (const ReadResult& r : results)
+    if (!r.ok()) kinds.push_back(r.kind);
+  ASSERT_EQ(kinds.size(), 1u);
+  EXPECT_EQ(kinds[0], ReadError::kOversized);
 }
 
 TEST(LmcpTcp, ConnectionRefusedIsAnError) {
