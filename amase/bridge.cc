@@ -419,11 +419,13 @@ struct Bridge::Impl {
       have_time = true;
       summary.time = now;
     }
+    // The scenario's duration reached: every tick before it has run.
+    if (t && Ended()) return Stop(BridgeStop::kScenarioEnd, ScenarioEndMessage());
     const Object& o = message.object;
     if (o.type == kSessionStatusType) {
       const std::optional<SessionStatus> status = As<SessionStatus>(o);
       if (!status) return Ignore();
-      answered = true;
+      Answered();
       if (status->state == SimulationStatusType::kRunning) {
         if (!running) Say("AMASE session running at t = " + FormatSeconds(now) + " s");
         running = true;
@@ -478,6 +480,14 @@ struct Bridge::Impl {
   void Ignore() { ++summary.ignored; }
   void Invalid() { ++summary.invalid; }
 
+  // AMASE's first SessionStatus or vehicle state: only now is it connected.
+  void Answered() {
+    if (answered) return;
+    answered = true;
+    summary.connected = true;
+    if (!peer.empty()) Say("connected to AMASE at " + peer);
+  }
+
   // Records evidence that AMASE runs another scenario; the next tick stops.
   void Mismatch(const std::string& what) {
     if (++mismatch_count <= kMaxWarnings) summary.mismatches.push_back(what);
@@ -506,7 +516,7 @@ struct Bridge::Impl {
   void Observe(const EntityState& state, bool air) {
     if (!state.location) return Ignore();
     if (!StateInRange(state)) return Invalid();
-    answered = true;
+    Answered();
     const auto it = by_amase_id.find(state.id);
     if (it == by_amase_id.end()) {
       if (unknown_ids.insert(state.id).second) {
@@ -695,9 +705,7 @@ struct Bridge::Impl {
     }
     WriteLogLine(record, first_command);
     if (!log_ok) return;
-    if (Ended()) {
-      Stop(BridgeStop::kScenarioEnd, ScenarioEndMessage());
-    } else if (options.max_ticks > 0 && summary.ticks >= options.max_ticks) {
+    if (options.max_ticks > 0 && summary.ticks >= options.max_ticks) {
       Stop(BridgeStop::kMaxTicks,
            "stopped after " + std::to_string(summary.ticks) + " ticks (the limit)");
     }
@@ -734,6 +742,7 @@ struct Bridge::Impl {
   std::ofstream log;
   bool log_ok = true;
   bool answered = false;
+  std::string peer;  // "HOST:PORT" once connected (Bridge::SetPeer).
   bool have_time = false;
   bool any_state = false;
   bool running = false;
@@ -780,6 +789,7 @@ void Bridge::Finish() {
 }
 
 bool Bridge::answered() const { return impl_->answered; }
+void Bridge::SetPeer(const std::string& where) { impl_->peer = where; }
 
 BridgeStop Bridge::stop() const { return impl_->stop; }
 
@@ -811,7 +821,9 @@ class Session {
         summary_(summary),
         bridge_(config, options),
         where_(options.host + ":" + std::to_string(options.port)),
-        wait_until_(After(Clock::now(), options.wait)) {}
+        wait_until_(After(Clock::now(), options.wait)) {
+    bridge_.SetPeer(where_);
+  }
 
   int Run() {
     while (true) {
@@ -929,13 +941,8 @@ class Session {
             Say("warning: skipped: " + result.error.ToString());
           continue;
         }
-        const bool answered_before = bridge_.answered();
         commands.clear();
         bridge_.Handle(*result.message, &commands);
-        if (!answered_before && bridge_.answered()) {
-          bridge_.mutable_summary()->connected = true;
-          Say("connected to AMASE at " + where_);
-        }
         for (const Message& command : commands) {
           if (!amase->Send(command, &error)) {
             Closed("the connection to AMASE dropped while sending (" + error.message + ")");

@@ -101,10 +101,12 @@ struct BridgeOptions {
   // (defaults: `amase export`'s --lat, --lon, --scale).
   GeoFrame frame;
   // AMASE's ScenarioDuration, seconds of simulation time (the export's
-  // --duration): the run's normal end.  The bridge stops by itself after the
-  // tick at this time, and the connection closing within kEndTolerance of it
-  // is a normal end too (headless AMASE exits there without a Stopped
-  // status).  Default 600 (the export's default).  > 0.
+  // --duration): the run's normal end.  The bridge ticks on the grid points
+  // before it and stops by itself at the first message stamped at or after
+  // it; the connection closing within kEndTolerance of it is a normal end
+  // too (headless AMASE exits there without a Stopped status), and so is a
+  // Stopped status within kEndTolerance of it.  Default 600 (the export's
+  // default).  > 0.
   double duration = 600.0;
   // Connecting: while nothing listens on host:port, retry every 0.5 s for
   // this many wall-clock seconds (AMASE still starting).  Default 0: one try.
@@ -277,8 +279,11 @@ class Bridge {
   void CountBadFrame(const lmcp::ReadResult& result);
   // The stream ended: runs a due tick (logged; it sends nothing).
   void Finish();
-  // True once a SessionStatus, AirVehicleState or EntityState arrived.
+  // True once a SessionStatus, AirVehicleState or EntityState arrived
+  // (summary().connected); then, if SetPeer was called, the bridge says
+  // "connected to AMASE at PEER" before anything else about the message.
   bool answered() const;
+  void SetPeer(const std::string& where);
   // Set once the session stopped or max_ticks ticks ran.
   BridgeStop stop() const;
   // The AMASE id of a simulation vehicle, 0 if none.

@@ -57,6 +57,7 @@ using lmcp::VehicleActionCommand;
 using lmcp::Waypoint;
 using lmcp::testing::SharedDir;
 using lmcp::testing::SharedFile;
+using AfterScript = lmcp::testing::LoopbackServer::AfterScript;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -125,86 +126,10 @@ std::map<std::string, Vec2> InitialPositions(const sim::SimulationConfig& config
   return positions;
 }
 
-// --- A test AMASE ------------------------------------------------------------
+// --- A test AMASE: the shared loopback server ------------------------------------
 
-// Accepts one client, runs `script` (which sends), half-closes the connection
-// (the bridge sees AMASE close) and reads what the client sends until it
-// closes its end.
-class TestAmase {
- public:
-  TestAmase() {
-    Error error;
-    listener_ = TcpListener::ListenLoopback(0, &error);
-    EXPECT_TRUE(listener_.has_value()) << error.message;
-  }
-  ~TestAmase() {
-    if (thread_.joinable()) thread_.join();
-  }
-  int port() const { return listener_ ? listener_->port() : 0; }
-
-  using Script = std::function<void(TestAmase*, TcpStream*)>;
-  void Start(Script script) {
-    thread_ = std::thread([this, script] {
-      Error e;
-      std::optional<TcpStream> client = listener_->Accept(20000, &e);
-      if (!client) {
-        failures_.push_back("accept: " + e.message);
-        return;
-      }
-      script(this, &*client);
-      ::shutdown(client->fd(), SHUT_WR);
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-      bool closed = false;
-      while (!closed && std::chrono::steady_clock::now() < deadline) {
-        if (!Drain(&*client, 200, &closed)) break;
-      }
-      if (!closed) failures_.push_back("the bridge did not close the connection");
-      ReadResult result;
-      if (reader_.Finish(&result)) failures_.push_back("truncated: " + result.error.ToString());
-    });
-  }
-
-  // Sends bytes, then reads whatever the client sent meanwhile.
-  void Send(TcpStream* client, const std::string& bytes) {
-    Error e;
-    if (!client->SendAll(bytes, &e)) failures_.push_back("send: " + e.message);
-    bool closed = false;
-    Drain(client, 0, &closed);
-  }
-
-  // The messages received; call after the bridge returned.
-  const std::vector<Message>& Join() {
-    if (thread_.joinable()) thread_.join();
-    return received_;
-  }
-  const std::vector<std::string>& failures() const { return failures_; }
-
- private:
-  bool Drain(TcpStream* client, int timeout_ms, bool* closed) {
-    Error e;
-    std::string bytes;
-    if (!client->Receive(timeout_ms, &bytes, closed, &e)) {
-      failures_.push_back("receive: " + e.message);
-      return false;
-    }
-    reader_.Feed(bytes);
-    ReadResult result;
-    while (reader_.Next(&result)) {
-      if (result.ok()) {
-        received_.push_back(*result.message);
-      } else {
-        failures_.push_back("bad frame from the bridge: " + result.error.ToString());
-      }
-    }
-    return true;
-  }
-
-  std::optional<TcpListener> listener_;
-  std::thread thread_;
-  FrameReader reader_{"bridge"};
-  std::vector<Message> received_;
-  std::vector<std::string> failures_;
-};
+using TestAmase = lmcp::testing::LoopbackServer;
+using lmcp::testing::FreePort;
 
 BridgeOptions TestOptions(int port) {
   BridgeOptions options;
@@ -335,15 +260,24 @@ TEST(AmaseBridge, StopsWhenTheSessionStopsButNotBeforeItRan) {
   EXPECT_EQ(bridge.summary().ticks, 3);
 }
 
-TEST(AmaseBridge, UnknownVehiclesAndOtherMessagesAreIgnored) {
+TEST(AmaseBridge, OtherMessagesAreIgnoredAndUnknownVehiclesAreAMismatch) {
   const sim::SimulationConfig config = LoadConvoy();
   Bridge bridge(config, BridgeOptions{});
   std::vector<Message> commands;
-  bridge.Handle(Decode(StateFrame(GeoFrame{}, 42, true, {0, 0}, 0)), &commands);
   MissionCommand other;
   other.vehicle_id = 1;
   bridge.Handle(MakeMessage(ToObject(other)), &commands);
-  EXPECT_EQ(bridge.summary().ignored, 2);
+  EXPECT_EQ(bridge.summary().ignored, 1);
+  EXPECT_FALSE(bridge.answered());
+  bridge.Handle(Decode(StateFrame(GeoFrame{}, 42, true, {0, 0}, 0)), &commands);
+  EXPECT_TRUE(bridge.answered());
+  ASSERT_EQ(bridge.summary().mismatches.size(), 1u);
+  EXPECT_NE(bridge.summary().mismatches[0].find("vehicle 42"), std::string::npos)
+      << bridge.summary().mismatches[0];
+  EXPECT_EQ(bridge.stop(), BridgeStop::kNone);  // Until the instant is complete.
+  bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 500)), &commands);
+  EXPECT_EQ(bridge.stop(), BridgeStop::kScenarioMismatch);
+  EXPECT_EQ(bridge.summary().ExitStatus(), 3);
   EXPECT_EQ(bridge.summary().states, 0);
   EXPECT_EQ(bridge.summary().ticks, 0);
   EXPECT_TRUE(commands.empty());
@@ -351,32 +285,62 @@ TEST(AmaseBridge, UnknownVehiclesAndOtherMessagesAreIgnored) {
 
 // --- (a) The capture -----------------------------------------------------------
 
-// The TeamSearches capture: vehicles 1, 2, 3 are the convoy file's v2, v3, v4.
+// The capture is a real OpenAMASE running another scenario (TeamSearches):
+// its three UAVs have ids the convoy export uses (1-3, air vehicles, as v2,
+// v3, v4) but fly kilometres from the convoy's starts.  The bridge must say
+// so and command nothing; the log is not created.
+TEST(AmaseBridgeCapture, AnotherScenarioIsDetectedBeforeAnyCommand) {
+  MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
+  const sim::SimulationConfig config = LoadConvoy();
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) { self->SendInPieces(client, *capture, 7); });
+  const std::string dir = TempDir("capture-mismatch");
+  BridgeOptions options = TestOptions(amase.port());
+  options.log_path = dir + "/run/log.jsonl";
+  std::ostringstream said;
+  options.messages = &said;
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  const std::vector<Message>& received = amase.Join();
+  for (const std::string& f : amase.failures()) ADD_FAILURE() << f;
+  EXPECT_EQ(status, 3) << summary.message;
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+  EXPECT_TRUE(received.empty());
+  EXPECT_TRUE(summary.commands.empty());
+  EXPECT_EQ(summary.ticks, 0);
+  EXPECT_TRUE(summary.connected);  // It is AMASE, only not with our scenario.
+  ASSERT_EQ(summary.mismatches.size(), 3u) << summary.message;
+  EXPECT_NE(summary.message.find("AMASE vehicle 1 (v2) is first reported at t = 0.51 s"),
+            std::string::npos)
+      << summary.message;
+  EXPECT_NE(summary.message.find("mtmr amase export"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run")) << "a run that never ticked left a log";
+  EXPECT_EQ(said.str().find("AMASE vehicle 1 is v2"), std::string::npos) << said.str();
+  std::filesystem::remove_all(dir);
+}
+
+// The same traffic with the position check made blind (a tolerance larger
+// than the Earth): real OpenAMASE traffic, as v2-v4, gets valid commands.
 TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
   MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   const sim::SimulationConfig config = LoadConvoy();
   TestAmase amase;
-  amase.Start([&](TestAmase* self, TcpStream* client) {
-    // In uneven pieces, as TCP may deliver them.
-    size_t sent = 0, piece = 7;
-    while (sent < capture->size()) {
-      const size_t n = std::min(piece, capture->size() - sent);
-      self->Send(client, capture->substr(sent, n));
-      sent += n;
-      piece = piece * 5 % 9000 + 1;
-    }
-  });
+  amase.Start([&](TestAmase* self, TcpStream* client) { self->SendInPieces(client, *capture, 7); });
   const std::string dir = TempDir("capture");
   BridgeOptions options = TestOptions(amase.port());
   options.log_path = dir + "/log.jsonl";
+  options.mismatch_distance = 1e8;
+  // The capture ends at 20.41 s, as a headless AMASE ends its scenario.
+  options.duration = 21.0;
   BridgeSummary summary;
   const int status = RunBridge(config, options, &summary);
   const std::vector<Message>& received = amase.Join();
   for (const std::string& f : amase.failures()) ADD_FAILURE() << f;
 
   EXPECT_EQ(status, 0) << summary.message;
-  EXPECT_EQ(summary.stop, BridgeStop::kConnectionClosed) << summary.message;
-  EXPECT_EQ(summary.frame_errors, 0);
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
+  EXPECT_EQ(summary.frames.Total(), 0);
+  EXPECT_EQ(summary.invalid, 0);
   EXPECT_EQ(summary.messages, 153);
   // SessionStatus every 0.5 s from 0.51 s to 20.41 s: one tick per 0.5 s.
   EXPECT_GE(summary.ticks, 36);
@@ -407,9 +371,24 @@ TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
   std::ifstream log(options.log_path);
   std::string line;
   int lines = 0;
+  size_t logged = 0;
   while (std::getline(log, line)) {
     const nlohmann::json doc = nlohmann::json::parse(line);
     EXPECT_EQ(doc["tick"].get<int>(), lines);
+    // Every command sent is in the line of its tick, in the order sent.
+    for (const nlohmann::json& c : doc["commands"]) {
+      ASSERT_LT(logged, received.size());
+      const SentCommand& sent = summary.commands[logged];
+      EXPECT_EQ(c["tick"].get<int>(), lines);
+      EXPECT_EQ(c["vehicle"].get<std::string>(), sent.vehicle);
+      EXPECT_EQ(c["amase_id"].get<int64_t>(), sent.amase_id);
+      EXPECT_EQ(c["command_id"].get<int64_t>(), sent.command_id);
+      EXPECT_EQ(c["type"].get<std::string>(), "MissionCommand");
+      std::ostringstream printed;
+      printed << received[logged];
+      EXPECT_EQ(c["lmcp"].get<std::string>(), printed.str());
+      ++logged;
+    }
     EXPECT_TRUE(doc["goals"].contains("v2"));
     EXPECT_TRUE(doc["positions"].contains("v2"));
     EXPECT_TRUE(doc["positions"].contains("v1"));  // scripted (AMASE has no v1)
@@ -418,6 +397,7 @@ TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
     ++lines;
   }
   EXPECT_EQ(lines, summary.ticks);
+  EXPECT_EQ(logged, received.size());
   std::filesystem::remove_all(dir);
 }
 
@@ -441,12 +421,13 @@ TEST(AmaseBridgeSynthetic, CommandsTakeTheVehiclesToTheControllersGoals) {
   const std::string dir = TempDir("synthetic");
   BridgeOptions options = TestOptions(amase.port());
   options.log_path = dir + "/log.jsonl";
+  options.duration = 3.5;  // The last frame is at 3 s: AMASE ends the scenario.
   BridgeSummary summary;
   const int status = RunBridge(config, options, &summary);
   const std::vector<Message>& received = amase.Join();
   for (const std::string& f : amase.failures()) ADD_FAILURE() << f;
   EXPECT_EQ(status, 0) << summary.message;
-  EXPECT_EQ(summary.stop, BridgeStop::kConnectionClosed);
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
   EXPECT_EQ(summary.ticks, kFrames);  // the last one when AMASE closed
   EXPECT_EQ(summary.states, kFrames * 8);
 
@@ -531,6 +512,7 @@ TEST(AmaseBridgeSynthetic, ManyStatesDoNotFloodTheSimulator) {
     self->Send(client, bytes);  // All at once.
   });
   BridgeOptions options = TestOptions(amase.port());
+  options.duration = 6.5;
   options.rate = 2.0;
   options.min_command_interval = 1.0;
   options.resend_distance = 0.5;
@@ -604,12 +586,6 @@ TEST(AmaseBridgeSynthetic, LoiterCommands) {
 
 // --- Connection policy --------------------------------------------------------------
 
-int FreePort() {
-  Error error;
-  std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
-  return listener ? listener->port() : 1;
-}
-
 TEST(AmaseBridgeConnection, RefusedIsExitOne) {
   const sim::SimulationConfig config = LoadConvoy();
   BridgeSummary summary;
@@ -618,41 +594,228 @@ TEST(AmaseBridgeConnection, RefusedIsExitOne) {
   EXPECT_NE(summary.message.find("cannot connect"), std::string::npos) << summary.message;
 }
 
-TEST(AmaseBridgeConnection, ClosedBeforeAnyTickIsExitOne) {
+TEST(AmaseBridgeConnection, ClosedWithoutAnswerIsExitOne) {
   const sim::SimulationConfig config = LoadConvoy();
   TestAmase amase;
   amase.Start([](TestAmase*, TcpStream*) {});
+  std::ostringstream said;
+  BridgeOptions options = TestOptions(amase.port());
+  options.messages = &said;
   BridgeSummary summary;
-  EXPECT_EQ(RunBridge(config, TestOptions(amase.port()), &summary), 1);
+  EXPECT_EQ(RunBridge(config, options, &summary), 1);
   amase.Join();
-  EXPECT_EQ(summary.stop, BridgeStop::kConnectionClosed);
+  EXPECT_EQ(summary.stop, BridgeStop::kNoAnswer) << summary.message;
+  EXPECT_FALSE(summary.connected);
   EXPECT_FALSE(summary.ran());
+  EXPECT_EQ(said.str().find("connected to AMASE"), std::string::npos) << said.str();
 }
 
-TEST(AmaseBridgeConnection, InterruptStopsCleanly) {
+// A peer that accepts and sends only things that are not AMASE's answer
+// (garbage, a command) is not "connected"; the answer timeout ends the run
+// with nothing written.
+TEST(AmaseBridgeConnection, PeerThatNeverAnswersIsExitOneAndLeavesNothing) {
   const sim::SimulationConfig config = LoadConvoy();
-  Error error;
-  std::optional<TcpListener> listener = TcpListener::ListenLoopback(0, &error);
-  ASSERT_TRUE(listener.has_value());
-  std::atomic<bool> stop{false};
-  std::thread interrupter([&] {
-    Error e;
-    std::optional<TcpStream> client = listener->Accept(10000, &e);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    stop.store(true);
-    std::string bytes;
-    bool closed = false;
-    if (client) client->Receive(5000, &bytes, &closed, &e);  // Until the bridge leaves.
+  TestAmase amase;
+  amase.Start(
+      [](TestAmase* self, TcpStream* client) {
+        MissionCommand other;
+        self->Send(client, "HTTP/1.0 200 OK\r\n\r\n" + EncodeFrame(MakeMessage(ToObject(other))));
+        self->Hold(client, 10000);  // Until the bridge gives up.
+      },
+      AfterScript::kKeepOpen);
+  const std::string dir = TempDir("no-answer");
+  std::ostringstream said;
+  BridgeOptions options = TestOptions(amase.port());
+  options.answer_timeout = 0.5;
+  options.idle_timeout = 0.0;  // Only the answer timeout can end it.
+  options.log_path = dir + "/out/log.jsonl";
+  options.messages = &said;
+  BridgeSummary summary;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(RunBridge(config, options, &summary), 1);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  amase.Join();
+  EXPECT_EQ(summary.stop, BridgeStop::kNoAnswer) << summary.message;
+  EXPECT_NE(summary.message.find("sent no SessionStatus or vehicle state"), std::string::npos)
+      << summary.message;
+  EXPECT_GE(seconds, 0.5);
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_FALSE(summary.connected);
+  EXPECT_EQ(summary.ignored, 1);
+  EXPECT_EQ(summary.frames.garbage, 1);
+  EXPECT_NE(said.str().find("TCP connection to 127.0.0.1:"), std::string::npos) << said.str();
+  EXPECT_EQ(said.str().find("connected to AMASE"), std::string::npos) << said.str();
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  std::filesystem::remove_all(dir);
+}
+
+// "connected" comes with AMASE's first SessionStatus, not with the TCP accept.
+TEST(AmaseBridgeConnection, ConnectedOnlyOnceAmaseAnswers) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) {
+    self->Hold(client, 300);
+    self->Send(client, SessionFrame(SimulationStatusType::kRunning, 0));
+    self->Hold(client, 300);
+    for (int k = 0; k < 3; ++k)
+      self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
   });
-  BridgeOptions options = TestOptions(listener->port());
+  std::ostringstream said;
+  BridgeOptions options = TestOptions(amase.port());
+  options.duration = 1.0;
+  options.messages = &said;
+  BridgeSummary summary;
+  EXPECT_EQ(RunBridge(config, options, &summary), 0) << summary.message;
+  amase.Join();
+  EXPECT_TRUE(summary.connected);
+  const std::string text = said.str();
+  const size_t open = text.find("TCP connection to");
+  const size_t connected = text.find("connected to AMASE at 127.0.0.1:");
+  const size_t running = text.find("AMASE session running");
+  ASSERT_NE(open, std::string::npos) << text;
+  ASSERT_NE(connected, std::string::npos) << text;
+  EXPECT_LT(open, connected);
+  EXPECT_LT(connected, running) << text;
+}
+
+// --wait: the bridge starts first; AMASE comes up 1.5 s later on the port.
+TEST(AmaseBridgeConnection, WaitRetriesUntilAmaseIsUp) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  const int port = FreePort();
+  std::unique_ptr<TestAmase> amase;
+  std::thread starter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    amase = std::make_unique<TestAmase>(port);
+    amase->Start([&](TestAmase* self, TcpStream* client) {
+      for (int k = 0; k < 3; ++k)
+        self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+    });
+  });
+  std::ostringstream said;
+  BridgeOptions options = TestOptions(port);
+  options.wait = 20.0;
+  options.duration = 1.0;
+  options.messages = &said;
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  starter.join();
+  ASSERT_NE(amase, nullptr);
+  amase->Join();
+  EXPECT_EQ(status, 0) << summary.message;
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
+  EXPECT_TRUE(summary.connected);
+  EXPECT_NE(said.str().find("waiting up to 20.00 s for AMASE at 127.0.0.1:"), std::string::npos)
+      << said.str();
+}
+
+TEST(AmaseBridgeConnection, WaitGivesUpWithExitOne) {
+  const sim::SimulationConfig config = LoadConvoy();
+  BridgeOptions options = TestOptions(FreePort());
+  options.wait = 1.0;
+  BridgeSummary summary;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(RunBridge(config, options, &summary), 1);
+  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  EXPECT_EQ(summary.stop, BridgeStop::kConnectFailed);
+  EXPECT_NE(summary.message.find("retried for 1.00 s"), std::string::npos) << summary.message;
+}
+
+TEST(AmaseBridgeConnection, InterruptIsExit130) {
+  const sim::SimulationConfig config = LoadConvoy();
+  std::atomic<bool> stop{false};
+  TestAmase amase;
+  amase.Start(
+      [&](TestAmase* self, TcpStream* client) {
+        self->Send(client, SessionFrame(SimulationStatusType::kRunning, 0));
+        self->Hold(client, 300);
+        stop.store(true);
+        self->Hold(client, 10000);
+      },
+      AfterScript::kKeepOpen);
+  BridgeOptions options = TestOptions(amase.port());
   options.stop = &stop;
   BridgeSummary summary;
-  EXPECT_EQ(RunBridge(config, options, &summary), 0);
-  interrupter.join();
+  EXPECT_EQ(RunBridge(config, options, &summary), 130);
+  amase.Join();
   EXPECT_EQ(summary.stop, BridgeStop::kInterrupted);
 }
 
-TEST(AmaseBridgeConnection, MaxTicks) {
+// AMASE killed mid-run: the ticks so far are logged, the status is 1.
+TEST(AmaseBridgeConnection, ClosingBeforeTheEndIsExitOne) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) {
+    for (int k = 0; k < 4; ++k)
+      self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+  });
+  const std::string dir = TempDir("early-close");
+  BridgeOptions options = TestOptions(amase.port());
+  options.duration = 60.0;
+  options.log_path = dir + "/log.jsonl";
+  BridgeSummary summary;
+  EXPECT_EQ(RunBridge(config, options, &summary), 1);
+  amase.Join();
+  EXPECT_EQ(summary.stop, BridgeStop::kConnectionClosed);
+  EXPECT_EQ(summary.ticks, 4);
+  EXPECT_NE(summary.message.find("AMASE closed the connection at t = 1.50 s, before the "
+                                 "scenario's end at 60.00 s"),
+            std::string::npos)
+      << summary.message;
+  std::ifstream log(options.log_path);
+  int lines = 0;
+  for (std::string line; std::getline(log, line);) ++lines;
+  EXPECT_EQ(lines, 4);
+  std::filesystem::remove_all(dir);
+}
+
+// Headless AMASE exits at its scenario duration without a Stopped status:
+// the connection closing within kEndTolerance of the duration is a normal
+// end; so is AMASE's time reaching it while the connection stays open.
+TEST(AmaseBridgeConnection, ReachingTheDurationIsExitZero) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  for (const bool stays_open : {false, true}) {
+    TestAmase amase;
+    amase.Start(
+        [&](TestAmase* self, TcpStream* client) {
+          // Closed: the last state at 4.5 s of 5; open: states up to 5 s.
+          for (int k = 0; k <= (stays_open ? 10 : 9); ++k)
+            self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+          if (stays_open) self->Hold(client, 10000);
+        },
+        stays_open ? AfterScript::kKeepOpen : AfterScript::kHalfClose);
+    BridgeOptions options = TestOptions(amase.port());
+    options.duration = 5.0;
+    BridgeSummary summary;
+    EXPECT_EQ(RunBridge(config, options, &summary), 0) << stays_open << ": " << summary.message;
+    amase.Join();
+    EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << stays_open << ": " << summary.message;
+    EXPECT_EQ(summary.ticks, 10) << stays_open;  // 0, 0.5, ..., 4.5 s
+    EXPECT_NE(summary.message.find("the scenario's end was reached"), std::string::npos)
+        << summary.message;
+  }
+}
+
+// A Stopped status at the duration (a GUI AMASE) is the scenario's end too.
+TEST(AmaseBridge, StoppedAtTheDurationIsTheScenarioEnd) {
+  const sim::SimulationConfig config = LoadConvoy();
+  BridgeOptions options;
+  options.duration = 3.0;
+  Bridge bridge(config, options);
+  std::vector<Message> commands;
+  bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 0)), &commands);
+  bridge.Handle(Decode(StateFrame(GeoFrame{}, 1, true, InitialPositions(config).at("v2"), 0)),
+                &commands);
+  bridge.Handle(Decode(SessionFrame(SimulationStatusType::kStopped, 2500)), &commands);
+  EXPECT_EQ(bridge.stop(), BridgeStop::kScenarioEnd) << bridge.summary().message;
+  EXPECT_EQ(bridge.summary().ExitStatus(), 0);
+}
+
+TEST(AmaseBridgeConnection, MaxTicksIsExitZero) {
   const sim::SimulationConfig config = LoadConvoy();
   const std::map<std::string, Vec2> at = InitialPositions(config);
   TestAmase amase;
@@ -667,6 +830,148 @@ TEST(AmaseBridgeConnection, MaxTicks) {
   amase.Join();
   EXPECT_EQ(summary.stop, BridgeStop::kMaxTicks);
   EXPECT_EQ(summary.ticks, 3);
+}
+
+// --- (e) Another scenario in AMASE -------------------------------------------------
+
+// One instant of the convoy as the export places it, with `change` applied
+// to vehicle `id`'s frame (its position moved by `offset`, its kind
+// swapped), then a later SessionStatus that completes the instant.
+std::vector<Message> ConvoyInstant(const sim::SimulationConfig& config, int64_t time_ms,
+                                   const std::string& changed, Vec2 offset, bool swap_kind) {
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  Bridge ids(config, BridgeOptions{});
+  std::vector<Message> messages = {Decode(SessionFrame(SimulationStatusType::kRunning, time_ms))};
+  for (const sim::VehicleSpec& v : config.vehicles) {
+    const bool change = v.id == changed;
+    const bool air = change && swap_kind ? !v.controlled : v.controlled;
+    messages.push_back(Decode(StateFrame(GeoFrame{}, ids.AmaseId(v.id), air,
+                                         at.at(v.id) + (change ? offset : Vec2{0, 0}), time_ms)));
+  }
+  return messages;
+}
+
+BridgeSummary Feed(const sim::SimulationConfig& config, const BridgeOptions& options,
+                   const std::vector<Message>& messages, std::vector<Message>* commands) {
+  Bridge bridge(config, options);
+  for (const Message& m : messages) bridge.Handle(m, commands);
+  bridge.Finish();
+  return bridge.summary();
+}
+
+TEST(AmaseBridgeMismatch, TheExportedScenarioPasses) {
+  const sim::SimulationConfig config = LoadConvoy();
+  std::vector<Message> messages = ConvoyInstant(config, 0, "v2", {100, 0}, false);
+  messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 500)));
+  std::vector<Message> commands;
+  const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+  EXPECT_TRUE(summary.mismatches.empty()) << summary.mismatches[0];
+  EXPECT_EQ(summary.ticks, 2);       // 0 and, at the end of the stream, 0.5 s
+  EXPECT_EQ(commands.size(), 4u);    // one per controlled vehicle
+}
+
+TEST(AmaseBridgeMismatch, FarPositionsOtherKindsAndUnknownIdsStopBeforeAnyCommand) {
+  const sim::SimulationConfig config = LoadConvoy();
+  struct Case {
+    std::string vehicle;
+    Vec2 offset;
+    bool swap_kind;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"v2", {400, 0}, false, "AMASE vehicle 1 (v2) is first reported at t = 0.00 s"},
+      {"v5", {0, -2000}, false, "AMASE vehicle 6 (v5) is first reported"},
+      {"v3", {0, 0}, true, "AMASE vehicle 2 (v3) is reported as an entity (EntityState)"},
+      {"v1", {0, 0}, true, "AMASE vehicle 5 (v1) is reported as an air vehicle"},
+  };
+  for (const Case& c : cases) {
+    std::vector<Message> messages = ConvoyInstant(config, 0, c.vehicle, c.offset, c.swap_kind);
+    messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 500)));
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch) << c.vehicle;
+    EXPECT_EQ(summary.ExitStatus(), 3);
+    EXPECT_EQ(summary.ticks, 0) << c.vehicle;
+    EXPECT_TRUE(commands.empty()) << c.vehicle;
+    EXPECT_NE(summary.message.find(c.expected), std::string::npos) << summary.message;
+  }
+  // The tolerance grows with what a vehicle can have flown since t = 0:
+  // 400 m off at t = 0 is another scenario, at t = 10 s it is not.
+  std::vector<Message> later = ConvoyInstant(config, 10000, "v2", {400, 0}, false);
+  later.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 10500)));
+  std::vector<Message> commands;
+  EXPECT_TRUE(Feed(config, BridgeOptions{}, later, &commands).mismatches.empty());
+}
+
+// A vehicle the export does not have, appearing mid-run, stops the run at
+// the end of its instant.
+TEST(AmaseBridgeMismatch, AnUnknownVehicleMidRunStops) {
+  const sim::SimulationConfig config = LoadConvoy();
+  std::vector<Message> messages;
+  for (int k = 0; k < 4; ++k) {
+    const std::vector<Message> instant = ConvoyInstant(config, 500 * k, "", {}, false);
+    messages.insert(messages.end(), instant.begin(), instant.end());
+  }
+  messages.push_back(Decode(StateFrame(GeoFrame{}, 9, false, {0, 0}, 1500)));
+  messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 2000)));
+  std::vector<Message> commands;
+  const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+  EXPECT_EQ(summary.ticks, 3);  // 0, 0.5, 1; the 1.5 s tick would have come with 2 s.
+  EXPECT_NE(summary.message.find("stopped at t = 1.50 s"), std::string::npos) << summary.message;
+  EXPECT_NE(summary.message.find("vehicle 9"), std::string::npos) << summary.message;
+}
+
+// --- (f) Untrusted input ------------------------------------------------------------
+
+// Garbage, malformed, oversized, checksum-damaged and undecodable frames
+// between good ones, and good frames carrying out-of-range values: each is
+// counted by kind and skipped, and the run goes on as if they were not there.
+TEST(AmaseBridgeUntrusted, BadFramesAndValuesAreCountedAndSkipped) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  const std::string good = StateFrame(GeoFrame{}, 1, true, at.at("v2"), 0);
+  std::string checksum = good;
+  checksum[checksum.size() - 10] = checksum[checksum.size() - 10] == '1' ? '2' : '1';
+  const std::string body = "afrl.cmasi.AirVehicleState$lmcp|afrl.cmasi.AirVehicleState||0|0$LMCP";
+  const std::string undecodable = "+=+=+=+=" + std::to_string(body.size()) + "#@#@#@#@" + body +
+                                  "!%!%!%!%" + std::to_string(lmcp::ByteSum(body)) + "?^?^?^?^";
+  AirVehicleState nan_state;
+  nan_state.id = 1;
+  nan_state.location = Location3D{};
+  nan_state.location->latitude = std::nan("");
+  nan_state.time = 700;
+  const std::string bad_value = EncodeFrame(MakeMessage(ToObject(nan_state)));
+  const std::string negative_time = SessionFrame(SimulationStatusType::kRunning, -5000);
+  const std::string far_future = SessionFrame(SimulationStatusType::kRunning, 1000000000000);
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) {
+    std::string bytes = "not lmcp at all" + good;
+    bytes += "+=+=+=+=12x#@#@#@#@";                                      // bad size
+    bytes += "+=+=+=+=2000000#@#@#@#@" + std::string(3000, 'A');          // oversized
+    bytes += checksum + undecodable + bad_value + negative_time + far_future;
+    for (int k = 1; k <= 6; ++k) bytes += StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k);
+    bytes += good.substr(0, 25);                                         // truncated at the end
+    self->SendInPieces(client, bytes, 3);
+  });
+  BridgeOptions options = TestOptions(amase.port());
+  options.max_frame_size = 4096;
+  options.duration = 4.0;
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  amase.Join();
+  EXPECT_EQ(status, 0) << summary.message;
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
+  EXPECT_EQ(summary.frames.garbage, 1);
+  EXPECT_EQ(summary.frames.bad_frames, 1);
+  EXPECT_EQ(summary.frames.oversized, 1);
+  EXPECT_EQ(summary.frames.checksum, 1);
+  EXPECT_EQ(summary.frames.undecodable, 1);
+  EXPECT_EQ(summary.frames.truncated, 1);
+  EXPECT_EQ(summary.invalid, 3);  // NaN latitude, negative time, time 1e9 s
+  EXPECT_EQ(summary.states, 7);   // t = 0 .. 3 s
+  EXPECT_EQ(summary.ticks, 7);
+  EXPECT_TRUE(summary.mismatches.empty());
 }
 
 // --- (d) The command line --------------------------------------------------------------
@@ -689,10 +994,22 @@ TEST(AmaseRunCommand, BadInputIsExitTwo) {
   EXPECT_EQ(RunMtmr("amase run " + kConvoy + " --no-log --command fly"), 2);
 }
 
-TEST(AmaseRunCommand, NoAmaseIsExitOne) {
-  EXPECT_EQ(RunMtmr("amase run " + kConvoy + " --no-log --connect 127.0.0.1:" +
+TEST(AmaseRunCommand, BadBridgeOptionsAreExitTwo) {
+  for (const char* bad : {"--wait -1", "--duration 0", "--answer-timeout 0",
+                          "--mismatch-distance -3", "--max-frame 10"}) {
+    EXPECT_EQ(RunMtmr("amase run " + kConvoy + " --no-log " + bad), 2) << bad;
+  }
+}
+
+// A failed connect leaves nothing in --out: not even the directory.
+TEST(AmaseRunCommand, NoAmaseIsExitOneAndLeavesNothing) {
+  const std::string dir = TempDir("cli-no-amase");
+  const std::string out = dir + "/run";
+  EXPECT_EQ(RunMtmr("amase run " + kConvoy + " --out " + out + " --connect 127.0.0.1:" +
                     std::to_string(FreePort())),
             1);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

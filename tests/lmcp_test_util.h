@@ -113,9 +113,15 @@ class LoopbackServer {
   }
 
   // Sends bytes, then reads whatever the client sent meanwhile.
+  // Once the client has gone (it may stop reading and close at any time),
+  // sending does nothing.
   void Send(TcpStream* client, std::string_view bytes) {
+    if (client_closed_) return;
     Error e;
-    if (!client->SendAll(bytes, &e)) Fail("send: " + e.message);
+    if (!client->SendAll(bytes, &e)) {
+      client_closed_ = true;  // The client closed (EPIPE, ECONNRESET).
+      return;
+    }
     Drain(client, 0);
   }
 
@@ -169,7 +175,9 @@ class LoopbackServer {
     std::string bytes;
     bool closed = false;
     if (!client->Receive(timeout_ms, &bytes, &closed, &e)) {
-      Fail("receive: " + e.message);
+      // A client that closes with our bytes unread resets the connection.
+      if (e.message.find("reset") == std::string::npos) Fail("receive: " + e.message);
+      client_closed_ = true;
       return false;
     }
     client_closed_ = closed;
