@@ -1,6 +1,11 @@
 #!/bin/sh
-# Fuzzes the scenario loader + checkers (fuzz_check) and the numeric stage
-# (fuzz_realize) with libFuzzer under ASan+UBSan, each for a bounded time.
+# Fuzzes the scenario loader + checkers (fuzz_check), the numeric stage
+# (fuzz_realize) and the OpenAMASE bridge's socket input, the LMCP frame
+# reader and decoder (fuzz_lmcp), with libFuzzer under ASan+UBSan, each for a
+# bounded time.  fuzz_lmcp's seeds are fuzz/corpus/lmcp (frames our encoder
+# wrote) and, when ../shared/lmcp is there, the recorded OpenAMASE traffic cut
+# into 4000-byte pieces (in $BUILD/seeds/lmcp; the capture is not copied into
+# the repository).
 # Fails on any finding; the crashing input is left in build-fuzz/artifacts/
 # (add it to fuzz/corpus/<target>/ as a regression input, docs/robustness.md).
 #
@@ -25,23 +30,36 @@ run cmake -S . -B "$BUILD" -G Ninja \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   -DMTMR_FUZZ=ON -DMTMR_BUILD_TESTS=OFF -DMTMR_BUILD_BENCHMARKS=OFF
-run ninja -C "$BUILD" -j"$JOBS" fuzz_check fuzz_realize
+run ninja -C "$BUILD" -j"$JOBS" fuzz_check fuzz_realize fuzz_lmcp
+
+# Seeds from the recorded OpenAMASE traffic (reference data, read in place).
+SHARED_LMCP=../shared/lmcp
+rm -rf "$BUILD/seeds/lmcp"
+mkdir -p "$BUILD/seeds/lmcp"
+if [ -f "$SHARED_LMCP/amase-TeamSearches-20s.bin" ]; then
+  split -b 4000 "$SHARED_LMCP/amase-TeamSearches-20s.bin" "$BUILD/seeds/lmcp/capture-"
+  [ -f "$SHARED_LMCP/mission-command-vehicle1.bin" ] &&
+    cp "$SHARED_LMCP/mission-command-vehicle1.bin" "$BUILD/seeds/lmcp/"
+  echo "+ seeds for lmcp from $SHARED_LMCP: $(ls "$BUILD/seeds/lmcp" | wc -l) files"
+fi
 
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 echo "+ UBSAN_OPTIONS=$UBSAN_OPTIONS ASAN_OPTIONS=$ASAN_OPTIONS"
 status=0
-for target in check realize; do
+for target in check realize lmcp; do
   work="$BUILD/corpus/$target"
   artifacts="$BUILD/artifacts/$target"
   # Findings of an earlier run were reported then; start clean.
   run rm -rf "$artifacts"
   run mkdir -p "$work" "$artifacts"
-  echo "== fuzzing $target for $SECONDS_PER_TARGET s (seeds: fuzz/corpus/$target, new inputs: $work)"
+  seeds="fuzz/corpus/$target"
+  [ -d "$BUILD/seeds/$target" ] && seeds="$seeds $BUILD/seeds/$target"
+  echo "== fuzzing $target for $SECONDS_PER_TARGET s (seeds: $seeds, new inputs: $work)"
   # The fuzzer's own status is lost in the pipe; a finding leaves an artifact.
   run "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" \
     -rss_limit_mb=2048 -timeout=20 -max_len=8192 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$target" \
+    -artifact_prefix="$artifacts/" "$work" $seeds \
     2>&1 | tee "$BUILD/fuzz-$target.log" || true
   if [ -n "$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
       -o -name 'oom-*' -o -name 'slow-unit-*' \) -print)" ]; then

@@ -90,15 +90,17 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
     // Look for a frame start, skipping anything else.  In a run of "+="
     // pairs the frame starts at the last marker (SIZE starts with a digit).
     size_t marker = pending.find(kFrameStart);
+    bool another_pair_may_follow = false;
     if (marker != std::string_view::npos) {
       constexpr std::string_view kPair = "+=";
       while (pending.substr(marker + kFrameStart.size(), kPair.size()) == kPair) {
         marker += kPair.size();
       }
       const std::string_view after = pending.substr(marker + kFrameStart.size());
-      if (!after.empty() && after.size() < kPair.size() && kPair.substr(0, after.size()) == after) {
-        return Step::kNeedMore;  // Perhaps another pair; wait and see.
-      }
+      // Perhaps another pair follows: skip what is before the marker (it is
+      // not a frame start either way), then wait and see.
+      another_pair_may_follow = !after.empty() && after.size() < kPair.size() &&
+                                kPair.substr(0, after.size()) == after;
     }
     if (marker != 0) {
       // Keep a tail that may be the beginning of a marker.
@@ -121,6 +123,7 @@ FrameReader::Step FrameReader::Parse(ReadResult* result) {
       if (marker == std::string_view::npos) return Step::kNeedMore;
       pending = Pending();
     }
+    if (another_pair_may_follow) return Step::kNeedMore;
     resyncing_ = false;
     const uint64_t frame_offset = consumed_;
     // A bad frame: report it and resume the search one byte further on.
