@@ -547,9 +547,9 @@ struct Bridge::Impl {
       const double reach = options.mismatch_distance + reach_speed * now;
       if (distance > reach) {
         Mismatch(who + " is first reported at t = " + FormatSeconds(now) + " s at " +
-                 FormatPoint(position) + ", " + FormatMetres(distance) +
+                 FormatPoint(position) + " m, " + FormatMetres(distance) +
                  " AMASE m from where the export puts it, " + FormatPoint(expected.position) +
-                 " (at most " + FormatMetres(options.mismatch_distance) + " m + " +
+                 " m (allowed: " + FormatMetres(options.mismatch_distance) + " m + " +
                  FormatMetres(reach_speed) + " m/s x " + FormatSeconds(now) + " s)");
         return Ignore();
       }

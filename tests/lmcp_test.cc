@@ -558,6 +558,27 @@ TEST(LmcpBadInput, GarbageBeforeAFrame) {
   EXPECT_EQ(Times(slow), (std::vector<int64_t>{1, 2}));
 }
 
+// A long run of "+=" pairs, arriving in pieces that each end in half a pair,
+// is skipped as it comes rather than buffered (it was kept whole before).
+TEST(LmcpBadInput, RunsOfMarkerPairsAreNotBuffered) {
+  FrameReader reader("test");
+  ReadResult result;
+  size_t most = 0;
+  for (int i = 0; i < 20000; ++i) {
+    reader.Feed(i == 0 ? "+" : "=+");  // The stream always ends in "+".
+    while (reader.Next(&result)) {
+    }
+    most = std::max(most, reader.buffered());
+  }
+  EXPECT_LE(most, 16u);
+  reader.Feed("=" + SessionFrame(7).substr(kFrameStart.size()));
+  std::vector<int64_t> times;
+  while (reader.Next(&result)) {
+    if (result.ok()) times.push_back(As<SessionStatus>(result.message->object)->scenario_time);
+  }
+  EXPECT_EQ(times, std::vector<int64_t>{7});
+}
+
 // Each failed result says what kind of bad input it covers.
 TEST(LmcpBadInput, ErrorsHaveKinds) {
   auto kinds_of = [](const std::string& bytes, size_t limit = FrameReader::kDefaultMaxBodySize) {
