@@ -172,7 +172,7 @@ void ExpectError(const std::string& text, const std::string& expected) {
 
 TEST(SimulationTest, BadConfigIsLocated) {
   const std::string head = "simulation: {area: {min: [0, 0], max: [10, 10]}}\n";
-  ExpectError("", "bad.yaml:1:1: the simulation file is empty");
+  ExpectError("", "bad.yaml: file is empty");
   ExpectError("simulation: [\n", "bad.yaml:");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], speed: fast}\n",
               "bad.yaml:3:36: speed of vehicle v2 must be a number");
@@ -182,12 +182,17 @@ TEST(SimulationTest, BadConfigIsLocated) {
                      "tasks:\n  - {id: e, type: centroid, at: v9, tolerance: 1}\n",
               "bad.yaml:5:33: at of task e: no vehicle 'v9'");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1], colour: red, wings: 2}\n",
-              "bad.yaml:3:42: unknown key 'wings'");
+              "bad.yaml:3:42: vehicle: unknown key 'wings'");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
                      "obstacles:\n  - {id: o, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n",
               "bad.yaml:5:22: obstacle o: outer boundary is not simple");
   ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\nmonitoring: {targets: [v2]}\n",
               "bad.yaml:4:24: monitoring target: vehicle 'v2' is controlled");
+  ExpectError(head + "vehicles:\n  - {id: \"v 2\", start: [1, 1]}\n",
+              "bad.yaml:3:10: vehicle id 'v 2' is not a valid id");
+  ExpectError(head + "vehicles:\n  - {id: v2, start: [1, 1]}\n"
+                     "tasks:\n  - {id: \"e/1\", type: centroid, at: [1, 1], tolerance: 1}\n",
+              "bad.yaml:5:10: task id 'e/1' is not a valid id");
   ExpectError(head + "controller: {goal_speed_fraction: 1.5}\n",
               "goal_speed_fraction must be at most 1");
   Error error;
