@@ -929,7 +929,8 @@ class Session {
       }
       results.clear();
       if (!amase->Poll(100, &results, &error)) {
-        if (!bridge_.answered()) return NotAnswered("dropped the connection (" + error.message + ")");
+        if (!bridge_.answered())
+          return NotAnswered("dropped the connection (" + error.message + ")");
         Closed("the connection to AMASE dropped (" + error.message + ")");
         return Outcome::kDone;
       }

@@ -121,7 +121,9 @@ void AddAmaseRun(CLI::App& app, int* status) {
       ->required();
   command->add_option("--connect", arguments->connect, "AMASE's LMCP server, HOST:PORT")
       ->capture_default_str();
-  command->add_option("--out", arguments->out, "output directory for log.jsonl (created at the first tick)")
+  command
+      ->add_option("--out", arguments->out,
+                   "output directory for log.jsonl (created at the first tick)")
       ->capture_default_str();
   command->add_flag("--no-log", arguments->no_log, "do not write log.jsonl");
   AddAmaseCommonOptions(command, &arguments->common);

@@ -72,7 +72,8 @@ void FrameReader::Consume(size_t bytes) {
   consumed_ += bytes;
 }
 
-void FrameReader::MakeError(ReadError kind, uint64_t offset, size_t size, const std::string& message,
+void FrameReader::MakeError(ReadError kind, uint64_t offset, size_t size,
+                            const std::string& message,
                             ReadResult* result) const {
   *result = ReadResult();
   result->kind = kind;
