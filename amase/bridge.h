@@ -20,6 +20,12 @@
 // later time arrives (AMASE sends each instant's SessionStatus and states
 // together, so a tick sees one consistent instant whatever the TCP chunking).
 //
+// Trust (docs/amase.md "What the bridge guarantees"): "connected" only once
+// AMASE answered; the run ends normally at options.duration; states that
+// show another scenario stop it before any command; bad frames and
+// out-of-range values are counted and skipped; the log appears at the first
+// tick and records every command sent.
+//
 //   Error error;
 //   auto config = sim::LoadSimulationConfig("data/scenarios/convoy.yaml", &error);
 //   BridgeOptions options;
