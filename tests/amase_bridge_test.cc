@@ -723,6 +723,61 @@ TEST(AmaseBridgeConnection, WaitGivesUpWithExitOne) {
   EXPECT_NE(summary.message.find("retried for 1.00 s"), std::string::npos) << summary.message;
 }
 
+// A peer that closes before answering is retried while --wait lasts: here
+// the first AMASE on the port hangs up at once, the second one answers.
+TEST(AmaseBridgeConnection, ClosedBeforeAnswerIsRetriedWhileWaiting) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  const int port = FreePort();
+  auto first = std::make_unique<TestAmase>(port);
+  first->Start([](TestAmase*, TcpStream*) {});
+  std::unique_ptr<TestAmase> second;
+  std::thread restarter([&] {
+    first->Join();
+    first.reset();  // Stops listening.
+    second = std::make_unique<TestAmase>(port);
+    second->Start([&](TestAmase* self, TcpStream* client) {
+      for (int k = 0; k < 3; ++k)
+        self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+    });
+  });
+  std::ostringstream said;
+  BridgeOptions options = TestOptions(port);
+  options.wait = 20.0;
+  options.duration = 1.0;
+  options.messages = &said;
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  restarter.join();
+  ASSERT_NE(second, nullptr);
+  second->Join();
+  EXPECT_EQ(status, 0) << summary.message << "\n" << said.str();
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd);
+  EXPECT_NE(said.str().find("closed the connection before AMASE answered; retrying"),
+            std::string::npos)
+      << said.str();
+}
+
+// AMASE silent after it answered: --idle-timeout ends the run with status 1.
+TEST(AmaseBridgeConnection, IdleAfterAnswerIsExitOne) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::map<std::string, Vec2> at = InitialPositions(config);
+  TestAmase amase;
+  amase.Start(
+      [&](TestAmase* self, TcpStream* client) {
+        self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 0));
+        self->Hold(client, 10000);
+      },
+      AfterScript::kKeepOpen);
+  BridgeOptions options = TestOptions(amase.port());
+  options.idle_timeout = 0.5;
+  BridgeSummary summary;
+  EXPECT_EQ(RunBridge(config, options, &summary), 1);
+  amase.Join();
+  EXPECT_EQ(summary.stop, BridgeStop::kIdleTimeout) << summary.message;
+  EXPECT_TRUE(summary.connected);
+}
+
 TEST(AmaseBridgeConnection, InterruptIsExit130) {
   const sim::SimulationConfig config = LoadConvoy();
   std::atomic<bool> stop{false};
