@@ -958,6 +958,32 @@ TEST(AmaseBridgeMismatch, FarPositionsOtherKindsAndUnknownIdsStopBeforeAnyComman
   EXPECT_TRUE(Feed(config, BridgeOptions{}, later, &commands).mismatches.empty());
 }
 
+// A GUI AMASE may send configurations: a label other than the file's id for
+// that number is another scenario; the file's own label is not.
+TEST(AmaseBridgeMismatch, ConfigurationLabelsAreChecked) {
+  const sim::SimulationConfig config = LoadConvoy();
+  for (const std::string label : {"v2", "UAV 1"}) {
+    lmcp::AirVehicleConfiguration air;
+    air.id = 1;
+    air.label = label;
+    std::vector<Message> messages = {MakeMessage(ToObject(air))};
+    const std::vector<Message> instant = ConvoyInstant(config, 0, "", {}, false);
+    messages.insert(messages.end(), instant.begin(), instant.end());
+    messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 500)));
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    if (label == "v2") {
+      EXPECT_TRUE(summary.mismatches.empty()) << summary.message;
+      EXPECT_FALSE(commands.empty());
+    } else {
+      EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+      EXPECT_NE(summary.message.find("is labelled 'UAV 1'"), std::string::npos)
+          << summary.message;
+      EXPECT_TRUE(commands.empty());
+    }
+  }
+}
+
 // A vehicle the export does not have, appearing mid-run, stops the run at
 // the end of its instant.
 TEST(AmaseBridgeMismatch, AnUnknownVehicleMidRunStops) {
