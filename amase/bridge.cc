@@ -317,6 +317,7 @@ struct Bridge::Impl {
     double heading = 0.0;
     double speed = 0.0;
     std::optional<Location3D> location;  // For the commanded altitude.
+    double time = 0.0;                   // AMASE time of the state.
   };
   // The rate limiter's memory of one controlled vehicle.
   struct LastCommand {
@@ -554,8 +555,14 @@ struct Bridge::Impl {
         return Ignore();
       }
       Say("AMASE vehicle " + std::to_string(state.id) + " is " + it->second);
+    } else {
+      // A jump farther than the vehicle can fly is not a position: skipped.
+      const double jump = Norm(position - v.position) * options.frame.scale;
+      if (jump > options.mismatch_distance + reach_speed * std::max(0.0, now - v.time))
+        return Invalid();
     }
     v.seen = true;
+    v.time = now;
     v.position = position;
     v.heading = HeadingFromAmase(state.heading);
     v.speed = state.groundspeed / options.frame.scale;

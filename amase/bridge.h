@@ -247,7 +247,9 @@ struct BridgeSummary {
   int ignored = 0;         // Messages of other types.
   // Decoded messages with values out of range (a non-finite or out-of-range
   // position, heading or speed; a negative time, or one more than 60 s past
-  // options.duration): counted and skipped.
+  // options.duration; a vehicle farther from its last state than
+  // options.mismatch_distance + MaxAmaseSpeed x the time between): counted
+  // and skipped.
   int invalid = 0;
   FrameCounts frames;      // Undecodable bytes on the stream, by kind.
   // What showed AMASE runs another scenario (unknown ids, other entity

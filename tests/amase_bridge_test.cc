@@ -1055,6 +1055,24 @@ TEST(AmaseBridgeUntrusted, BadFramesAndValuesAreCountedAndSkipped) {
   EXPECT_TRUE(summary.mismatches.empty());
 }
 
+// A vehicle that jumps farther than it can fly is not where AMASE says:
+// that state is skipped (invalid) and the next plausible one is used.
+TEST(AmaseBridgeUntrusted, ImpossibleJumpsAreSkipped) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const Vec2 start = InitialPositions(config).at("v2");
+  std::vector<Message> messages;
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 p = k == 2 ? start + Vec2{0, 50000} : start + Vec2{10.0 * k, 0};
+    messages.push_back(Decode(StateFrame(GeoFrame{}, 1, true, p, 500 * k)));
+  }
+  std::vector<Message> commands;
+  const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+  EXPECT_EQ(summary.invalid, 1);
+  EXPECT_EQ(summary.states, 3);
+  EXPECT_EQ(summary.ticks, 4);  // t = 0 .. 1.5 s; the 1 s tick plans with the 0.5 s state
+  EXPECT_TRUE(summary.mismatches.empty());
+}
+
 // --- (d) The command line --------------------------------------------------------------
 
 int RunMtmr(const std::string& arguments) {
