@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "lmcp/cmasi.h"
+#include "lmcp/schema.h"
 #include "lmcp/tcp.h"
 
 namespace mtmr {
@@ -98,7 +99,21 @@ Scenario SimulationScenario(const sim::SimulationConfig& config) {
 
 bool ExportSimulationScenario(const sim::SimulationConfig& config,
                               const AmaseExportOptions& options, AmaseExport* out, Error* error) {
-  return ExportAmaseScenario(SimulationScenario(config), options, out, error);
+  // What the world moves, moved by AMASE: the robots' models, headings and
+  // speeds; the targets' routes and appearance times (AmaseEntities order).
+  std::vector<AmaseMotion> motions;
+  for (bool controlled : {true, false})
+    for (const sim::VehicleSpec& v : config.vehicles) {
+      if (v.controlled != controlled) continue;
+      AmaseMotion motion;
+      motion.heading = v.heading;
+      motion.speed = v.speed;
+      if (controlled) motion.model = &v.model;
+      if (v.route) motion.route = &*v.route;
+      motion.appear_time = v.appear_time;
+      motions.push_back(motion);
+    }
+  return ExportAmaseScenario(SimulationScenario(config), motions, options, out, error);
 }
 
 bool ParseHostPort(const std::string& text, int default_port, std::string* host, int* port,
@@ -489,6 +504,26 @@ struct Bridge::Impl {
     return MakeMessage(ToObject(command));
   }
 
+  // VehicleActionCommand with a FlightDirectorAction: hold this heading
+  // and airspeed (AMASE's FlightDirector module) at the vehicle's altitude.
+  Message MakeFlightCommand(int64_t vehicle_id, int64_t command_id,
+                            const sim::FlightCommand& flight, const Observed& v) const {
+    Object action = Object::Make(lmcp::FindStructByName("FlightDirectorAction"));
+    action.SetReal("Speed", flight.speed * options.frame.scale);
+    action.SetInt("SpeedType", static_cast<int64_t>(SpeedType::kAirspeed));
+    action.SetReal("Heading", HeadingToAmase(flight.heading));
+    action.SetReal("Altitude", v.location ? v.location->altitude : options.altitude);
+    action.SetInt("AltitudeType", static_cast<int64_t>(v.location ? v.location->altitude_type
+                                                                  : AltitudeType::kMsl));
+    action.SetReal("ClimbRate", 0.0);
+    VehicleActionCommand command;
+    command.command_id = command_id;
+    command.vehicle_id = vehicle_id;
+    command.status = CommandStatusType::kApproved;
+    command.vehicle_action_list.push_back(std::move(action));
+    return MakeMessage(ToObject(command));
+  }
+
   bool ShouldSend(const LastCommand& last, Vec2 goal) const {
     if (!last.sent) return true;
     const double elapsed = now - last.time;
@@ -506,6 +541,8 @@ struct Bridge::Impl {
     if (summary.ticks == 1) Say("first tick at t = " + FormatSeconds(now) + " s");
     for (const std::string& event : record.events)
       Say("t = " + FormatSeconds(now) + " s: " + event);
+    held.Add(record);
+    if (!options.summary_path.empty()) WriteSummary();
     if (log.is_open() && log_ok) {
       log << sim::TickToJson(record) << '\n';
       log.flush();
@@ -520,6 +557,24 @@ struct Bridge::Impl {
         const Observed& v = observed[spec.id];
         if (goal == record.goals.end() || !v.seen) continue;  // AMASE does not know it.
         LastCommand& last = last_command[spec.id];
+        if (const auto flight = record.commands.find(spec.id); flight != record.commands.end()) {
+          // Orbit motion: the controller's heading and airspeed, every tick
+          // (the simulation's world flies them the same way).
+          SentCommand sent;
+          sent.tick = record.tick;
+          sent.time = now;
+          sent.vehicle = spec.id;
+          sent.amase_id = amase_id.at(spec.id);
+          sent.command_id = next_command_id++;
+          sent.goal = goal->second;
+          sent.message = MakeFlightCommand(sent.amase_id, sent.command_id, flight->second, v);
+          commands->push_back(sent.message);
+          summary.commands.push_back(std::move(sent));
+          last.sent = true;
+          last.time = now;
+          last.goal = goal->second;
+          continue;
+        }
         if (!ShouldSend(last, goal->second)) continue;
         last.sent = true;
         last.time = now;
@@ -545,9 +600,23 @@ struct Bridge::Impl {
     }
   }
 
+  // summary.json (sim::SummaryJson) of the ticks so far, rewritten after
+  // every tick through a temporary file, so it is whole whenever the run ends.
+  void WriteSummary() {
+    const std::string temporary = options.summary_path + ".tmp";
+    {
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      out << sim::SummaryJson(held.tasks());
+      if (!out) return FailLog("cannot write " + temporary);
+    }
+    if (std::rename(temporary.c_str(), options.summary_path.c_str()) != 0)
+      FailLog("cannot write " + options.summary_path);
+  }
+
   const sim::SimulationConfig& config;
   BridgeOptions options;
   sim::Controller controller;
+  sim::HeldCounter held;
   std::unique_ptr<sim::KinematicWorld> script;
   double script_time = 0.0;
   std::map<int64_t, std::string> by_amase_id;

@@ -125,6 +125,9 @@ struct BridgeOptions {
   // Where the JSON lines (one per tick, sim::TickToJson, as `mtmr simulate`'s
   // log.jsonl) go, written and flushed as the ticks happen.  "" = no log.
   std::string log_path;
+  // Where summary.json (sim::SummaryJson: each task's held fraction at
+  // AMASE's positions) goes, rewritten after every tick.  "" = none.
+  std::string summary_path;
   // Stop after this many ticks (for tests).  0 = no limit.  >= 0.
   int max_ticks = 0;
   // Stop when no message arrived for this many wall-clock seconds.  0 = wait

@@ -1,11 +1,13 @@
 #include "amase/export.h"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <utility>
 
 #include "lmcp/cmasi.h"
+#include "lmcp/schema.h"
 #include "lmcp/xml.h"
 
 namespace mtmr {
@@ -92,9 +94,37 @@ std::vector<KeyValuePair> Info(const AmaseEntity& entity) {
 }
 
 AirVehicleConfiguration RobotConfiguration(const AmaseEntity& entity,
-                                           const AmaseExportOptions& options) {
+                                           const AmaseExportOptions& options,
+                                           const AmaseMotion* motion) {
   const double speed = options.speed;
   AirVehicleConfiguration config;
+  if (motion != nullptr && motion->model != nullptr &&
+      motion->model->kind == sim::VehicleKind::kAmase) {
+    // The simulation's AMASE-true model, number for number: one bank limit
+    // for every profile, so the bank AMASE interpolates is always max_bank.
+    const sim::VehicleModel& m = *motion->model;
+    const float bank = static_cast<float>(m.max_bank * kDegrees);
+    config.id = entity.id;
+    config.entity_type = "mtmr robot";
+    config.label = entity.name;
+    config.nominal_speed = static_cast<float>(m.nominal_speed);
+    config.nominal_altitude = static_cast<float>(options.altitude);
+    config.nominal_altitude_type = AltitudeType::kMsl;
+    config.info = Info(entity);
+    config.minimum_speed = static_cast<float>(m.min_speed);
+    config.maximum_speed = static_cast<float>(m.max_speed);
+    config.nominal_flight_profile = Profile("Cruise", m.nominal_speed, 0, 0, bank, 0.006944f);
+    config.alternate_flight_profiles = {
+        Profile("Climb", m.nominal_speed, 5, 2.5f, bank, 0.020833f),
+        Profile("Descent", m.nominal_speed, -5, -2.5f, bank, 0.000278f),
+        Profile("Loiter", m.min_speed, 5, 0, bank, 0.004167f),
+        Profile("Dash", m.max_speed, -2, 0, bank, 0.009722f),
+    };
+    config.available_loiter_types = {LoiterType::kCircular, LoiterType::kRacetrack,
+                                     LoiterType::kFigureEight};
+    config.available_turn_types = {TurnType::kTurnShort, TurnType::kFlyOver};
+    return config;
+  }
   config.id = entity.id;
   config.entity_type = "mtmr robot";
   config.label = entity.name;
@@ -118,16 +148,25 @@ AirVehicleConfiguration RobotConfiguration(const AmaseEntity& entity,
   return config;
 }
 
-AirVehicleState RobotState(const AmaseEntity& entity, const AmaseExportOptions& options) {
+// Degrees clockwise from north in [0, 360).
+float AmaseHeading(double radians) {
+  double degrees = std::fmod(90.0 - radians * kDegrees, 360.0);
+  if (degrees < 0.0) degrees += 360.0;
+  return static_cast<float>(degrees);
+}
+
+AirVehicleState RobotState(const AmaseEntity& entity, const AmaseExportOptions& options,
+                           const AmaseMotion* motion) {
   AirVehicleState state;
+  const double speed = motion != nullptr && motion->speed > 0.0 ? motion->speed : options.speed;
   state.id = entity.id;
-  state.u = static_cast<float>(options.speed);
-  state.heading = 0.0f;  // North.
-  state.groundspeed = static_cast<float>(options.speed);
+  state.u = static_cast<float>(speed);
+  state.heading = motion != nullptr ? AmaseHeading(motion->heading) : 0.0f;  // Default north.
+  state.groundspeed = static_cast<float>(speed);
   state.location = At(options.frame, entity.position, options.altitude, AltitudeType::kMsl);
   state.energy_available = 100.0f;
   state.mode = NavigationMode::kWaypoint;
-  state.airspeed = static_cast<float>(options.speed);
+  state.airspeed = static_cast<float>(speed);
   return state;
 }
 
@@ -140,9 +179,14 @@ EntityConfiguration TargetConfiguration(const AmaseEntity& entity) {
   return config;
 }
 
-EntityState TargetState(const AmaseEntity& entity, const GeoFrame& frame) {
+EntityState TargetState(const AmaseEntity& entity, const GeoFrame& frame,
+                        const AmaseMotion* motion) {
   EntityState state;
   state.id = entity.id;
+  if (motion != nullptr) {
+    state.heading = AmaseHeading(motion->heading);
+    state.u = static_cast<float>(motion->speed);
+  }
   state.location = At(frame, entity.position, 0.0, AltitudeType::kAgl);
   state.energy_available = 100.0f;
   return state;
@@ -167,6 +211,36 @@ Object Zone(uint32_t type, int64_t zone_id, const std::string& label,
   }
   return zone;
 }
+
+// AMASE's entity path command (EntityPathFollower): the route at its
+// speed, once; the last waypoint has no successor.
+Object FollowPath(const AmaseEntity& entity, const sim::Route& route, const GeoFrame& frame) {
+  std::vector<Object> waypoints;
+  for (size_t i = 0; i < route.waypoints.size(); ++i) {
+    Object w = Object::Make(lmcp::FindStructByName("PathWaypoint"));
+    const GeoPoint g = frame.ToGeo(route.waypoints[i]);
+    w.SetReal("Latitude", g.latitude);
+    w.SetReal("Longitude", g.longitude);
+    w.SetReal("Altitude", 0.0);
+    w.SetInt("AltitudeType", static_cast<int64_t>(AltitudeType::kAgl));
+    w.SetInt("Number", static_cast<int64_t>(i + 1));
+    w.SetInt("NextWaypoint", i + 1 < route.waypoints.size() ? static_cast<int64_t>(i + 2) : 0);
+    w.SetReal("Speed", route.speed * frame.scale);
+    w.SetInt("PauseTime", 0);
+    waypoints.push_back(std::move(w));
+  }
+  Object command = Object::Make(lmcp::FindStructByName("FollowPathCommand"));
+  command.SetInt("CommandID", entity.id);
+  command.SetInt("VehicleID", entity.id);
+  command.SetInt("FirstWaypoint", 1);
+  command.SetObjects("WaypointList", std::move(waypoints));
+  command.SetInt("StartTime", 0);
+  command.SetInt("StopTime", 0);
+  command.SetInt("RepeatMode", 0);  // SinglePass.
+  return command;
+}
+
+std::string TimeAttribute(double seconds) { return "Time=\"" + Number(seconds) + "\" "; }
 
 bool Check(bool ok, const std::string& message, Error* error) {
   if (!ok) error->message = message;
@@ -217,6 +291,12 @@ std::vector<AmaseEntity> AmaseEntities(const Scenario& scenario) {
 
 bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& options,
                          AmaseExport* out, Error* error) {
+  return ExportAmaseScenario(scenario, {}, options, out, error);
+}
+
+bool ExportAmaseScenario(const Scenario& scenario, const std::vector<AmaseMotion>& motions,
+                         const AmaseExportOptions& options, AmaseExport* out, Error* error) {
+  assert(motions.empty() || motions.size() == scenario.robots.size() + scenario.targets.size());
   const GeoFrame& frame = options.frame;
   if (!Check(std::isfinite(frame.origin_latitude) && std::abs(frame.origin_latitude) <= 80.0,
              "--lat must be a latitude within [-80, 80] degrees", error) ||
@@ -279,18 +359,27 @@ bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& opt
   xml += "  </ScenarioData>\n";
   xml += "  <ScenarioEventList>\n";
   const std::string at_start = "Time=\"0\" ";
-  for (AmaseEntity& entity : result.entities) {
+  // Targets that appear later, written after everything at time 0 (AMASE
+  // reads its event list in time order).
+  std::vector<std::pair<double, size_t>> later;
+  for (size_t index = 0; index < result.entities.size(); ++index) {
+    AmaseEntity& entity = result.entities[index];
+    const AmaseMotion* motion = motions.empty() ? nullptr : &motions[index];
     if (!entity.position_given) {
       result.notes.push_back(std::string(entity.controlled ? "robot " : "target ") + entity.name +
                              " has no position; placed at " +
                              (scenario.workspace ? "the workspace centre" : "the origin"));
     }
     if (entity.controlled) {
-      AppendObjectXml(ToObject(RobotConfiguration(entity, options)), 4, at_start, &xml);
-      AppendObjectXml(ToObject(RobotState(entity, options)), 4, at_start, &xml);
+      AppendObjectXml(ToObject(RobotConfiguration(entity, options, motion)), 4, at_start, &xml);
+      AppendObjectXml(ToObject(RobotState(entity, options, motion)), 4, at_start, &xml);
+    } else if (motion != nullptr && motion->appear_time > 0.0) {
+      later.push_back({motion->appear_time, index});
     } else {
       AppendObjectXml(ToObject(TargetConfiguration(entity)), 4, at_start, &xml);
-      AppendObjectXml(ToObject(TargetState(entity, frame)), 4, at_start, &xml);
+      AppendObjectXml(ToObject(TargetState(entity, frame, motion)), 4, at_start, &xml);
+      if (motion != nullptr && motion->route != nullptr)
+        AppendObjectXml(FollowPath(entity, *motion->route, frame), 4, at_start, &xml);
     }
   }
   int64_t zone_id = 1;
@@ -307,6 +396,16 @@ bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& opt
     AppendObjectXml(Zone(kKeepInZoneType, zone_id++, "workspace",
                          {a, Vec2{b.x, a.y}, b, Vec2{a.x, b.y}}, frame),
                     4, at_start, &xml);
+  }
+  std::stable_sort(later.begin(), later.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [time, index] : later) {
+    const AmaseEntity& entity = result.entities[index];
+    const AmaseMotion& motion = motions[index];
+    const std::string at = TimeAttribute(time);
+    AppendObjectXml(ToObject(TargetConfiguration(entity)), 4, at, &xml);
+    AppendObjectXml(ToObject(TargetState(entity, frame, &motion)), 4, at, &xml);
+    if (motion.route != nullptr) AppendObjectXml(FollowPath(entity, *motion.route, frame), 4, at, &xml);
   }
   xml += "  </ScenarioEventList>\n";
   xml += "</AMASE>\n";

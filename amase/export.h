@@ -22,6 +22,7 @@
 
 #include "mtmr/error.h"
 #include "mtmr/scenario.h"
+#include "mtmr/simulation.h"
 #include "mtmr/vec2.h"
 
 namespace mtmr {
@@ -79,6 +80,32 @@ struct AmaseExport {
 // the scenario.  On bad options returns false with *error naming the option.
 bool ExportAmaseScenario(const Scenario& scenario, const AmaseExportOptions& options,
                          AmaseExport* out, Error* error);
+
+// What a simulation file adds to an entity of its scenario (in
+// AmaseEntities order): how it starts, flies or moves, and when it appears.
+struct AmaseMotion {
+  double heading = 0.0;  // Radians, counter-clockwise from +x (ours).
+  double speed = 0.0;    // m/s; robots: airspeed; targets: the route's.
+  const sim::VehicleModel* model = nullptr;  // Robots.
+  const sim::Route* route = nullptr;         // Targets with a route.
+  double appear_time = 0.0;                  // Targets: AMASE creates them then.
+};
+
+// ExportAmaseScenario plus what makes AMASE move what the simulation moves
+// (docs/amase.md, "1. Export the scenario"), `motions` one per entity of
+// AmaseEntities(scenario):
+//   * a robot keeps its heading and speed; with a VehicleKind::kAmase model
+//     its AirVehicleConfiguration carries the model's numbers explicitly
+//     (NominalSpeed, MinimumSpeed, MaximumSpeed, every FlightProfile's
+//     MaxBankAngle = max_bank), so AMASE flies exactly what `mtmr simulate`
+//     simulates; otherwise they derive from options.speed as before;
+//   * a target appears at its appear_time (its EntityConfiguration and
+//     EntityState are events at that time) with its heading and speed, and
+//     one with a route gets a FollowPathCommand (SinglePass; the last
+//     waypoint's NextWaypoint is 0 so the path ends there and cannot loop).
+// Asserts motions.size() == AmaseEntities(scenario).size().
+bool ExportAmaseScenario(const Scenario& scenario, const std::vector<AmaseMotion>& motions,
+                         const AmaseExportOptions& options, AmaseExport* out, Error* error);
 
 }  // namespace amase
 }  // namespace mtmr

@@ -43,9 +43,11 @@ bool IsSimulationFile(const std::string& path) {
 int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ostream& err) {
   Error error;
   std::optional<Scenario> scenario;
+  std::optional<sim::SimulationConfig> config;
   if (IsSimulationFile(arguments.file)) {
-    // Export the vehicles with the ids `mtmr amase run` gives them.
-    std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(arguments.file, &error);
+    // Export the vehicles with the ids `mtmr amase run` gives them, and what
+    // moves them (routes, models, headings, speeds).
+    config = sim::LoadSimulationConfig(arguments.file, &error);
     if (config) scenario = amase::SimulationScenario(*config);
   } else {
     scenario = LoadScenario(arguments.file, &error);
@@ -55,7 +57,8 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
     return 2;
   }
   amase::AmaseExport exported;
-  if (!amase::ExportAmaseScenario(*scenario, arguments.options, &exported, &error)) {
+  if (!(config ? amase::ExportSimulationScenario(*config, arguments.options, &exported, &error)
+               : amase::ExportAmaseScenario(*scenario, arguments.options, &exported, &error))) {
     err << "mtmr amase export: " << error.message << "\n";
     return 2;
   }

@@ -68,6 +68,7 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
       return 1;
     }
     options.log_path = (std::filesystem::path(arguments.out) / "log.jsonl").string();
+    options.summary_path = (std::filesystem::path(arguments.out) / "summary.json").string();
   }
   options.messages = &out;
   g_interrupted.store(false);

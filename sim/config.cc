@@ -175,8 +175,25 @@ class ConfigParser {
   void ReadController(const YAML::Node& node, ControllerOptions* options) {
     reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
-                              "goal_rate", "goal_speed_fraction"},
+                              "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
+                              "orbit_speed", "orbit_gain"},
                        "controller");
+    if (node["motion"].IsDefined()) {
+      const std::string motion = reader_.String(node["motion"], "motion");
+      if (motion == "goals") {
+        options->motion = Motion::kGoals;
+      } else if (motion == "orbit") {
+        options->motion = Motion::kOrbit;
+      } else {
+        reader_.Fail(node["motion"], "motion must be 'goals' or 'orbit', not '" + motion + "'");
+      }
+    }
+    if (node["orbit_radius"].IsDefined())
+      options->orbit_radius = reader_.Positive(node["orbit_radius"], "orbit_radius");
+    if (node["orbit_speed"].IsDefined())
+      options->orbit_speed = reader_.Positive(node["orbit_speed"], "orbit_speed");
+    if (node["orbit_gain"].IsDefined())
+      options->orbit_gain = reader_.Positive(node["orbit_gain"], "orbit_gain");
     auto fraction = [&](const char* key, double* value) {
       if (!node[key].IsDefined()) return;
       *value = reader_.Positive(node[key], key);
@@ -202,12 +219,34 @@ class ConfigParser {
   }
 
   VehicleModel ReadModel(const YAML::Node& node, VehicleModel model) {
-    reader_.ExpectKeys(node, {"max_speed", "min_speed", "max_turn_rate", "max_acceleration",
-                              "loiter_radius", "approach_gain"},
+    reader_.ExpectKeys(node, {"type", "max_speed", "min_speed", "max_turn_rate",
+                              "max_acceleration", "loiter_radius", "approach_gain",
+                              "nominal_speed", "max_bank"},
                        "vehicle model");
     auto positive = [&](const char* key, double* value) {
       if (node[key].IsDefined()) *value = reader_.Positive(node[key], key);
     };
+    if (node["type"].IsDefined()) {
+      const std::string type = reader_.String(node["type"], "type of the vehicle model");
+      if (type == "agile") {
+        model.kind = VehicleKind::kAgile;
+      } else if (type == "amase") {
+        model.kind = VehicleKind::kAmase;
+      } else {
+        reader_.Fail(node["type"], "vehicle model type must be 'agile' or 'amase', not '" + type + "'");
+      }
+    }
+    const bool amase = model.kind == VehicleKind::kAmase;
+    for (const char* key : {"max_turn_rate", "max_acceleration", "loiter_radius", "approach_gain"})
+      if (amase && node[key].IsDefined())
+        reader_.Fail(node[key], std::string(key) +
+                                    " is not a parameter of the amase model (AMASE's aircraft "
+                                    "turn at max_bank; see docs/simulation.md)");
+    for (const char* key : {"nominal_speed", "max_bank"})
+      if (!amase && node[key].IsDefined())
+        reader_.Fail(node[key], std::string(key) + " is a parameter of the amase model only");
+    positive("nominal_speed", &model.nominal_speed);
+    positive("max_bank", &model.max_bank);
     positive("max_speed", &model.max_speed);
     positive("min_speed", &model.min_speed);
     positive("max_turn_rate", &model.max_turn_rate);
@@ -249,7 +288,9 @@ class ConfigParser {
             reader_.Fail(v[key], what + ": '" + key + "' is for uncontrolled vehicles only");
         if (v["model"].IsDefined()) spec.model = ReadModel(v["model"], model);
         if (v["speed"].IsDefined()) spec.speed = reader_.NonNegative(v["speed"], "speed of " + what);
-        if (spec.speed == 0.0) spec.speed = spec.model.min_speed;
+        if (spec.speed == 0.0)
+          spec.speed = spec.model.kind == VehicleKind::kAmase ? spec.model.nominal_speed
+                                                              : spec.model.min_speed;
         if (spec.speed < spec.model.min_speed || spec.speed > spec.model.max_speed)
           reader_.Fail(v["speed"], what + ": speed must lie between min_speed and max_speed");
       } else {

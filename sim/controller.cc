@@ -16,6 +16,7 @@
 #include "mtmr/incremental.h"
 #include "mtmr/info.h"
 #include "mtmr/simulation.h"
+#include "sim/orbit.h"
 
 namespace mtmr {
 namespace sim {
@@ -199,6 +200,8 @@ Obstacle Inflate(const Obstacle& obstacle, double margin) {
 
 }  // namespace
 
+const char* MotionName(Motion motion) { return motion == Motion::kOrbit ? "orbit" : "goals"; }
+
 RealizeOptions ControllerOptions::DefaultRealizeOptions() {
   RealizeOptions options;
   options.symbolic_cross_check = false;
@@ -222,6 +225,9 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("goal_speed_fraction must lie in [0, 1]");
   if (!(reoffer_period > 0.0) || !std::isfinite(reoffer_period))
     return fail("reoffer_period must be positive");
+  for (double v : {orbit_radius, orbit_speed, orbit_gain})
+    if (!(v > 0.0) || !std::isfinite(v))
+      return fail("orbit_radius, orbit_speed and orbit_gain must be positive");
   std::string realize_error;
   if (!realize.IsValid(&realize_error)) return fail("realize: " + realize_error);
   return true;
@@ -236,7 +242,7 @@ bool operator==(const TickRecord& a, const TickRecord& b) {
   return a.tick == b.tick && a.time == b.time && a.tasks == b.tasks && a.events == b.events &&
          a.compatible == b.compatible && a.realize_status == b.realize_status &&
          a.violated == b.violated && a.reason == b.reason && a.goals_kept == b.goals_kept && a.goals_kept_by == b.goals_kept_by &&
-         a.goals == b.goals && a.observed == b.observed && a.holds == b.holds &&
+         a.goals == b.goals && a.commands == b.commands && a.observed == b.observed && a.holds == b.holds &&
          a.realize_solves == b.realize_solves;
 }
 
@@ -262,7 +268,7 @@ struct Controller::Impl {
   };
 
   explicit Impl(const SimulationConfig& c)
-      : config(c), map(Polygons(c.obstacles)) {
+      : config(c), map(Polygons(c.obstacles)), orbits(c) {
     for (const VehicleSpec& v : config.vehicles) {
       (v.controlled ? robots : targets).push_back(v.id);
     }
@@ -281,6 +287,11 @@ struct Controller::Impl {
     return -1;
   }
 
+  // Orbiting vehicles fly up to orbit_radius from their goals.
+  double OrbitMargin() const {
+    return config.controller.motion == Motion::kOrbit ? config.controller.orbit_radius : 0.0;
+  }
+
   // The task `held` becomes with `coalition`; ranges and tolerances scaled by
   // the plan fractions when `plan`.
   Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan) const {
@@ -291,7 +302,8 @@ struct Controller::Impl {
     for (int r : coalition) task.robots.push_back(robots[r]);
     if (held.type == TaskType::kMonitor) {
       task.target = held.target;
-      task.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0);
+      task.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0) -
+                   (plan ? OrbitMargin() : 0.0);
       task.line_of_sight = config.monitoring.line_of_sight;
       task.constraints.push_back({Instance{"G", {held.target}}, std::nullopt, {}});
       task.constraints.push_back({Instance{"R", {task.robots[0], held.target}}, std::nullopt, {}});
@@ -303,7 +315,8 @@ struct Controller::Impl {
           {Instance{"C" + std::to_string(task.robots.size()), task.robots}, std::nullopt, {}});
     } else {
       task.between = held.spec->between;
-      task.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0);
+      task.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0) -
+                   (plan ? OrbitMargin() : 0.0);
       task.line_of_sight = held.spec->line_of_sight;
       task.constraints.push_back(
           {Instance{"M", {task.between[0], task.between[1], task.robots[0]}}, std::nullopt, {}});
@@ -323,6 +336,19 @@ struct Controller::Impl {
         Robot r;
         r.id = v.id;
         r.start = e ? e->position : v.start;
+        // Orbiting vehicles are planned from their orbit centres (the last
+        // goals), not from where they are on the orbit.
+        if (config.controller.motion == Motion::kOrbit) {
+          if (goals.count(v.id)) {
+            r.start = goals.at(v.id);
+          } else if (e != nullptr) {
+            // First tick: the centre of the counter-clockwise orbit the
+            // vehicle is on if its heading is tangent to it.
+            const double radius = config.controller.orbit_radius;
+            r.start = e->position +
+                      Vec2{-radius * std::sin(e->heading), radius * std::cos(e->heading)};
+          }
+        }
         r.radius = v.radius;
         s.robots.push_back(r);
       } else if (e != nullptr) {
@@ -566,6 +592,8 @@ struct Controller::Impl {
   }
 
   std::map<std::string, Vec2> offsets;  // goal pacing
+  OrbitPlanner orbits;
+  std::map<std::string, FlightCommand> commands;
   bool last_failed = false;
   const SimulationConfig& config;
   geometry::ObstacleMap map;
@@ -593,6 +621,9 @@ Controller::Controller(Controller&&) noexcept = default;
 Controller& Controller::operator=(Controller&&) noexcept = default;
 
 const std::map<std::string, Vec2>& Controller::goals() const { return impl_->goals; }
+const std::map<std::string, FlightCommand>& Controller::commands() const {
+  return impl_->commands;
+}
 const Scenario& Controller::scenario() const { return impl_->scenario; }
 
 const TickRecord& Controller::Step(const WorldState& observed) {
@@ -668,6 +699,9 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     }
   }
   record.goals = m.goals;
+  if (m.config.controller.motion == Motion::kOrbit)
+    m.commands = m.orbits.Commands(observed, plan.tasks, m.goals);
+  record.commands = m.commands;
   record.holds = Evaluate(m.scenario, m.config, observed, m.map);
   m.record = std::move(record);
   return m.record;

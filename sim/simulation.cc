@@ -40,7 +40,7 @@ SimulationResult RunSimulation(const SimulationConfig& config, const SimulationO
     observed.time = k * config.time_step;  // no drift from summing steps
     result.ticks.push_back(controller.Step(observed));
     result.scenarios.push_back(controller.scenario());
-    if (k + 1 < ticks) world->Advance(controller.goals(), config.time_step);
+    if (k + 1 < ticks) world->Advance(controller.goals(), controller.commands(), config.time_step);
   }
   result.metrics = ComputeMetrics(config, result.ticks);
   return result;
@@ -164,6 +164,12 @@ std::string TickToJson(const TickRecord& t) {
   nlohmann::json goals = nlohmann::json::object();
   for (const auto& [id, p] : t.goals) goals[id] = Point(p);
   doc["goals"] = goals;
+  if (!t.commands.empty()) {
+    nlohmann::json commands = nlohmann::json::object();
+    for (const auto& [id, c] : t.commands)
+      commands[id] = {{"heading", Number(c.heading)}, {"speed", Number(c.speed)}};
+    doc["commands"] = commands;
+  }
   nlohmann::json positions = nlohmann::json::object();
   for (const EntityState& e : t.observed.entities) {
     if (!e.present) continue;
@@ -195,6 +201,65 @@ std::string LogJsonl(const SimulationResult& result) {
     out += '\n';
   }
   return out;
+}
+
+}  // namespace sim
+}  // namespace mtmr
+
+namespace mtmr {
+namespace sim {
+
+double TaskHeld::held_fraction() const {
+  return ticks > 0 ? static_cast<double>(held) / ticks : 0.0;
+}
+
+bool operator==(const TaskHeld& a, const TaskHeld& b) {
+  return a.id == b.id && a.type == b.type && a.ticks == b.ticks && a.held == b.held;
+}
+
+void HeldCounter::Add(const TickRecord& record) {
+  for (const TaskStatus& status : record.tasks) {
+    size_t index = 0;
+    while (index < tasks_.size() && tasks_[index].id != status.id) ++index;
+    if (index == tasks_.size()) {
+      TaskHeld task;
+      task.id = status.id;
+      task.type = status.type;
+      tasks_.push_back(task);
+      met_.push_back(false);
+    }
+    bool holds = !status.robots.empty();
+    bool any = false;
+    for (const ConstraintReport& r : record.holds) {
+      if (r.task != status.id) continue;
+      any = true;
+      holds = holds && r.satisfied;
+    }
+    holds = holds && any;
+    if (holds) met_[index] = true;
+    if (!met_[index]) continue;
+    ++tasks_[index].ticks;
+    tasks_[index].held += holds;
+  }
+}
+
+std::vector<TaskHeld> HeldFractions(const std::vector<TickRecord>& ticks) {
+  HeldCounter counter;
+  for (const TickRecord& t : ticks) counter.Add(t);
+  return counter.tasks();
+}
+
+std::string SummaryJson(const std::vector<TaskHeld>& tasks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const TaskHeld& t : tasks)
+    list.push_back({{"id", t.id},
+                    {"type", t.type},
+                    {"held_fraction", std::round(t.held_fraction() * 1e4) / 1e4},
+                    {"ticks", t.ticks},
+                    {"held", t.held}});
+  nlohmann::json doc;
+  doc["tasks"] = list;
+  return doc.dump() + "\n";
 }
 
 }  // namespace sim

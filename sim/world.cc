@@ -27,22 +27,42 @@ Vec2 Scaled(Vec2 v, double length) {
 
 }  // namespace
 
+const char* VehicleKindName(VehicleKind kind) {
+  return kind == VehicleKind::kAmase ? "amase" : "agile";
+}
+
+double VehicleModel::TurnRadius(double speed) const {
+  if (kind == VehicleKind::kAmase) return speed * speed / (kAmaseGravity * std::tan(max_bank));
+  return speed / max_turn_rate;
+}
+
 bool VehicleModel::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
     if (error) *error = message;
     return false;
   };
   for (double v : {max_speed, min_speed, max_turn_rate, max_acceleration, loiter_radius,
-                   approach_gain})
+                   approach_gain, nominal_speed, max_bank})
     if (!std::isfinite(v) || v <= 0.0) return fail("every vehicle model parameter must be positive");
   if (max_speed <= min_speed) return fail("max_speed must exceed min_speed");
+  if (kind == VehicleKind::kAmase) {
+    if (nominal_speed < min_speed || nominal_speed > max_speed)
+      return fail("nominal_speed must lie between min_speed and max_speed");
+    if (max_bank > 1.4) return fail("max_bank must be at most 1.4 rad (80 degrees)");
+    return true;
+  }
   if (loiter_radius < min_speed / max_turn_rate)
     return fail("loiter_radius must be at least min_speed / max_turn_rate");
   return true;
 }
 
+bool operator==(const FlightCommand& a, const FlightCommand& b) {
+  return a.heading == b.heading && a.speed == b.speed;
+}
+
 bool operator==(const VehicleModel& a, const VehicleModel& b) {
-  return a.max_speed == b.max_speed && a.min_speed == b.min_speed &&
+  return a.kind == b.kind && a.nominal_speed == b.nominal_speed && a.max_bank == b.max_bank &&
+         a.max_speed == b.max_speed && a.min_speed == b.min_speed &&
          a.max_turn_rate == b.max_turn_rate && a.max_acceleration == b.max_acceleration &&
          a.loiter_radius == b.loiter_radius && a.approach_gain == b.approach_gain;
 }
@@ -128,6 +148,65 @@ EntityState SteerTowards(const EntityState& state, const VehicleModel& model, Ve
   return next;
 }
 
+// KinematicFlight.step (OpenAMASE), level flight, no wind.  AMASE's angles
+// are clockwise from north; ours counter-clockwise from +x, so a positive
+// (right) AMASE bank is a negative one here and the formulas carry over with
+// the sign of the heading error.
+EntityState AmaseFrame(const EntityState& state, const VehicleModel& model, AmaseFlight* flight,
+                       double seconds) {
+  assert(model.kind == VehicleKind::kAmase);
+  constexpr double kG = VehicleModel::kAmaseGravity;
+  if (!flight->initialized) {
+    flight->command_heading = state.heading;
+    flight->command_speed = state.speed;
+    flight->initialized = true;
+  }
+  EntityState next = state;
+  const double speed = state.speed;
+  // Bank set by the heading error, limited to max_bank and to the roll rate.
+  const double error = WrapAngle(flight->command_heading - state.heading);
+  const double target_bank =
+      model.max_bank * (1.0 - std::exp(-VehicleModel::kAmaseHeadingGain * std::abs(error))) *
+      (error > 0.0 ? 1.0 : error < 0.0 ? -1.0 : 0.0);
+  const double roll = std::clamp(target_bank - flight->bank,
+                                 -VehicleModel::kAmaseMaxBankRate * seconds,
+                                 VehicleModel::kAmaseMaxBankRate * seconds);
+  flight->bank += roll;
+  // The coordinated turn: heading rate g tan(bank) / airspeed.
+  if (flight->bank != 0.0 && speed > 0.0)
+    next.heading = WrapAngle(state.heading + kG * std::tan(flight->bank) / speed * seconds);
+  // Airspeed towards the command (a first-order lag, at most 10 m/s^2),
+  // clamped to the configuration's range.
+  const double du = std::clamp(flight->command_speed - speed,
+                               -VehicleModel::kAmaseMaxAcceleration,
+                               VehicleModel::kAmaseMaxAcceleration);
+  next.speed = std::clamp(speed + du * seconds, model.min_speed, model.max_speed);
+  // AMASE moves with the frame's starting airspeed along the new heading.
+  next.position = state.position + Vec2{speed * seconds * std::cos(next.heading),
+                                        speed * seconds * std::sin(next.heading)};
+  return next;
+}
+
+namespace {
+
+// WaypointFollower (OpenAMASE) on a one-waypoint mission whose waypoint is
+// its own successor, the bridge's `--command waypoint`: within two turn
+// radii of the waypoint it keeps switching to the same waypoint and holds
+// its commanded heading; farther away it commands the bearing to it.
+void AmaseWaypoint(const EntityState& state, const VehicleModel& model, Vec2 goal,
+                   AmaseFlight* flight) {
+  if (!flight->initialized) {
+    flight->command_heading = state.heading;
+    flight->initialized = true;
+  }
+  flight->command_speed = model.nominal_speed;
+  const Vec2 to_goal = goal - state.position;
+  if (Norm(to_goal) >= 2.0 * model.TurnRadius(state.speed))
+    flight->command_heading = std::atan2(to_goal.y, to_goal.x);
+}
+
+}  // namespace
+
 KinematicWorld::KinematicWorld(const SimulationConfig& config) : config_(&config) {
   for (const VehicleSpec& spec : config.vehicles) {
     Vehicle v;
@@ -202,12 +281,32 @@ std::optional<Vec2> KinematicWorld::Evasion(const Vehicle& v) const {
   return std::nullopt;
 }
 
-void KinematicWorld::Advance(const std::map<std::string, Vec2>& goals, double seconds) {
+void KinematicWorld::Advance(const std::map<std::string, Vec2>& goals,
+                             const std::map<std::string, FlightCommand>& commands,
+                             double seconds) {
   assert(seconds > 0.0);
+  // OpenAMASE's aircraft: frames of 1/30 s (or fewer, shorter ones), no
+  // collision avoidance (AMASE has none).
+  const int frames = static_cast<int>(std::ceil(seconds / VehicleModel::kAmaseFrame - 1e-9));
+  for (Vehicle& v : vehicles_) {
+    if (!v.spec->controlled || v.spec->model.kind != VehicleKind::kAmase) continue;
+    const auto command = commands.find(v.state.id);
+    const auto goal = goals.find(v.state.id);
+    if (command != commands.end()) {
+      v.flight.command_heading = command->second.heading;
+      v.flight.command_speed = command->second.speed;
+      v.flight.initialized = true;
+    }
+    for (int k = 0; k < frames; ++k) {
+      if (command == commands.end() && goal != goals.end())
+        AmaseWaypoint(v.state, v.spec->model, goal->second, &v.flight);
+      v.state = AmaseFrame(v.state, v.spec->model, &v.flight, seconds / frames);
+    }
+  }
   const int substeps = std::max(1, config_->world_substeps);
   const double h = seconds / substeps;
   for (Vehicle& v : vehicles_) {
-    if (!v.spec->controlled) continue;
+    if (!v.spec->controlled || v.spec->model.kind == VehicleKind::kAmase) continue;
     const auto it = goals.find(v.state.id);
     if (it == goals.end()) {
       // No goal: keep the course.
@@ -232,7 +331,8 @@ void KinematicWorld::Advance(const std::map<std::string, Vec2>& goals, double se
   for (int k = 0; k < substeps; ++k) {
     std::vector<EntityState> next;
     for (const Vehicle& v : vehicles_) {
-      if (!v.spec->controlled || !v.last_goal || !goals.count(v.state.id)) {
+      if (!v.spec->controlled || v.spec->model.kind == VehicleKind::kAmase || !v.last_goal ||
+          !goals.count(v.state.id)) {
         next.push_back(v.state);
         continue;
       }

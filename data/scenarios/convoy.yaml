@@ -13,28 +13,33 @@ simulation:
   area: {min: [0, 0], max: [3000, 2000]}
   snapshots: [0, 40, 90, 130, 170, 200]
 controller:
-  range_plan_fraction: 0.85      # plan with 85 % of each range
+  motion: orbit                  # aircraft that cannot stop orbit their goals
+  orbit_radius: 100              # on circles of 100 m around them
+  orbit_speed: 26                # at 26 m/s relative to the centre (period 24 s)
+  orbit_gain: 0.25               # tracking: 0.25 m/s per metre of lag
+  range_plan_fraction: 0.9       # plan with 90 % of each range, less orbit_radius
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5
   numeric_offer_test: true
-  obstacle_plan_margin: 25       # plan around obstacles grown by 25 m
+  obstacle_plan_margin: 60       # plan around obstacles grown by 60 m
   goal_rate: 18                  # new formations: goals move at 18 m/s relative
-  goal_speed_fraction: 0.9       # ... or faster, up to 90 % of max_speed (world frame)
-vehicle_model:          # every controlled vehicle (small fixed-wing UAV)
-  max_speed: 20
-  min_speed: 10
-  max_turn_rate: 0.5
-  max_acceleration: 2
-  loiter_radius: 30
-  approach_gain: 0.15
+  goal_speed_fraction: 0.5       # ... or faster, up to 50 % of max_speed (world frame)
+vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
+  type: amase
+  min_speed: 15         # m/s (AirVehicleConfiguration MinimumSpeed)
+  nominal_speed: 25     # m/s (NominalSpeed, the Cruise profile)
+  max_speed: 40         # m/s (MaximumSpeed)
+  max_bank: 0.7854      # rad = 45 degrees (every FlightProfile's MaxBankAngle)
 vehicles:
   - id: v1              # the convoy
     controlled: false
     radius: 5
     route: {speed: 12, waypoints: [[300, 1000], [1200, 1000], [1800, 1300], [2700, 1300]]}
-  - {id: v2, start: [260, 1060], heading: 0, speed: 12, radius: 3}
-  - {id: v3, start: [260, 940], heading: 0, speed: 12, radius: 3}
-  - {id: v4, start: [380, 1000], heading: 0, speed: 12, radius: 3}
+  # The escorts start on their orbit: 100 m around the convoy, 120 degrees
+  # apart, flying counter-clockwise (heading tangent to the circle).
+  - {id: v2, start: [250, 1086.6], heading: -2.618, speed: 25, radius: 3}
+  - {id: v3, start: [250, 913.4], heading: -0.5236, speed: 25, radius: 3}
+  - {id: v4, start: [400, 1000], heading: 1.5708, speed: 25, radius: 3}
   - id: v5              # intruder from the north
     controlled: false
     radius: 3
@@ -47,7 +52,7 @@ vehicles:
     appear: 50
     vanish: true
     route: {speed: 15, waypoints: [[1500, -100], [1850, 750], [2450, 800], [3100, 450]]}
-  - {id: v7, start: [1300, 450], heading: 1.57, speed: 10, radius: 3}
+  - {id: v7, start: [1300, 450], heading: 1.57, speed: 25, radius: 3}
   - {id: v8, controlled: false, start: [1500, 300], radius: 5}   # ground station
 obstacles:
   - id: ridge           # terrain between the station and the road

@@ -41,11 +41,33 @@ namespace sim {
 
 // ---------------------------------------------------------------- config --
 
+// How a controlled vehicle moves.
+enum class VehicleKind {
+  // Our own guidance law (SteerTowards): bounded speed and turn rate, a goal
+  // it flies to and circles on loiter_radius.  More agile than OpenAMASE's
+  // aircraft.
+  kAgile,
+  // OpenAMASE's KinematicFlight module (src/Amase/avtas/amase/entity/modules/
+  // KinematicFlight.java, docs/simulation.md "Vehicle model"): coordinated
+  // turns at a bank angle that follows the heading error (bank = max_bank *
+  // (1 - exp(-8 |heading error|)), at most 60 deg/s of roll), turn rate
+  // g tan(bank) / airspeed, airspeed towards the commanded one at up to
+  // 10 m/s^2, clamped to [min_speed, max_speed], integrated at AMASE's 30 Hz
+  // frame.  It follows heading/airspeed commands (AMASE's FlightDirector) or,
+  // given only a goal, AMASE's WaypointFollower on one waypoint that is its
+  // own successor (flies at the goal, holds its heading within two turn radii
+  // of it, so it circles back: the bridge's `--command waypoint`).
+  kAmase,
+};
+const char* VehicleKindName(VehicleKind kind);  // "agile", "amase"
+
 // A fixed-wing vehicle: bounded speed (it cannot hover) and turn rate.
 // Defaults are those of a small fixed-wing UAV (ScanEagle class).
 struct VehicleModel {
+  VehicleKind kind = VehicleKind::kAgile;
   double max_speed = 20.0;        // m/s.  Must be > min_speed.
   double min_speed = 10.0;        // m/s, the stall margin.  Must be > 0.
+  // kAgile only (kAmase: AMASE's own constants below).
   double max_turn_rate = 0.5;     // rad/s.  Must be > 0.
   double max_acceleration = 2.0;  // m/s^2 (speed changes).  Must be > 0.
   // Radius of the circle a vehicle flies around a goal it has reached when
@@ -55,7 +77,22 @@ struct VehicleModel {
   // Closing speed per metre of distance to the goal, 1/s.  Default 0.15.
   // Must be > 0.
   double approach_gain = 0.15;
+  // kAmase only.  The export writes these into every AirVehicleConfiguration
+  // (NominalSpeed / MinimumSpeed / MaximumSpeed, and every level
+  // FlightProfile's MaxBankAngle), so AMASE flies the same numbers.
+  double nominal_speed = 25.0;    // m/s, the cruise airspeed.  In [min_speed, max_speed].
+  double max_bank = 0.7853981633974483;  // rad (45 deg).  In (0, 1.4].
+  // AMASE's constants (KinematicFlight.java), fixed there: kept here so
+  // that the model states them.
+  static constexpr double kAmaseMaxBankRate = 1.0471975511965976;  // rad/s (60 deg/s)
+  static constexpr double kAmaseHeadingGain = 8.0;    // 1/rad
+  static constexpr double kAmaseMaxAcceleration = 10.0;  // m/s^2
+  static constexpr double kAmaseGravity = 9.8;        // m/s^2
+  static constexpr double kAmaseFrame = 1.0 / 30.0;   // s (SimTimer FrameRate 30)
 
+  // kAmase: the radius of the tightest turn at `speed` (speed^2 / (g tan
+  // max_bank)); kAgile: speed / max_turn_rate.
+  double TurnRadius(double speed) const;
   bool IsValid(std::string* error) const;
 };
 bool operator==(const VehicleModel& a, const VehicleModel& b);
@@ -119,8 +156,35 @@ struct MonitoringSpec {
 };
 bool operator==(const MonitoringSpec& a, const MonitoringSpec& b);
 
+// How the controller turns Realize()'s positions into motion.
+enum class Motion {
+  // Every vehicle is sent to its goal (World::Advance's goals).
+  kGoals,
+  // Aircraft that cannot stop orbit their goals (sim/orbit.cc,
+  // docs/simulation.md "Orbits"): every vehicle flies a circle of
+  // orbit_radius around its goal at orbit_speed relative to it, all
+  // counter-clockwise on one clock, the robots of a centroid task phase-locked
+  // at equal angles (so their orbit offsets cancel and the centroid of the
+  // orbits is the centroid of the goals); a tracking law turns the reference
+  // point into a heading and airspeed (FlightCommand) each tick.
+  kOrbit,
+};
+const char* MotionName(Motion motion);  // "goals", "orbit"
+
 // How the controller plans (not part of the file format except where noted).
 struct ControllerOptions {
+  // Default kGoals.
+  Motion motion = Motion::kGoals;
+  // kOrbit: the orbits' radius, metres, and speed relative to their centres,
+  // m/s.  Realize() plans ranges this much shorter (range *
+  // range_plan_fraction - orbit_radius), so that the range holds all round
+  // the orbit.  Defaults 100 m, 26 m/s.  Positive.
+  double orbit_radius = 100.0;
+  double orbit_speed = 26.0;
+  // kOrbit: position gain of the tracking law, 1/s (desired velocity = the
+  // reference's + gain x position error, the correction capped at
+  // orbit_speed).  Default 0.25.  Positive.
+  double orbit_gain = 0.25;
   // Realize() plans with ranges times this fraction, so that the vehicles,
   // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
   double range_plan_fraction = 0.85;
@@ -205,15 +269,43 @@ struct WorldState {
 };
 bool operator==(const WorldState& a, const WorldState& b);
 
+// A flight-director command (AMASE's FlightDirectorAction): hold this
+// heading and airspeed until the next one.
+struct FlightCommand {
+  double heading = 0.0;  // Radians, counter-clockwise from +x.
+  double speed = 0.0;    // Airspeed, m/s.
+};
+bool operator==(const FlightCommand& a, const FlightCommand& b);
+
 // Where positions come from.
 class World {
  public:
   virtual ~World() = default;
   virtual WorldState State() const = 0;
-  // Moves time forward by `seconds`, the controlled vehicles towards `goals`
-  // (by id; a vehicle without a goal keeps flying its course).
-  virtual void Advance(const std::map<std::string, Vec2>& goals, double seconds) = 0;
+  // Moves time forward by `seconds`: a controlled vehicle with a command
+  // flies it, one with only a goal flies towards it (kAgile: SteerTowards;
+  // kAmase: AMASE's waypoint follower), one with neither keeps its course.
+  virtual void Advance(const std::map<std::string, Vec2>& goals,
+                       const std::map<std::string, FlightCommand>& commands,
+                       double seconds) = 0;
+  void Advance(const std::map<std::string, Vec2>& goals, double seconds) {
+    Advance(goals, {}, seconds);
+  }
 };
+
+// OpenAMASE's aircraft (VehicleKind::kAmase) between two frames: the
+// autopilot's commanded heading and airspeed and the bank angle.
+struct AmaseFlight {
+  double bank = 0.0;             // Radians, positive turning left (counter-clockwise).
+  double command_heading = 0.0;  // Radians, counter-clockwise from +x.
+  double command_speed = 0.0;    // m/s.
+  bool initialized = false;      // False until the first command or frame.
+};
+
+// One AMASE frame (KinematicFlight.step) of `seconds` (AMASE: 1/30 s) for
+// `state` flying `flight`'s commands.  Exposed for tests.
+EntityState AmaseFrame(const EntityState& state, const VehicleModel& model, AmaseFlight* flight,
+                       double seconds);
 
 // Our own world: scripted uncontrolled entities and the fixed-wing model
 // (docs/simulation.md, "Vehicle model").  Deterministic.
@@ -221,7 +313,9 @@ class KinematicWorld : public World {
  public:
   explicit KinematicWorld(const SimulationConfig& config);
   WorldState State() const override;
-  void Advance(const std::map<std::string, Vec2>& goals, double seconds) override;
+  using World::Advance;
+  void Advance(const std::map<std::string, Vec2>& goals,
+               const std::map<std::string, FlightCommand>& commands, double seconds) override;
 
  private:
   struct Vehicle {
@@ -229,6 +323,7 @@ class KinematicWorld : public World {
     EntityState state;
     std::optional<Vec2> last_goal;
     Vec2 goal_velocity;
+    AmaseFlight flight;  // kAmase: the autopilot's state
   };
   void Script(Vehicle* vehicle) const;
   std::optional<Vec2> Evasion(const Vehicle& vehicle) const;
@@ -268,6 +363,8 @@ struct TickRecord {
   bool goals_kept = false;           // not realized: the last feasible goals ...
   std::vector<std::string> goals_kept_by;  // ... of these vehicles (others: the attempt)
   std::map<std::string, Vec2> goals;
+  // Orbit motion (ControllerOptions::motion): each vehicle's flight command.
+  std::map<std::string, FlightCommand> commands;
   WorldState observed;               // the positions the tick started from
   // The tasks' constraints evaluated at the observed positions (what holds
   // now), then one "separation" report per present vehicle.
@@ -290,6 +387,8 @@ class Controller {
   const TickRecord& Step(const WorldState& observed);
   // The goals of the last Step (by controlled vehicle id).
   const std::map<std::string, Vec2>& goals() const;
+  // Its flight commands (empty unless ControllerOptions::motion is kOrbit).
+  const std::map<std::string, FlightCommand>& commands() const;
   // The scenario handed to Realize in the last Step (for pictures).
   const Scenario& scenario() const;
 
@@ -369,9 +468,39 @@ std::string AnimationSvg(const SimulationConfig& config, const SimulationResult&
 // positions, empty while the task does not exist).
 std::string MarginsCsv(const SimulationResult& result);
 
+// How well one task held (summary.json, docs/simulation.md "Outputs"):
+// counted from the first tick on which its coalition met all its
+// constraints at the observed positions, the ticks it existed and, among
+// them, those on which all its constraints held there.
+struct TaskHeld {
+  std::string id;
+  std::string type;  // "centroid", "relay", "monitor"
+  int ticks = 0;     // 0 = never met
+  int held = 0;
+  double held_fraction() const;  // held / ticks; 0 when ticks == 0
+};
+bool operator==(const TaskHeld& a, const TaskHeld& b);
+
+// Accumulates TaskHeld tick by tick (the bridge counts as it goes).  Tasks
+// in order of first appearance.
+class HeldCounter {
+ public:
+  void Add(const TickRecord& record);
+  const std::vector<TaskHeld>& tasks() const { return tasks_; }
+
+ private:
+  std::vector<TaskHeld> tasks_;
+  std::vector<bool> met_;
+};
+std::vector<TaskHeld> HeldFractions(const std::vector<TickRecord>& ticks);
+// {"tasks": [{"id", "type", "held_fraction", "ticks"}, ...]} plus "held"
+// (the count), one line, deterministic.
+std::string SummaryJson(const std::vector<TaskHeld>& tasks);
+
 struct OutputOptions {
   std::string prefix;          // File name prefix ("convoy-").  Default "".
   bool log = true;             // Write PREFIXlog.jsonl.
+  // PREFIXsummary.json (SummaryJson) is always written.
   bool animation = true;       // Write PREFIXanimation.svg.
   bool plot = true;            // Run the plot script (PNG + SVG).
   std::string python = "/usr/bin/python3";

@@ -1,0 +1,68 @@
+// Orbits for aircraft that cannot stop (ControllerOptions::motion kOrbit,
+// docs/simulation.md "Orbits"): Realize()'s goals become orbit centres and
+// each tick every aircraft gets the heading and airspeed that keep it on its
+// phase-locked reference point.  Internal to mtmr_sim.
+#ifndef MTMR_SIM_ORBIT_H_
+#define MTMR_SIM_ORBIT_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mtmr/scenario.h"
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+
+// The reference of one aircraft at time t: centre c(t) moving at w, phase
+// omega t + theta.
+struct OrbitReference {
+  Vec2 centre;  // at time `time`
+  double time = 0.0;
+  Vec2 centre_velocity;
+  double radius = 0.0;
+  double omega = 0.0;  // rad/s, > 0 counter-clockwise
+  double theta = 0.0;  // phase offset, rad
+  Vec2 Position(double t) const;
+  Vec2 Velocity(double t) const;
+  Vec2 Acceleration(double t) const;
+};
+
+// The tracking law: the flight command that takes an AMASE aircraft at
+// `state` onto `reference`, held for `hold` seconds (one tick).  Inverts
+// AMASE's bank law (bank = max_bank (1 - exp(-8 |heading error|))) so that
+// the aircraft banks as much as the turn needs.
+FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
+                         const OrbitReference& reference, double t, double hold,
+                         double gain, double max_correction);
+
+class OrbitPlanner {
+ public:
+  explicit OrbitPlanner(const SimulationConfig& config) : config_(config) {}
+  // The commands of one tick: `centres` are the goals (by robot id), `plan`
+  // the tasks they were planned for (centroid coalitions are phase-locked).
+  std::map<std::string, FlightCommand> Commands(const WorldState& observed,
+                                                const std::vector<Task>& tasks,
+                                                const std::map<std::string, Vec2>& centres);
+
+ private:
+  struct Orbit {
+    Vec2 centre;
+    Vec2 velocity;
+    double theta = 0.0;
+    std::string locked_to;  // the centroid task that set theta ("" = own)
+    double last_time = 0.0;
+  };
+  double Base(const std::string& key,
+              const std::map<std::string, std::pair<std::string, int>>& lock, int n,
+              const WorldState& observed, const std::map<std::string, Vec2>& centres,
+              double now_phase) const;
+  const SimulationConfig& config_;
+  std::map<std::string, Orbit> orbits_;
+};
+
+}  // namespace sim
+}  // namespace mtmr
+
+#endif  // MTMR_SIM_ORBIT_H_
