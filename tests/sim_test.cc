@@ -60,7 +60,7 @@ TEST(SimulationTest, EscortHolds) {
 TEST(SimulationTest, RelayHolds) {
   const SimulationMetrics& m = ConvoyRun().metrics;
   ASSERT_GT(m.relay_ticks, 0);
-  EXPECT_GE(m.relay_fraction(), 0.95) << m;
+  EXPECT_GE(m.relay_fraction(), 0.90) << m;  // issue 14: relay >= 0.90 with AMASE aircraft
 }
 
 // What the log's "constraints" re-check at the observed positions says: for
@@ -164,6 +164,135 @@ TEST(SimulationTest, SteeringRespectsTheModel) {
   EXPECT_LT(Norm(s.position - Vec2{0, 500}), model.loiter_radius * 1.5);
 }
 
+// The goals of issue 14 on the main job (OpenAMASE-true aircraft, orbit
+// motion): summary.json's held fractions.
+TEST(SimulationTest, HeldFractionsMeetTheGoals) {
+  ASSERT_EQ(Convoy().vehicles[1].model.kind, VehicleKind::kAmase);
+  ASSERT_EQ(Convoy().controller.motion, Motion::kOrbit);
+  const std::vector<TaskHeld> held = HeldFractions(ConvoyRun().ticks);
+  std::map<std::string, TaskHeld> by_id;
+  for (const TaskHeld& t : held) by_id[t.id] = t;
+  ASSERT_EQ(held.size(), 4u);
+  EXPECT_GE(by_id["escort"].held_fraction(), 0.90) << by_id["escort"].held << "/" << by_id["escort"].ticks;
+  EXPECT_GE(by_id["relay"].held_fraction(), 0.90) << by_id["relay"].held << "/" << by_id["relay"].ticks;
+  for (const char* id : {"monitor-v5", "monitor-v6"}) {
+    ASSERT_GT(by_id[id].ticks, 100) << id;
+    EXPECT_GE(by_id[id].held_fraction(), 0.85) << id << ": " << by_id[id].held << "/" << by_id[id].ticks;
+  }
+  // summary.json says the same.
+  const std::string json = SummaryJson(held);
+  EXPECT_NE(json.find("{\"tasks\":[{"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"id\":\"escort\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"held_fraction\":"), std::string::npos) << json;
+}
+
+// The controller of issues 6 to 13 (goals, no orbits) under the same
+// aircraft: they overshoot their goals and circle back through them, and the
+// escort's centroid leaves its tolerance most of the time.  So the model can
+// fail a controller.
+TEST(SimulationTest, GoalControllerFailsWithAmaseAircraft) {
+  SimulationConfig config = Convoy();
+  config.controller.motion = Motion::kGoals;
+  const SimulationResult result = RunSimulation(config, {});
+  for (const TickRecord& t : result.ticks) EXPECT_TRUE(t.commands.empty());
+  for (const TaskHeld& t : HeldFractions(result.ticks))
+    if (t.id == "escort") {
+      EXPECT_LT(t.held_fraction(), 0.5) << t.held << "/" << t.ticks;
+    }
+}
+
+// Counted from the first tick the coalition met the task.
+TEST(SimulationTest, HeldCounterStartsWhenTheTaskIsFirstMet) {
+  auto tick = [](bool assigned, bool holds) {
+    TickRecord t;
+    TaskStatus s;
+    s.id = "m";
+    s.type = "monitor";
+    if (assigned) s.robots = {"v2"};
+    t.tasks.push_back(s);
+    ConstraintReport r;
+    r.task = "m";
+    r.kind = "range";
+    r.satisfied = holds;
+    t.holds.push_back(r);
+    return t;
+  };
+  const std::vector<TaskHeld> held =
+      HeldFractions({tick(false, true), tick(true, false), tick(true, true), tick(true, false),
+                     tick(true, true)});
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].ticks, 3);
+  EXPECT_EQ(held[0].held, 2);
+  EXPECT_NEAR(held[0].held_fraction(), 2.0 / 3.0, 1e-12);
+}
+
+// OpenAMASE's KinematicFlight: the bank follows the heading error at most
+// 60 deg/s up to max_bank, the turn rate is g tan(bank) / airspeed, the
+// airspeed stays in [min_speed, max_speed].
+TEST(AmaseModel, TurnsLikeKinematicFlight) {
+  VehicleModel model;
+  model.kind = VehicleKind::kAmase;
+  model.min_speed = 15;
+  model.nominal_speed = 25;
+  model.max_speed = 40;
+  model.max_bank = M_PI / 4;
+  ASSERT_TRUE(model.IsValid(nullptr));
+  EntityState s{"v", {0, 0}, 0.0, 25.0, true};
+  AmaseFlight flight;
+  flight.command_heading = M_PI / 2;  // a left turn of 90 degrees
+  flight.command_speed = 50;          // above max_speed
+  flight.initialized = true;
+  double previous_bank = 0.0;
+  double largest_rate = 0.0;
+  const double h = VehicleModel::kAmaseFrame;
+  for (int k = 0; k < 300; ++k) {
+    const EntityState next = AmaseFrame(s, model, &flight, h);
+    EXPECT_LE(std::abs(flight.bank), model.max_bank + 1e-12);
+    EXPECT_LE(std::abs(flight.bank - previous_bank), VehicleModel::kAmaseMaxBankRate * h + 1e-12);
+    EXPECT_LE(next.speed, model.max_speed);
+    double turn = std::remainder(next.heading - s.heading, 2 * M_PI);
+    EXPECT_NEAR(turn, 9.8 * std::tan(flight.bank) / s.speed * h, 1e-9);
+    largest_rate = std::max(largest_rate, turn / h);
+    previous_bank = flight.bank;
+    s = next;
+  }
+  EXPECT_NEAR(s.heading, M_PI / 2, 0.01);
+  EXPECT_DOUBLE_EQ(s.speed, 40.0);
+  // The tightest turn: g tan(45 deg) / 25 m/s = 0.392 rad/s at most (the
+  // speed grows while turning, so a little less).
+  EXPECT_LE(largest_rate, 9.8 / 25.0 + 1e-9);
+  EXPECT_GT(largest_rate, 0.3);
+  EXPECT_NEAR(model.TurnRadius(25.0), 625.0 / 9.8, 1e-9);
+}
+
+// Given only a goal, AMASE's waypoint follower flies at it and cannot stop:
+// it passes over, holds its heading out to two turn radii and turns back.
+TEST(AmaseModel, WaypointFollowerOvershootsAndCirclesBack) {
+  const std::string text =
+      "simulation: {time_step: 0.5, duration: 120, area: {min: [-2000, -2000], max: [2000, 2000]}}\n"
+      "vehicle_model: {type: amase, min_speed: 15, nominal_speed: 25, max_speed: 40, max_bank: 0.7854}\n"
+      "vehicles:\n  - {id: a, start: [-800, 0], heading: 0, speed: 25}\n";
+  Error error;
+  const std::optional<SimulationConfig> config = ParseSimulationConfig(text, "t.yaml", &error);
+  ASSERT_TRUE(config) << error;
+  KinematicWorld world(*config);
+  const std::map<std::string, Vec2> goals = {{"a", {0, 0}}};
+  double nearest_late = 1e9, farthest_late = 0;
+  for (int k = 0; k < 240; ++k) {
+    world.Advance(goals, 0.5);
+    const EntityState& a = world.State().entities[0];
+    EXPECT_GE(a.speed, 15.0 - 1e-9);
+    if (k >= 80) {
+      nearest_late = std::min(nearest_late, Norm(a.position));
+      farthest_late = std::max(farthest_late, Norm(a.position));
+    }
+  }
+  const double r = 625.0 / 9.8;  // turn radius at 25 m/s, 45 degrees
+  EXPECT_LT(nearest_late, 0.5 * r);    // it keeps coming back over the goal
+  EXPECT_GT(farthest_late, 2.0 * r);   // ... and goes out past two turn radii
+  EXPECT_LT(farthest_late, 5.0 * r);
+}
+
 void ExpectError(const std::string& text, const std::string& expected) {
   Error error;
   EXPECT_FALSE(ParseSimulationConfig(text, "bad.yaml", &error).has_value()) << text;
@@ -190,6 +319,11 @@ TEST(SimulationTest, BadConfigIsLocated) {
               "bad.yaml:4:24: monitoring target: vehicle 'v2' is controlled");
   ExpectError(head + "controller: {goal_speed_fraction: 1.5}\n",
               "goal_speed_fraction must be at most 1");
+  ExpectError(head + "controller: {motion: hover}\n", "motion must be 'goals' or 'orbit'");
+  ExpectError(head + "vehicle_model: {type: amase, loiter_radius: 30}\nvehicles: []\n",
+              "loiter_radius is not a parameter of the amase model");
+  ExpectError(head + "vehicle_model: {type: helicopter}\nvehicles: []\n",
+              "vehicle model type must be 'agile' or 'amase'");
   Error error;
   EXPECT_FALSE(LoadSimulationConfig("/nonexistent/convoy.yaml", &error));
   EXPECT_NE(error.message.find("cannot read"), std::string::npos);

@@ -23,7 +23,7 @@ controller:
   numeric_offer_test: true
   obstacle_plan_margin: 60       # plan around obstacles grown by 60 m
   goal_rate: 18                  # new formations: goals move at 18 m/s relative
-  goal_speed_fraction: 0.5       # ... or faster, up to 50 % of max_speed (world frame)
+  goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
   min_speed: 15         # m/s (AirVehicleConfiguration MinimumSpeed)
