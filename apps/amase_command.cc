@@ -28,6 +28,7 @@ namespace {
 struct ExportArguments {
   std::string file;
   amase::AmaseExportOptions options;
+  bool duration_given = false;  // --duration on the command line
 };
 
 // A simulation file (data/scenarios/convoy.yaml) has a top-level
@@ -57,8 +58,11 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
     return 2;
   }
   amase::AmaseExport exported;
-  if (!(config ? amase::ExportSimulationScenario(*config, arguments.options, &exported, &error)
-               : amase::ExportAmaseScenario(*scenario, arguments.options, &exported, &error))) {
+  amase::AmaseExportOptions options = arguments.options;
+  // A simulation file lasts its own duration unless told otherwise.
+  if (config && !arguments.duration_given) options.duration = config->duration;
+  if (!(config ? amase::ExportSimulationScenario(*config, options, &exported, &error)
+               : amase::ExportAmaseScenario(*scenario, options, &exported, &error))) {
     err << "mtmr amase export: " << error.message << "\n";
     return 2;
   }
@@ -89,8 +93,11 @@ void AddExport(CLI::App& amase, int* status) {
       ->capture_default_str();
   command->add_option("--scale", options.frame.scale, "AMASE metres per scenario metre")
       ->capture_default_str();
-  command->add_option("--duration", options.duration, "simulated time of the scenario, seconds")
-      ->capture_default_str();
+  command
+      ->add_option("--duration", options.duration,
+                   "simulated time of the scenario, seconds (a simulation file: its duration)")
+      ->capture_default_str()
+      ->each([arguments](const std::string&) { arguments->duration_given = true; });
   command->add_option("--altitude", options.altitude, "altitude of the robots, metres MSL")
       ->capture_default_str();
   command->add_option("--speed", options.speed, "nominal airspeed of the robots, m/s")

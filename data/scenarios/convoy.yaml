@@ -15,13 +15,13 @@ simulation:
 controller:
   motion: orbit                  # aircraft that cannot stop orbit their goals
   orbit_radius: 100              # on circles of 100 m around them
-  orbit_speed: 26                # at 26 m/s relative to the centre (period 24 s)
+  orbit_speed: 25                # at 25 m/s relative to the centre (period 25 s)
   orbit_gain: 0.25               # tracking: 0.25 m/s per metre of lag
   range_plan_fraction: 0.9       # plan with 90 % of each range, less orbit_radius
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5
   numeric_offer_test: true
-  obstacle_plan_margin: 60       # plan around obstacles grown by 60 m
+  obstacle_plan_margin: 75       # plan around obstacles grown by 75 m
   goal_rate: 18                  # new formations: goals move at 18 m/s relative
   goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
@@ -29,7 +29,7 @@ vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (Kinema
   min_speed: 15         # m/s (AirVehicleConfiguration MinimumSpeed)
   nominal_speed: 25     # m/s (NominalSpeed, the Cruise profile)
   max_speed: 40         # m/s (MaximumSpeed)
-  max_bank: 0.7854      # rad = 45 degrees (every FlightProfile's MaxBankAngle)
+  max_bank: 0.7853982   # rad = 45 degrees (every FlightProfile's MaxBankAngle)
 vehicles:
   - id: v1              # the convoy
     controlled: false
@@ -52,7 +52,7 @@ vehicles:
     appear: 50
     vanish: true
     route: {speed: 15, waypoints: [[1500, -100], [1850, 750], [2450, 800], [3100, 450]]}
-  - {id: v7, start: [1300, 450], heading: 1.57, speed: 25, radius: 3}
+  - {id: v7, start: [900, 450], heading: 3.1416, speed: 25, radius: 3}   # on its relay orbit
   - {id: v8, controlled: false, start: [1500, 300], radius: 5}   # ground station
 obstacles:
   - id: ridge           # terrain between the station and the road
