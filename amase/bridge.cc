@@ -187,6 +187,7 @@ double HeadingToAmase(double radians) {
 
 const char* BridgeCommandKindName(BridgeCommandKind kind) {
   switch (kind) {
+    case BridgeCommandKind::kFlight: return "flight";
     case BridgeCommandKind::kWaypoint: return "waypoint";
     case BridgeCommandKind::kLoiter: return "loiter";
   }
@@ -473,7 +474,7 @@ struct Bridge::Impl {
       location.altitude = v.location->altitude;
       location.altitude_type = v.location->altitude_type;
     }
-    if (options.command == BridgeCommandKind::kWaypoint) {
+    if (options.command != BridgeCommandKind::kLoiter) {
       MissionCommand command;
       command.command_id = command_id;
       command.vehicle_id = vehicle_id;
@@ -557,7 +558,8 @@ struct Bridge::Impl {
         const Observed& v = observed[spec.id];
         if (goal == record.goals.end() || !v.seen) continue;  // AMASE does not know it.
         LastCommand& last = last_command[spec.id];
-        if (const auto flight = record.commands.find(spec.id); flight != record.commands.end()) {
+        if (const auto flight = record.commands.find(spec.id);
+            options.command == BridgeCommandKind::kFlight && flight != record.commands.end()) {
           // Orbit motion: the controller's heading and airspeed, every tick
           // (the simulation's world flies them the same way).
           SentCommand sent;

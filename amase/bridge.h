@@ -76,13 +76,19 @@ double HeadingToAmase(double radians);
 // ---------------------------------------------------------------- options --
 
 enum class BridgeCommandKind {
+  // VehicleActionCommand with a FlightDirectorAction: the heading and
+  // airspeed the controller gives each tick (ControllerOptions::motion
+  // kOrbit, docs/simulation.md "Orbits"), sent every tick, as our own world
+  // flies them; a vehicle without one gets the kWaypoint command.  The
+  // default.
+  kFlight,
   // MissionCommand with one Waypoint at the goal whose NextWaypoint is
   // itself (the form OpenAMASE was seen to accept, see ../shared/lmcp).
   kWaypoint,
   // VehicleActionCommand with a circular LoiterAction centred on the goal.
   kLoiter,
 };
-const char* BridgeCommandKindName(BridgeCommandKind kind);  // "waypoint", "loiter"
+const char* BridgeCommandKindName(BridgeCommandKind kind);  // "flight", "waypoint", "loiter"
 
 // Where the uncontrolled vehicles' positions come from.
 enum class UncontrolledSource {
@@ -101,7 +107,7 @@ struct BridgeOptions {
   // Controller ticks per second of AMASE simulation time.  Default 2 (the
   // convoy file's time_step is 0.5 s).  Must be in (0, 100].
   double rate = 2.0;
-  BridgeCommandKind command = BridgeCommandKind::kWaypoint;
+  BridgeCommandKind command = BridgeCommandKind::kFlight;
   // Altitude of the commanded point when the vehicle has not reported a
   // location with one (it keeps its own altitude otherwise), metres MSL.
   // Default 500 (the export's).  Finite.

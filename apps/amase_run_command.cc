@@ -124,14 +124,17 @@ void AddAmaseRun(CLI::App& app, int* status) {
   command->add_option("--rate", options.rate, "controller ticks per second of simulation time")
       ->capture_default_str();
   const std::map<std::string, amase::BridgeCommandKind> kinds = {
+      {"flight", amase::BridgeCommandKind::kFlight},
       {"waypoint", amase::BridgeCommandKind::kWaypoint},
       {"loiter", amase::BridgeCommandKind::kLoiter}};
   command
       ->add_option("--command", options.command,
-                   "what is sent: waypoint (MissionCommand, one waypoint looping on itself) or "
-                   "loiter (VehicleActionCommand with a LoiterAction)")
+                   "what is sent: flight (FlightDirectorAction with the orbit controller's "
+                   "heading and airspeed each tick; waypoint without orbit motion), waypoint "
+                   "(MissionCommand, one waypoint looping on itself) or loiter "
+                   "(VehicleActionCommand with a LoiterAction)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
-      ->option_text("waypoint|loiter [waypoint]");
+      ->option_text("flight|waypoint|loiter [flight]");
   const std::map<std::string, amase::UncontrolledSource> sources = {
       {"amase", amase::UncontrolledSource::kAmase},
       {"script", amase::UncontrolledSource::kScript},

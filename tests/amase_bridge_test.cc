@@ -66,6 +66,10 @@ sim::SimulationConfig LoadConvoy() {
   Error error;
   std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(kConvoy, &error);
   EXPECT_TRUE(config.has_value()) << error;
+  // These tests drive the goal commands (waypoint, loiter): the controller
+  // sends goals only (the orbit motion's flight commands are tested in
+  // amase_export_test.cc).
+  if (config) config->controller.motion = sim::Motion::kGoals;
   return config ? *config : sim::SimulationConfig{};
 }
 
@@ -414,7 +418,8 @@ TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
     EXPECT_TRUE(doc["positions"].contains("v2"));
     EXPECT_TRUE(doc["positions"].contains("v1"));  // scripted (AMASE has no v1)
     // v7 (controlled) never reported: planned for at its start.
-    EXPECT_EQ(doc["positions"]["v7"]["p"], nlohmann::json::parse("[1300.0, 450.0]"));
+    const Vec2 v7 = config.vehicles[config.FindVehicle("v7")].start;
+    EXPECT_EQ(doc["positions"]["v7"]["p"], nlohmann::json::array({v7.x, v7.y}));
     ++lines;
   }
   EXPECT_EQ(lines, summary.ticks);
