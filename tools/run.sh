@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, and run the paper's convoy
 # scenario as a simulation (tasks appear over time, robots multitask,
-# positions from realize() every tick), writing its log, snapshots, animation
-# and margin plot to out/convoy/.  Then realize the Fig. 1 setting with an
+# positions from realize() every tick, OpenAMASE-true aircraft orbiting
+# them), writing its log, summary.json, snapshots, animation and margin plot
+# to out/convoy/.  Then realize the Fig. 1 setting with an
 # obstacle and draw it to out/fig1_obstacle.svg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
