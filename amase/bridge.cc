@@ -558,26 +558,13 @@ struct Bridge::Impl {
         const Observed& v = observed[spec.id];
         if (goal == record.goals.end() || !v.seen) continue;  // AMASE does not know it.
         LastCommand& last = last_command[spec.id];
-        if (const auto flight = record.commands.find(spec.id);
-            options.command == BridgeCommandKind::kFlight && flight != record.commands.end()) {
-          // Orbit motion: the controller's heading and airspeed, every tick
-          // (the simulation's world flies them the same way).
-          SentCommand sent;
-          sent.tick = record.tick;
-          sent.time = now;
-          sent.vehicle = spec.id;
-          sent.amase_id = amase_id.at(spec.id);
-          sent.command_id = next_command_id++;
-          sent.goal = goal->second;
-          sent.message = MakeFlightCommand(sent.amase_id, sent.command_id, flight->second, v);
-          commands->push_back(sent.message);
-          summary.commands.push_back(std::move(sent));
-          last.sent = true;
-          last.time = now;
-          last.goal = goal->second;
-          continue;
-        }
-        if (!ShouldSend(last, goal->second)) continue;
+        // Orbit motion: the controller's heading and airspeed, every tick
+        // (the simulation's world flies them the same way); else the goal,
+        // rate-limited.
+        const auto flight = record.commands.find(spec.id);
+        const bool fly =
+            options.command == BridgeCommandKind::kFlight && flight != record.commands.end();
+        if (!fly && !ShouldSend(last, goal->second)) continue;
         last.sent = true;
         last.time = now;
         last.goal = goal->second;
@@ -588,7 +575,8 @@ struct Bridge::Impl {
         sent.amase_id = amase_id.at(spec.id);
         sent.command_id = next_command_id++;
         sent.goal = goal->second;
-        sent.message = MakeCommand(sent.amase_id, sent.command_id, sent.goal, v);
+        sent.message = fly ? MakeFlightCommand(sent.amase_id, sent.command_id, flight->second, v)
+                           : MakeCommand(sent.amase_id, sent.command_id, sent.goal, v);
         commands->push_back(sent.message);
         summary.commands.push_back(std::move(sent));
       }
