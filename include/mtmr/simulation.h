@@ -13,7 +13,12 @@
 //     assigns new tasks with synergy (IncrementalChecker plus a numeric test),
 //     builds a Scenario of the current tasks at the current positions, calls
 //     Realize() warm-started from the last tick and returns the goals (the
-//     last feasible ones when no realization exists).
+//     last feasible ones when no realization exists); with orbit motion
+//     (Motion::kOrbit) the goals are orbit centres and it also returns each
+//     aircraft's heading and airspeed (FlightCommand) for phase-locked orbits.
+//
+// The vehicles: VehicleKind::kAmase is OpenAMASE's own flight model
+// (KinematicFlight), so that `mtmr simulate` flies what OpenAMASE flies.
 //
 // Example:
 //   mtmr::Error error;
@@ -113,7 +118,7 @@ struct VehicleSpec {
   // Controlled: initial state and model.
   Vec2 start;
   double heading = 0.0;  // Radians, counter-clockwise from +x.
-  double speed = 0.0;    // Initial speed; 0 = model.min_speed.
+  double speed = 0.0;    // Initial speed; 0 = model.min_speed (kAmase: nominal_speed).
   VehicleModel model;
   // Uncontrolled: a scripted path (none = stays at `start`), the time it
   // appears (before it the entity is absent), and whether it disappears at
