@@ -5,3 +5,9 @@ if(TARGET mtmr_sim)
   target_compile_definitions(sim_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(sim_test DISCOVERY_TIMEOUT 60)
 endif()
+
+# `mtmr simulate --out DIR` writes DIR/summary.json (issue 14).
+if(TARGET mtmr)
+  add_test(NAME sim_cli_test
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sim_cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
+endif()

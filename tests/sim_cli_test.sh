@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# `mtmr simulate FILE --out DIR` writes DIR/summary.json (issue 14): one entry
+# per task with id, type, held_fraction and ticks, the goals met on the
+# shipped convoy (docs/simulation.md "Outputs").
+set -euo pipefail
+mtmr=$1
+source_dir=$2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$mtmr" simulate "$source_dir/data/scenarios/convoy.yaml" --out "$out" --no-plot --no-animation \
+  > "$out/stdout.txt"
+test -s "$out/summary.json"
+grep -q "escort (centroid) held" "$out/stdout.txt"
+/usr/bin/python3 - "$out/summary.json" <<'PY'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+tasks = {t["id"]: t for t in doc["tasks"]}
+assert set(tasks) == {"escort", "relay", "monitor-v5", "monitor-v6"}, tasks
+for t in doc["tasks"]:
+    assert set(t) >= {"id", "type", "held_fraction", "ticks"}, t
+    assert 0.0 <= t["held_fraction"] <= 1.0 and t["ticks"] > 0, t
+    assert abs(t["held_fraction"] - t["held"] / t["ticks"]) < 1e-4, t
+goal = {"escort": 0.90, "relay": 0.90, "monitor-v5": 0.85, "monitor-v6": 0.85}
+for id, g in goal.items():
+    assert tasks[id]["held_fraction"] >= g, (id, tasks[id])
+assert tasks["escort"]["type"] == "centroid" and tasks["monitor-v5"]["type"] == "monitor"
+PY
+echo "summary.json ok"
