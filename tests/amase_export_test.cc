@@ -2,7 +2,12 @@
 // the geographic frame, and the XML it writes read back with lmcp/xml.h.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -285,6 +290,9 @@ TEST(AmaseBridgeFlight, OrbitMotionSendsTheControllersHeadingsAndSpeeds) {
   ASSERT_TRUE(config.has_value()) << error;
   BridgeOptions options;
   ASSERT_EQ(options.command, BridgeCommandKind::kFlight);
+  const std::string summary_path =
+      ::testing::TempDir() + "mtmr-amase-flight-summary-" + std::to_string(::getpid()) + ".json";
+  options.summary_path = summary_path;
   Bridge bridge(*config, options);
   sim::KinematicWorld world(*config);
   sim::Controller controller(*config);  // the same controller, for the expected commands
@@ -343,6 +351,14 @@ TEST(AmaseBridgeFlight, OrbitMotionSendsTheControllersHeadingsAndSpeeds) {
     world.Advance(controller.goals(), controller.commands(), 0.5);
   }
   EXPECT_EQ(flights, 18);
+  // summary.json after every tick: the escort, held on every tick so far.
+  std::ifstream in(summary_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("{\"tasks\":[{\"held\":"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"id\":\"escort\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"ticks\":6,"), std::string::npos) << text.str();
+  std::remove(summary_path.c_str());
 }
 
 }  // namespace
