@@ -142,11 +142,11 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
       if (key.empty()) {
         orbit.theta = own;
       } else {
-        // The first robot of the coalition to be (re)locked this tick sets
-        // the coalition's phase from its own position; already locked
-        // robots keep theirs.
+        // The coalition's phase: kept from a robot already locked to it,
+        // else fitted to where its robots are now (Base); once per tick.
         auto b = base.find(key);
-        if (b == base.end()) b = base.emplace(key, Base(key, lock, size[key], observed, centres, omega * t)).first;
+        if (b == base.end())
+          b = base.emplace(key, Base(key, lock, size[key], observed, centres, omega * t)).first;
         orbit.theta = b->second + 2.0 * kPi * locked->second.second / size[key];
       }
       orbit.locked_to = key;
