@@ -280,7 +280,7 @@ TEST(AmaseModel, WaypointFollowerOvershootsAndCirclesBack) {
   double nearest_late = 1e9, farthest_late = 0;
   for (int k = 0; k < 240; ++k) {
     world.Advance(goals, 0.5);
-    const EntityState& a = world.State().entities[0];
+    const EntityState a = world.State().entities[0];
     EXPECT_GE(a.speed, 15.0 - 1e-9);
     if (k >= 80) {
       nearest_late = std::min(nearest_late, Norm(a.position));
