@@ -65,9 +65,7 @@ void AddSimulate(CLI::App& app, int* status) {
     }
     for (const std::string& note : notes) std::cout << note << "\n";
     std::cout << result.metrics << "\n";
-    for (const sim::TaskHeld& task : sim::HeldFractions(result.ticks))
-      std::cout << task.id << " (" << task.type << ") held " << task.held << "/" << task.ticks
-                << " ticks\n";
+    for (const sim::TaskHeld& task : sim::HeldFractions(result.ticks)) std::cout << task << "\n";
     *status = 0;
   });
 }

@@ -217,6 +217,10 @@ bool operator==(const TaskHeld& a, const TaskHeld& b) {
   return a.id == b.id && a.type == b.type && a.ticks == b.ticks && a.held == b.held;
 }
 
+std::ostream& operator<<(std::ostream& os, const TaskHeld& t) {
+  return os << t.id << " (" << t.type << ") held " << t.held << "/" << t.ticks << " ticks";
+}
+
 void HeldCounter::Add(const TickRecord& record) {
   for (const TaskStatus& status : record.tasks) {
     size_t index = 0;

@@ -59,6 +59,9 @@ bool VehicleModel::IsValid(std::string* error) const {
 bool operator==(const FlightCommand& a, const FlightCommand& b) {
   return a.heading == b.heading && a.speed == b.speed;
 }
+std::ostream& operator<<(std::ostream& os, const FlightCommand& c) {
+  return os << "heading " << c.heading << " speed " << c.speed;
+}
 
 bool operator==(const VehicleModel& a, const VehicleModel& b) {
   return a.kind == b.kind && a.nominal_speed == b.nominal_speed && a.max_bank == b.max_bank &&

@@ -281,6 +281,7 @@ struct FlightCommand {
   double speed = 0.0;    // Airspeed, m/s.
 };
 bool operator==(const FlightCommand& a, const FlightCommand& b);
+std::ostream& operator<<(std::ostream& os, const FlightCommand& command);
 
 // Where positions come from.
 class World {
@@ -485,6 +486,7 @@ struct TaskHeld {
   double held_fraction() const;  // held / ticks; 0 when ticks == 0
 };
 bool operator==(const TaskHeld& a, const TaskHeld& b);
+std::ostream& operator<<(std::ostream& os, const TaskHeld& task);  // "escort (centroid) held 401/401 ticks"
 
 // Accumulates TaskHeld tick by tick (the bridge counts as it goes).  Tasks
 // in order of first appearance.
