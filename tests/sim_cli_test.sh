@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `mtmr simulate FILE --out DIR` writes DIR/summary.json (issue 14): one entry
 # per task with id, type, held_fraction and ticks, the goals met on the
-# shipped convoy (docs/simulation.md "Outputs").
+# shipped convoy (docs/simulation.md "Outputs"); and its log agrees with
+# sim/check_amase_model.py.
 set -euo pipefail
 mtmr=$1
 source_dir=$2
@@ -24,5 +25,14 @@ goal = {"escort": 0.90, "relay": 0.90, "monitor-v5": 0.85, "monitor-v6": 0.85}
 for id, g in goal.items():
     assert tasks[id]["held_fraction"] >= g, (id, tasks[id])
 assert tasks["escort"]["type"] == "centroid" and tasks["monitor-v5"]["type"] == "monitor"
+PY
+# The amase model (sim/world.cc) against AMASE's formulas written again in
+# Python (sim/check_amase_model.py): one-tick predictions of our own log.
+/usr/bin/python3 "$source_dir/sim/check_amase_model.py" "$out/log.jsonl" > "$out/check.txt"
+/usr/bin/python3 - "$out/check.txt" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+m = re.search(r"position error median ([0-9.]+) m, 95% ([0-9.]+) m", text)
+assert m and float(m.group(1)) < 0.1 and float(m.group(2)) < 0.2, text
 PY
 echo "summary.json ok"
