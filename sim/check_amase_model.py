@@ -8,10 +8,12 @@ written again here from AMASE's source, independently of sim/world.cc) from
 the state the log observed, with that command, up to the next tick, and
 compares with the state observed there.  The log has no bank angle: it is
 estimated from the heading rate of the previous tick.  The previous command
-is flown for the first frame (AMASE applies a command from its next frame).
+is flown for the first --lag-frames frames (default 1: AMASE applies a
+command from its next frame; 15 models the bridge's tick latency,
+docs/amase.md).
 
   /usr/bin/python3 sim/check_amase_model.py amase-run/log.jsonl
-      [--min-speed 15] [--max-speed 40] [--max-bank-deg 45]
+      [--min-speed 15] [--max-speed 40] [--max-bank-deg 45] [--lag-frames 1]
 
 Prints the number of predictions and the median, 95th percentile and largest
 position and heading errors.
@@ -56,6 +58,7 @@ def main():
     parser.add_argument("--min-speed", type=float, default=15.0)
     parser.add_argument("--max-speed", type=float, default=40.0)
     parser.add_argument("--max-bank-deg", type=float, default=45.0)
+    parser.add_argument("--lag-frames", type=int, default=1)
     args = parser.parse_args()
     limits = (args.min_speed, args.max_speed, math.radians(args.max_bank_deg))
     with open(args.log) as f:
@@ -74,7 +77,7 @@ def main():
             dt = after["time"] - now["time"]
             frames = max(1, round(dt / FRAME))
             for i in range(frames):
-                c = previous if i == 0 else command
+                c = previous if i < args.lag_frames else command
                 state = frame(state, (c["heading"], c["speed"]), dt / frames, limits)
             position_errors.append(math.hypot(state[0] - s1["p"][0], state[1] - s1["p"][1]))
             heading_errors.append(abs(wrap(state[2] - s1["heading"])))
