@@ -21,8 +21,8 @@ controller:
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5
   numeric_offer_test: true
-  obstacle_plan_margin: 75       # plan around obstacles grown by 75 m
-  goal_rate: 18                  # new formations: goals move at 18 m/s relative
+  obstacle_plan_margin: 90       # plan around obstacles grown by 90 m
+  goal_rate: 12                  # new formations: goals move at 12 m/s relative
   goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
