@@ -48,6 +48,14 @@ def frame(state, command, dt, limits):
     return x, y, h, max(min_speed, min(max_speed, u + du * dt)), b
 
 
+def flight(row):
+    """The tick's flight commands: "flight" (older bridge logs: "commands")."""
+    if "flight" in row:
+        return row["flight"]
+    commands = row.get("commands", {})
+    return commands if isinstance(commands, dict) else {}
+
+
 def quantile(values, q):
     return values[int(q * (len(values) - 1))]
 
@@ -66,8 +74,8 @@ def main():
     position_errors, heading_errors = [], []
     for k in range(1, len(rows) - 1):
         before, now, after = rows[k - 1], rows[k], rows[k + 1]
-        for vehicle, command in sorted(now.get("commands", {}).items()):
-            previous = before.get("commands", {}).get(vehicle)
+        for vehicle, command in sorted(flight(now).items()):
+            previous = flight(before).get(vehicle)
             if previous is None or vehicle not in after["positions"]:
                 continue
             s0, s, s1 = (r["positions"][vehicle] for r in (before, now, after))

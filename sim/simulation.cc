@@ -168,7 +168,7 @@ std::string TickToJson(const TickRecord& t) {
     nlohmann::json commands = nlohmann::json::object();
     for (const auto& [id, c] : t.commands)
       commands[id] = {{"heading", Number(c.heading)}, {"speed", Number(c.speed)}};
-    doc["commands"] = commands;
+    doc["flight"] = commands;
   }
   nlohmann::json positions = nlohmann::json::object();
   for (const EntityState& e : t.observed.entities) {

@@ -303,6 +303,7 @@ TEST(AmaseBridgeFlight, OrbitMotionSendsTheControllersHeadingsAndSpeeds) {
     std::vector<lmcp::Message> commands;
     for (const sim::EntityState& e : state.entities) {
       if (!e.present) continue;
+      const bool aircraft = config->vehicles[config->FindVehicle(e.id)].controlled;
       lmcp::AirVehicleState s;
       s.id = bridge.AmaseId(e.id);
       s.time = static_cast<int64_t>(std::llround(tick * 500.0));
@@ -315,7 +316,11 @@ TEST(AmaseBridgeFlight, OrbitMotionSendsTheControllersHeadingsAndSpeeds) {
       location.longitude = g.longitude;
       location.altitude = 500.0f;
       s.location = location;
-      bridge.Handle(MakeMessage(lmcp::ToObject(s)), &commands);
+      // AMASE reports its air vehicles by AirVehicleState, its entities by
+      // EntityState.
+      bridge.Handle(aircraft ? MakeMessage(lmcp::ToObject(s))
+                             : MakeMessage(lmcp::ToObject(static_cast<const lmcp::EntityState&>(s))),
+                    &commands);
     }
     // The tick of this instant runs when the next instant's first message
     // arrives: a status one millisecond later.
