@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lmcp/cmasi.h"
+#include "lmcp/schema.h"
 #include "lmcp/tcp.h"
 
 namespace mtmr {
@@ -115,7 +116,21 @@ Scenario SimulationScenario(const sim::SimulationConfig& config) {
 
 bool ExportSimulationScenario(const sim::SimulationConfig& config,
                               const AmaseExportOptions& options, AmaseExport* out, Error* error) {
-  return ExportAmaseScenario(SimulationScenario(config), options, out, error);
+  // What the world moves, moved by AMASE: the robots' models, headings and
+  // speeds; the targets' routes and appearance times (AmaseEntities order).
+  std::vector<AmaseMotion> motions;
+  for (bool controlled : {true, false})
+    for (const sim::VehicleSpec& v : config.vehicles) {
+      if (v.controlled != controlled) continue;
+      AmaseMotion motion;
+      motion.heading = v.heading;
+      motion.speed = v.speed;
+      if (controlled) motion.model = &v.model;
+      if (v.route) motion.route = &*v.route;
+      motion.appear_time = v.appear_time;
+      motions.push_back(motion);
+    }
+  return ExportAmaseScenario(SimulationScenario(config), motions, options, out, error);
 }
 
 bool ParseHostPort(const std::string& text, int default_port, std::string* host, int* port,
@@ -189,6 +204,7 @@ double HeadingToAmase(double radians) {
 
 const char* BridgeCommandKindName(BridgeCommandKind kind) {
   switch (kind) {
+    case BridgeCommandKind::kFlight: return "flight";
     case BridgeCommandKind::kWaypoint: return "waypoint";
     case BridgeCommandKind::kLoiter: return "loiter";
   }
@@ -633,7 +649,7 @@ struct Bridge::Impl {
       location.altitude = v.location->altitude;
       location.altitude_type = v.location->altitude_type;
     }
-    if (options.command == BridgeCommandKind::kWaypoint) {
+    if (options.command != BridgeCommandKind::kLoiter) {
       MissionCommand command;
       command.command_id = command_id;
       command.vehicle_id = vehicle_id;
@@ -664,6 +680,26 @@ struct Bridge::Impl {
     return MakeMessage(ToObject(command));
   }
 
+  // VehicleActionCommand with a FlightDirectorAction: hold this heading
+  // and airspeed (AMASE's FlightDirector module) at the vehicle's altitude.
+  Message MakeFlightCommand(int64_t vehicle_id, int64_t command_id,
+                            const sim::FlightCommand& flight, const Observed& v) const {
+    Object action = Object::Make(lmcp::FindStructByName("FlightDirectorAction"));
+    action.SetReal("Speed", flight.speed * options.frame.scale);
+    action.SetInt("SpeedType", static_cast<int64_t>(SpeedType::kAirspeed));
+    action.SetReal("Heading", HeadingToAmase(flight.heading));
+    action.SetReal("Altitude", v.location ? v.location->altitude : options.altitude);
+    action.SetInt("AltitudeType", static_cast<int64_t>(v.location ? v.location->altitude_type
+                                                                  : AltitudeType::kMsl));
+    action.SetReal("ClimbRate", 0.0);
+    VehicleActionCommand command;
+    command.command_id = command_id;
+    command.vehicle_id = vehicle_id;
+    command.status = CommandStatusType::kApproved;
+    command.vehicle_action_list.push_back(std::move(action));
+    return MakeMessage(ToObject(command));
+  }
+
   bool ShouldSend(const LastCommand& last, Vec2 goal) const {
     if (!last.sent) return true;
     const double elapsed = now - last.time;
@@ -684,6 +720,8 @@ struct Bridge::Impl {
     if (summary.ticks == 1) Say("first tick at t = " + FormatSeconds(now) + " s");
     for (const std::string& event : record.events)
       Say("t = " + FormatSeconds(now) + " s: " + event);
+    held.Add(record);
+    if (!options.summary_path.empty()) WriteSummary();
     // The next grid point after `now`.
     next_tick = (std::floor(now * options.rate + kTimeEpsilon) + 1.0) / options.rate;
     const size_t first_command = summary.commands.size();
@@ -694,7 +732,13 @@ struct Bridge::Impl {
         const Observed& v = observed[spec.id];
         if (goal == record.goals.end() || !v.seen) continue;  // AMASE does not know it.
         LastCommand& last = last_command[spec.id];
-        if (!ShouldSend(last, goal->second)) continue;
+        // Orbit motion: the controller's heading and airspeed, every tick
+        // (the simulation's world flies them the same way); else the goal,
+        // rate-limited.
+        const auto flight = record.commands.find(spec.id);
+        const bool fly =
+            options.command == BridgeCommandKind::kFlight && flight != record.commands.end();
+        if (!fly && !ShouldSend(last, goal->second)) continue;
         last.sent = true;
         last.time = now;
         last.goal = goal->second;
@@ -705,7 +749,8 @@ struct Bridge::Impl {
         sent.amase_id = amase_id.at(spec.id);
         sent.command_id = next_command_id++;
         sent.goal = goal->second;
-        sent.message = MakeCommand(sent.amase_id, sent.command_id, sent.goal, v);
+        sent.message = fly ? MakeFlightCommand(sent.amase_id, sent.command_id, flight->second, v)
+                           : MakeCommand(sent.amase_id, sent.command_id, sent.goal, v);
         commands->push_back(sent.message);
         summary.commands.push_back(std::move(sent));
       }
@@ -716,6 +761,19 @@ struct Bridge::Impl {
       Stop(BridgeStop::kMaxTicks,
            "stopped after " + std::to_string(summary.ticks) + " ticks (the limit)");
     }
+  }
+
+  // summary.json (sim::SummaryJson) of the ticks so far, rewritten after
+  // every tick through a temporary file, so it is whole whenever the run ends.
+  void WriteSummary() {
+    const std::string temporary = options.summary_path + ".tmp";
+    {
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      out << sim::SummaryJson(held.tasks());
+      if (!out) return FailLog("cannot write " + temporary);
+    }
+    if (std::rename(temporary.c_str(), options.summary_path.c_str()) != 0)
+      FailLog("cannot write " + options.summary_path);
   }
 
   // The tick's line: sim::TickToJson plus "commands", the commands of this
@@ -735,6 +793,7 @@ struct Bridge::Impl {
   const sim::SimulationConfig& config;
   BridgeOptions options;
   sim::Controller controller;
+  sim::HeldCounter held;
   std::unique_ptr<sim::KinematicWorld> script;
   double script_time = 0.0;
   std::map<int64_t, std::string> by_amase_id;

@@ -48,7 +48,8 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
   std::optional<Scenario> scenario;
   std::optional<sim::SimulationConfig> config;
   if (IsSimulationFile(arguments.file)) {
-    // Export the vehicles with the ids `mtmr amase run` gives them.
+    // Export the vehicles with the ids `mtmr amase run` gives them, and what
+    // moves them (routes, models, headings, speeds).
     config = sim::LoadSimulationConfig(arguments.file, &error);
     if (config) scenario = amase::SimulationScenario(*config);
   } else {
@@ -65,7 +66,8 @@ int RunAmaseExport(const ExportArguments& arguments, std::ostream& out, std::ost
   options.duration = arguments.common.DurationFor(config ? &*config : nullptr);
   options.name = arguments.name;
   amase::AmaseExport exported;
-  if (!amase::ExportAmaseScenario(*scenario, options, &exported, &error)) {
+  if (!(config ? amase::ExportSimulationScenario(*config, options, &exported, &error)
+               : amase::ExportAmaseScenario(*scenario, options, &exported, &error))) {
     err << "mtmr amase export: " << error.message << "\n";
     return 2;
   }

@@ -67,6 +67,10 @@ sim::SimulationConfig LoadConvoy() {
   Error error;
   std::optional<sim::SimulationConfig> config = sim::LoadSimulationConfig(kConvoy, &error);
   EXPECT_TRUE(config.has_value()) << error;
+  // These tests drive the goal commands (waypoint, loiter): the controller
+  // sends goals only (the orbit motion's flight commands are tested in
+  // amase_export_test.cc).
+  if (config) config->controller.motion = sim::Motion::kGoals;
   return config ? *config : sim::SimulationConfig{};
 }
 
@@ -393,7 +397,8 @@ TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
     EXPECT_TRUE(doc["positions"].contains("v2"));
     EXPECT_TRUE(doc["positions"].contains("v1"));  // scripted (AMASE has no v1)
     // v7 (controlled) never reported: planned for at its start.
-    EXPECT_EQ(doc["positions"]["v7"]["p"], nlohmann::json::parse("[1300.0, 450.0]"));
+    const Vec2 v7 = config.vehicles[config.FindVehicle("v7")].start;
+    EXPECT_EQ(doc["positions"]["v7"]["p"], nlohmann::json::array({v7.x, v7.y}));
     ++lines;
   }
   EXPECT_EQ(lines, summary.ticks);
@@ -545,7 +550,7 @@ TEST(AmaseBridgeSynthetic, UnchangedGoalsAreResentOnlyAfterThePeriod) {
   std::vector<Message> commands;
   for (int k = 0; k <= 10; ++k) {  // t = 0 .. 5 s
     bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 500 * k)), &commands);
-    bridge.Handle(Decode(StateFrame(frame, 4, true, {1300, 450}, 500 * k)), &commands);
+    bridge.Handle(Decode(StateFrame(frame, 4, true, config.vehicles[config.FindVehicle("v7")].start, 500 * k)), &commands);
   }
   // v7 commanded at t = 0, 2, 4 (the t = 5 tick waits for a later message).
   ASSERT_EQ(bridge.summary().commands.size(), 3u);
@@ -562,7 +567,7 @@ TEST(AmaseBridgeSynthetic, LoiterCommands) {
   options.loiter_radius = 120.0;
   Bridge bridge(config, options);
   std::vector<Message> commands;
-  bridge.Handle(Decode(StateFrame(GeoFrame{}, 4, true, {1300, 450}, 0)), &commands);
+  bridge.Handle(Decode(StateFrame(GeoFrame{}, 4, true, config.vehicles[config.FindVehicle("v7")].start, 0)), &commands);
   bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 500)), &commands);
   ASSERT_EQ(commands.size(), 1u);
   const std::optional<VehicleActionCommand> command = As<VehicleActionCommand>(commands[0].object);
