@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_util.h"
 #include "lmcp/cmasi.h"
 #include "lmcp/schema.h"
 #include "lmcp/tcp.h"
@@ -766,14 +767,10 @@ struct Bridge::Impl {
   // summary.json (sim::SummaryJson) of the ticks so far, rewritten after
   // every tick through a temporary file, so it is whole whenever the run ends.
   void WriteSummary() {
-    const std::string temporary = options.summary_path + ".tmp";
-    {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out << sim::SummaryJson(held.tasks());
-      if (!out) return FailLog("cannot write " + temporary);
-    }
-    if (std::rename(temporary.c_str(), options.summary_path.c_str()) != 0)
-      FailLog("cannot write " + options.summary_path);
+    std::string error;
+    if (!internal::WriteFileAtomically(options.summary_path, sim::SummaryJson(held.tasks()),
+                                       &error))
+      FailLog(error);
   }
 
   // The tick's line: sim::TickToJson plus "commands", the commands of this
