@@ -1,0 +1,17 @@
+# mtmr crossval --cases 10000 --seed 1821099214 --robots 1:6 --targets 3 --tasks 6 --no-numeric (a CI run), case 310: exact/graph = incompatible/compatible
+# Open: the 58-rule basis misses this dependency of 6 constraints over 6 robots (the exact witness, `mtmr check`);
+# no test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+targets:
+  []
+tasks:
+  - {id: k1, constraints: ["M(v5, v6, v3)", "M(v2, v6, v1)", "M(v3, v4, v1)"]}
+  - {id: k2, constraints: ["C3(v5, v6, v1)"]}
+  - {id: k3, type: relay, robot: v6, between: [v4, v5]}
+  - {id: k4, type: centroid, robots: [v2, v5]}
