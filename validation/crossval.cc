@@ -4,8 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "core/file_util.h"
 
 namespace mtmr {
 namespace validation {
@@ -36,16 +37,6 @@ std::vector<std::string> Split(const std::string& s, char sep) {
   return parts;
 }
 
-bool WriteFile(const std::string& path, const std::string& text, std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) {
-    if (error) *error = "cannot write " + path;
-    return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -159,11 +150,13 @@ CrossvalReport RunCrossval(const CrossvalOptions& options, std::ostream* progres
     if (j.Disagrees()) {
       if (!disagreement_dir.empty()) {
         const std::string base = disagreement_dir + "/case-" + std::to_string(i);
-        if (WriteFile(base + ".yaml", DisagreementFileText(options.seed, i, j, setting), error))
+        if (internal::WriteFileAtomically(
+                base + ".yaml", DisagreementFileText(options.seed, i, j, setting), error))
           report.files.push_back(base + ".yaml");
         if (j.numeric_run &&
-            WriteFile(base + "-numeric.yaml", DisagreementFileText(options.seed, i, j, numeric),
-                      error))
+            internal::WriteFileAtomically(base + "-numeric.yaml",
+                                          DisagreementFileText(options.seed, i, j, numeric),
+                                          error))
           report.files.push_back(base + "-numeric.yaml");
       }
     }
@@ -175,8 +168,8 @@ CrossvalReport RunCrossval(const CrossvalOptions& options, std::ostream* progres
   }
   report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (!options.out_dir.empty()) {
-    WriteFile(options.out_dir + "/agreement.csv", report.Csv(), error);
-    WriteFile(options.out_dir + "/agreement.md", report.Markdown(), error);
+    internal::WriteFileAtomically(options.out_dir + "/agreement.csv", report.Csv(), error);
+    internal::WriteFileAtomically(options.out_dir + "/agreement.md", report.Markdown(), error);
   }
   return report;
 }
