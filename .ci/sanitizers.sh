@@ -2,8 +2,8 @@
 # Builds the project with gcc and ASan+UBSan in build-asan (no benchmarks)
 # and runs the CTest suite under the sanitizers.
 #
-#   .ci/sanitizers.sh                  # the core, checker, realize, validation
-#                                      # and fuzz-replay tests (CI share)
+#   .ci/sanitizers.sh                  # the core, checker, realize, validation,
+#                                      # LMCP decoder and fuzz-replay tests (CI share)
 #   SANITIZE_ALL=1 .ci/sanitizers.sh   # every target and the whole suite
 #                                      # (long: every CGAL/Ceres TU under ASan)
 #   JOBS=4 .ci/sanitizers.sh           # more cores
@@ -39,7 +39,7 @@ else
   # appear as *_NOT_BUILT and are excluded.
   # (The mtmr binary itself is left out to keep CI within its time budget:
   # its command-line tests need it and are excluded too.)
-  TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay"}
+  TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay fuzz_lmcp_replay"}
   # (consumer_test installs every target, which this share does not build.)
   EXCLUDE="_NOT_BUILT|cli_test|bad_numeric_input_test|consumer_test|crossval_agreement"
 fi
