@@ -8,6 +8,7 @@ add_executable(core_test
   graph_checker_test.cc
   incremental_test.cc
   info_test.cc
+  rule_derivation_test.cc
   scenario_test.cc
   symbolic_cases_test.cc)
 target_link_libraries(core_test PRIVATE mtmr_core nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -5,14 +5,17 @@
 # time, per robot count, on `mtmr crossval` settings (up to 3 targets and 8
 # tasks, no numeric judge).
 #
-#   bash tools/rule-set-table.sh [CASES_PER_CELL] [SEED]    # defaults 5000, 1
+#   bash tools/rule-set-table.sh [CASES_PER_CELL] [SEED] [ROWS]   # defaults 5000, 1, all
 #
-# Derives each rule set first (the 4-premise ones take about 35 s each).
+# ROWS: an extended regular expression; only the rule sets whose name matches
+# it are measured (e.g. '^4 premises').  Derives each rule set first (the
+# 4-premise bases take 15 s to 4 min each).
 # Needs build/apps/mtmr (bash tools/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cases=${1:-5000}
 seed=${2:-1}
+rows=${3:-.}
 mtmr=build/apps/mtmr
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -24,6 +27,9 @@ sets=(
   "3 premises, 5 variables|--max-premises 3 --max-variables 5 --reduce|"
   "3 premises, 6 variables|--max-premises 3 --max-variables 6 --reduce|"
   "4 premises, 4 variables|--max-premises 4 --max-variables 4 --reduce|"
+  "4 premises, 5 variables|--max-premises 4 --max-variables 5 --reduce|"
+  "4 premises over 5 or 3 over 6|--max-premises 4 --max-variables 6 --max-size 9 --reduce|"
+  "4 premises, 6 variables|--max-premises 4 --max-variables 6 --reduce|"
   "3 premises over 5 or 4 over 4 (shipped)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|"
   "shipped, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules"
 )
@@ -35,6 +41,7 @@ for r in 1 2 3 4 5 6 7 8; do printf -- '---:|'; done
 printf '\n'
 for entry in "${sets[@]}"; do
   IFS='|' read -r name derive extra <<<"$entry"
+  [[ $name =~ $rows ]] || continue
   file="$work/$(echo "$derive" | tr -c 'a-z0-9' '_').yaml"
   # shellcheck disable=SC2086
   [ -f "$file" ] || "$mtmr" rules derive $derive >"$file"

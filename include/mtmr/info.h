@@ -138,13 +138,13 @@ std::string ValidateRule(const std::vector<InfoType>& types, const Rule& rule);
 std::vector<Instance> InferenceClosure(const Domain& domain,
                                        const std::vector<Instance>& instances);
 
-// Options for DeriveRules.
+// Options for DeriveRules and DeriveRuleBasis.
 struct DeriveRulesOptions {
-  // Largest number of premises of a derived rule, 1 to 4.  Default 2.  Chains
-  // of two-premise rules do not reach every dependency of the uav types
-  // (docs/checkers.md, "Which rule set the method needs").
+  // Largest number of premises of a derived rule, at least 1.  Default 2.
+  // Chains of two-premise rules do not reach every dependency of the uav
+  // types (docs/checkers.md, "Which rule set the method needs").
   int max_premises = 2;
-  // Largest number of distinct variables in a rule, 1 to 8.  Default 4.
+  // Largest number of distinct variables in a rule, 1 to 10.  Default 4.
   int max_variables = 4;
   // Largest number of premises plus variables; 0 (the default) for no bound.
   // With max_premises 4, max_variables 5 and max_size 8: rules of up to 3
@@ -154,7 +154,8 @@ struct DeriveRulesOptions {
 
 // Every valid minimal rule over `types` within the limits, one per class of
 // variable renaming and premise order, sorted deterministically (fewer
-// premises first).  `mtmr rules derive`.
+// premises first).  Holds every rule in memory: for deep limits use
+// DeriveRuleBasis.  `mtmr rules derive` without --reduce.
 std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
                               const DeriveRulesOptions& options);
 
@@ -163,11 +164,33 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
 // their closure C(S)), and kept otherwise.  A graph over the basis reaches
 // every instance with every minimal footprint that the graph over all of
 // `rules` reaches, so the checker's verdict is the same; it only needs more
-// levels.  Keeps the order of `rules`.  This is how the shipped uav rule set
-// is produced (`mtmr rules derive --max-premises 4 --max-variables 5
-// --max-size 8 --reduce`, docs/domains.md).
+// levels.  Keeps the order of `rules`.
 std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
                               const std::vector<Rule>& rules);
+
+// What DeriveRuleBasis examined.
+struct RuleBasisStatistics {
+  // Premise sets with at least one valid minimal conclusion (a class of
+  // renaming can be met more than once).
+  size_t premise_sets = 0;
+  // Valid minimal rules examined, as (premise set, conclusion) pairs.
+  size_t candidates = 0;
+};
+
+// A basis of every valid minimal rule within the limits, computed while
+// enumerating: premise counts in increasing order, and a rule is kept only
+// when the rules kept so far do not derive its conclusion from its premises.
+// It has the property ReduceRules states for DeriveRules' list (every rule
+// within the limits follows from it), holds only the basis in memory, and is
+// sorted by premise count, then by its canonical form.  This is how the
+// shipped uav rule set is produced (`mtmr rules derive --max-premises 4
+// --max-variables 5 --max-size 8 --reduce`, docs/domains.md).
+//   DeriveRulesOptions options;
+//   options.max_premises = 3; options.max_variables = 6;
+//   std::vector<Rule> basis = DeriveRuleBasis(domain.types, options);  // 51 rules
+std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
+                                  const DeriveRulesOptions& options,
+                                  RuleBasisStatistics* statistics = nullptr);
 
 }  // namespace mtmr
 

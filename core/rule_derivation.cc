@@ -1,0 +1,345 @@
+// Deriving inference rules from the linear semantics of a domain's types:
+// every valid minimal rule within bounds (DeriveRules), a basis of a rule
+// list (ReduceRules), and a basis computed while enumerating, which never
+// holds more than the basis (DeriveRuleBasis).
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <set>
+#include <tuple>
+
+#include "core/dense_rational.h"
+#include "core/expects.h"
+#include "core/rational.h"
+#include "mtmr/info.h"
+
+namespace mtmr {
+namespace {
+
+// A pattern instance over variable numbers.
+struct Pattern {
+  int type;
+  std::vector<int> vars;
+  bool operator<(const Pattern& o) const {
+    return std::tie(type, vars) < std::tie(o.type, o.vars);
+  }
+  bool operator==(const Pattern& o) const { return type == o.type && vars == o.vars; }
+};
+
+using CanonicalRule = std::pair<std::vector<Pattern>, Pattern>;
+
+// Renames variables in order of first appearance (premises in the given
+// order, then the conclusion).
+CanonicalRule Rename(const std::vector<Pattern>& premises, const Pattern& conclusion) {
+  std::map<int, int> names;
+  auto rename = [&](const Pattern& p) {
+    Pattern out{p.type, {}};
+    for (int v : p.vars)
+      out.vars.push_back(names.emplace(v, static_cast<int>(names.size())).first->second);
+    return out;
+  };
+  CanonicalRule out;
+  for (const Pattern& p : premises) out.first.push_back(rename(p));
+  out.second = rename(conclusion);
+  return out;
+}
+
+// The smallest renaming over all premise orders: one representative of the
+// rule's class under variable renaming and premise order.
+CanonicalRule Canonical(std::vector<Pattern> premises, const Pattern& conclusion) {
+  std::sort(premises.begin(), premises.end());
+  CanonicalRule best = Rename(premises, conclusion);
+  while (std::next_permutation(premises.begin(), premises.end())) {
+    CanonicalRule candidate = Rename(premises, conclusion);
+    if (candidate < best) best = candidate;
+  }
+  return best;
+}
+
+void Tuples(int variables, int arity, std::vector<int>* current,
+            std::vector<std::vector<int>>* out) {
+  if (static_cast<int>(current->size()) == arity) {
+    out->push_back(*current);
+    return;
+  }
+  for (int v = 0; v < variables; ++v) {
+    if (std::find(current->begin(), current->end(), v) != current->end()) continue;
+    current->push_back(v);
+    Tuples(variables, arity, current, out);
+    current->pop_back();
+  }
+}
+
+constexpr int kMaxVariables = 10;
+const char* const kVariableNames[kMaxVariables] = {"X", "Y", "Z", "W", "V",
+                                                   "U", "S", "Q", "P", "O"};
+
+Instance ToInstance(const std::vector<InfoType>& types, const Pattern& p) {
+  Instance instance;
+  instance.type = types[p.type].name;
+  for (int v : p.vars) instance.referents.push_back(kVariableNames[v]);
+  return instance;
+}
+
+Rule ToRule(const std::vector<InfoType>& types, const CanonicalRule& c) {
+  Rule rule;
+  for (const Pattern& p : c.first) rule.premises.push_back(ToInstance(types, p));
+  rule.conclusion = ToInstance(types, c.second);
+  return rule;
+}
+
+using IntRow = std::vector<long>;
+
+// x := a * x - b * y, then divided by the gcd of its entries (with `extra`,
+// which carries the same operation on a second vector).
+void Combine(long a, const IntRow& y, const IntRow& y_extra, long b, IntRow* x,
+             IntRow* x_extra) {
+  long g = 0;
+  for (size_t i = 0; i < x->size(); ++i) {
+    (*x)[i] = a * (*x)[i] - b * y[i];
+    g = std::gcd(g, (*x)[i]);
+  }
+  for (size_t i = 0; i < x_extra->size(); ++i) {
+    (*x_extra)[i] = a * (*x_extra)[i] - b * y_extra[i];
+    g = std::gcd(g, (*x_extra)[i]);
+  }
+  if (g > 1) {
+    for (long& v : *x) v /= g;
+    for (long& v : *x_extra) v /= g;
+  }
+}
+
+// Every valid minimal rule over `n` variables with exactly `premises`
+// premises that uses all n variables, once or more per class of renaming
+// (always from a pick that introduces its variables in order, which the
+// smallest pick of each class does).  For each pick with at least one
+// conclusion, `visit(pick, conclusions)` gets indexes into `all`.
+class RuleEnumerator {
+ public:
+  RuleEnumerator(const std::vector<InfoType>& types, int n) : n_(n) {
+    for (size_t t = 0; t < types.size(); ++t) {
+      std::vector<std::vector<int>> tuples;
+      std::vector<int> current;
+      Tuples(n, types[t].arity(), &current, &tuples);
+      for (auto& vars : tuples) all_.push_back({static_cast<int>(t), vars});
+      max_arity_ = std::max(max_arity_, types[t].arity());
+      for (const Fraction& f : types[t].coefficients)
+        if (f.num == 0) occurrence_bound_ = false;
+    }
+    for (const Pattern& p : all_) {
+      internal::DenseRow row(n);
+      for (size_t i = 0; i < p.vars.size(); ++i)
+        row[p.vars[i]] += internal::ToMpq(types[p.type].coefficients[i]);
+      rows_.push_back(internal::IntegerRow(row));
+    }
+  }
+
+  const std::vector<Pattern>& all() const { return all_; }
+
+  void Run(int premises,
+           const std::function<void(const std::vector<int>&, const std::vector<int>&)>& visit) {
+    premises_ = premises;
+    visit_ = &visit;
+    pick_.clear();
+    echelon_.clear();
+    occurrences_.assign(n_, 0);
+    Extend(0, 0);
+  }
+
+ private:
+  struct EchelonRow {
+    IntRow values;       // over the variables
+    IntRow combination;  // over the picked premises
+    int pivot;
+  };
+
+  void Extend(size_t from, int next_new) {
+    const int size = static_cast<int>(pick_.size());
+    if (size == premises_) {
+      if (next_new == n_) Conclude();
+      return;
+    }
+    // A variable in one premise only cannot cancel, so it is the
+    // conclusion's: at most max_arity_ variables occur once.  The slots left
+    // must give each unseen variable one occurrence and all but max_arity_ of
+    // the variables seen once or not at all a second one.
+    const int unseen = n_ - next_new;
+    int singles = 0;
+    for (int v = 0; v < next_new; ++v) singles += occurrences_[v] == 1;
+    const int needed = occurrence_bound_
+                           ? unseen + std::max(0, singles + unseen - max_arity_)
+                           : unseen;
+    if (needed > (premises_ - size) * max_arity_) return;
+    for (size_t i = from; i < all_.size(); ++i) {
+      // Variables in order of first appearance, each new one the next number.
+      int next = next_new;
+      bool in_order = true;
+      for (int v : all_[i].vars) {
+        if (v < next) continue;
+        if (v == next) {
+          ++next;
+        } else {
+          in_order = false;
+          break;
+        }
+      }
+      if (!in_order) continue;
+      // Independent of the picked rows (a dependent pick has a premise the
+      // others determine, so neither it nor any superset is minimal).
+      EchelonRow row{rows_[i], IntRow(premises_, 0), -1};
+      row.combination[size] = 1;
+      if (!Reduce(&row.values, &row.combination)) continue;
+      for (int c = 0; c < n_; ++c)
+        if (row.values[c] != 0) {
+          row.pivot = c;
+          break;
+        }
+      pick_.push_back(static_cast<int>(i));
+      echelon_.push_back(std::move(row));
+      for (int v : all_[i].vars) ++occurrences_[v];
+      Extend(i + 1, next);
+      for (int v : all_[i].vars) --occurrences_[v];
+      echelon_.pop_back();
+      pick_.pop_back();
+    }
+  }
+
+  // Eliminates the echelon's pivots from `values` (applying the same steps to
+  // `combination`); false when nothing is left (the row is in the span).
+  bool Reduce(IntRow* values, IntRow* combination) const {
+    for (const EchelonRow& e : echelon_) {
+      const long x = (*values)[e.pivot];
+      if (x == 0) continue;
+      const long p = e.values[e.pivot];
+      Combine(p, e.values, e.combination, x, values, combination);
+    }
+    return std::any_of(values->begin(), values->end(), [](long v) { return v != 0; });
+  }
+
+  // Conclusions: rows in the span of the pick whose expression needs every
+  // premise.  Reducing s * c gives s * c = sum of mu_i * premise_i.
+  void Conclude() {
+    std::vector<int> conclusions;
+    for (size_t c = 0; c < all_.size(); ++c) {
+      if (std::find(pick_.begin(), pick_.end(), static_cast<int>(c)) != pick_.end()) continue;
+      IntRow values = rows_[c];
+      IntRow combination(premises_, 0);
+      if (Reduce(&values, &combination)) continue;
+      if (std::all_of(combination.begin(), combination.end(), [](long v) { return v != 0; }))
+        conclusions.push_back(static_cast<int>(c));
+    }
+    if (!conclusions.empty()) (*visit_)(pick_, conclusions);
+  }
+
+  int n_;
+  int max_arity_ = 0;
+  bool occurrence_bound_ = true;  // Every type's coefficients nonzero.
+  std::vector<int> occurrences_;  // Per variable, in the pick.
+  std::vector<Pattern> all_;
+  std::vector<IntRow> rows_;
+  int premises_ = 0;
+  const std::function<void(const std::vector<int>&, const std::vector<int>&)>* visit_ = nullptr;
+  std::vector<int> pick_;
+  std::vector<EchelonRow> echelon_;
+};
+
+int MaxPremises(const DeriveRulesOptions& options, int n) {
+  return options.max_size > 0 ? std::min(options.max_premises, options.max_size - n)
+                              : options.max_premises;
+}
+
+}  // namespace
+
+std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
+                              const DeriveRulesOptions& options) {
+  internal::Expects(options.max_variables >= 1 && options.max_variables <= kMaxVariables,
+                    "DeriveRules: max_variables out of range");
+  std::set<CanonicalRule> found;
+  for (int n = 1; n <= options.max_variables; ++n) {
+    RuleEnumerator enumerator(types, n);
+    for (int k = 1; k <= MaxPremises(options, n); ++k)
+      enumerator.Run(k, [&](const std::vector<int>& pick, const std::vector<int>& conclusions) {
+        std::vector<Pattern> premises;
+        for (int i : pick) premises.push_back(enumerator.all()[i]);
+        for (int c : conclusions) found.insert(Canonical(premises, enumerator.all()[c]));
+      });
+  }
+  std::vector<CanonicalRule> ordered(found.begin(), found.end());
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const CanonicalRule& a, const CanonicalRule& b) {
+                     return a.first.size() < b.first.size();
+                   });
+  std::vector<Rule> rules;
+  for (const CanonicalRule& c : ordered) rules.push_back(ToRule(types, c));
+  return rules;
+}
+
+std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
+                                  const DeriveRulesOptions& options,
+                                  RuleBasisStatistics* statistics) {
+  internal::Expects(options.max_variables >= 1 && options.max_variables <= kMaxVariables,
+                    "DeriveRuleBasis: max_variables out of range");
+  RuleBasisStatistics stats;
+  Domain kept;
+  kept.types = types;
+  std::vector<CanonicalRule> basis;
+  std::vector<RuleEnumerator> enumerators;
+  for (int n = 1; n <= options.max_variables; ++n) enumerators.emplace_back(types, n);
+  // Fewer premises first, as ReduceRules keeps them: a rule is kept only
+  // when the rules kept so far do not already derive it.
+  for (int k = 1; k <= options.max_premises; ++k) {
+    for (int n = 1; n <= options.max_variables; ++n) {
+      if (k > MaxPremises(options, n)) continue;
+      RuleEnumerator& enumerator = enumerators[n - 1];
+      enumerator.Run(k, [&](const std::vector<int>& pick, const std::vector<int>& conclusions) {
+        ++stats.premise_sets;
+        stats.candidates += conclusions.size();
+        std::vector<Instance> premises;
+        for (int i : pick) premises.push_back(ToInstance(types, enumerator.all()[i]));
+        std::vector<Instance> closure = InferenceClosure(kept, premises);
+        for (int c : conclusions) {
+          const Pattern& conclusion = enumerator.all()[c];
+          if (std::binary_search(closure.begin(), closure.end(), ToInstance(types, conclusion)))
+            continue;
+          std::vector<Pattern> pattern_premises;
+          for (int i : pick) pattern_premises.push_back(enumerator.all()[i]);
+          basis.push_back(Canonical(pattern_premises, conclusion));
+          kept.rules.push_back(ToRule(types, basis.back()));
+          closure = InferenceClosure(kept, premises);
+        }
+      });
+    }
+  }
+  std::stable_sort(basis.begin(), basis.end(), [](const CanonicalRule& a, const CanonicalRule& b) {
+    return a.first.size() != b.first.size() ? a.first.size() < b.first.size() : a < b;
+  });
+  std::vector<Rule> rules;
+  for (const CanonicalRule& c : basis) rules.push_back(ToRule(types, c));
+  if (statistics) *statistics = stats;
+  return rules;
+}
+
+std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
+                              const std::vector<Rule>& rules) {
+  Domain kept;
+  kept.types = types;
+  std::vector<Rule> out;
+  // Rules with the same premises are adjacent in DeriveRules' order: their
+  // closure is computed once, and again only after a rule is kept.
+  std::vector<Instance> closure;
+  const std::vector<Instance>* closure_of = nullptr;
+  for (const Rule& rule : rules) {
+    if (!closure_of || *closure_of != rule.premises) {
+      closure = InferenceClosure(kept, rule.premises);
+      closure_of = &rule.premises;
+    }
+    if (std::binary_search(closure.begin(), closure.end(), rule.conclusion)) continue;
+    kept.rules.push_back(rule);
+    out.push_back(rule);
+    closure_of = nullptr;
+  }
+  return out;
+}
+
+}  // namespace mtmr
