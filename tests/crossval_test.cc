@@ -15,6 +15,7 @@
 #include "mtmr/check.h"
 #include "mtmr/realize.h"
 #include "mtmr/scenario.h"
+#include "test_util.h"
 #include "validation/crossval.h"
 
 namespace mtmr {
@@ -164,6 +165,36 @@ TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
   }
   EXPECT_EQ(three_premise, 10);
   EXPECT_EQ(four_premise, 1);
+}
+
+// data/open-cases/: dependencies the shipped 58-rule basis misses (kept as
+// data, since a test that pinned that verdict would pin a wrong answer).  The
+// basis of every rule of at most 4 premises over at most 6 variables
+// (data/domains/uav-p4v6.yaml) catches every one of them, with a witness that
+// verifies, as the exact checker does.
+TEST(GraphChecker, FourPremiseSixVariableBasisClosesEveryOpenCase) {
+  Error error;
+  const std::optional<Domain> deep =
+      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p4v6.yaml", &error);
+  ASSERT_TRUE(deep.has_value()) << error;
+  int cases = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++cases;
+    const std::string name = entry.path().filename().string();
+    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
+    ASSERT_TRUE(s.has_value()) << error;
+    EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
+    s->domain = *deep;
+    CheckOptions graph;
+    graph.method = CheckMethod::kGraph;
+    const CheckResult result = Check(*s, graph);
+    EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
+    ASSERT_TRUE(result.graph_witness.has_value()) << name;
+    EXPECT_TRUE(testing::GraphWitnessHolds(*s, *result.graph_witness)) << name;
+  }
+  EXPECT_EQ(cases, 13);
 }
 
 }  // namespace
