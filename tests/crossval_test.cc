@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -170,22 +171,29 @@ TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
 // data/open-cases/: dependencies the shipped 58-rule basis misses (kept as
 // data, since a test that pinned that verdict would pin a wrong answer).  The
 // basis of every rule of at most 4 premises over at most 6 variables
-// (data/domains/uav-p4v6.yaml) catches every one of them, with a witness that
-// verifies, as the exact checker does.
-TEST(GraphChecker, FourPremiseSixVariableBasisClosesEveryOpenCase) {
+// (data/domains/uav-p4v6.yaml) catches all but two of them, with a witness
+// that verifies, as the exact checker does.  The two it misses span 7
+// variables; nothing is asserted of its verdict there.
+TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButTwoOpenCases) {
   Error error;
   const std::optional<Domain> deep =
       LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p4v6.yaml", &error);
   ASSERT_TRUE(deep.has_value()) << error;
-  int cases = 0;
+  const std::set<std::string> still_open = {"seed-13-case-166191.yaml",
+                                            "seed-13-case-207270.yaml"};
+  int closed = 0, open = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
     if (entry.path().extension() != ".yaml") continue;
-    ++cases;
     const std::string name = entry.path().filename().string();
     std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
     ASSERT_TRUE(s.has_value()) << error;
     EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
+    if (still_open.count(name)) {
+      ++open;
+      continue;
+    }
+    ++closed;
     s->domain = *deep;
     CheckOptions graph;
     graph.method = CheckMethod::kGraph;
@@ -194,7 +202,8 @@ TEST(GraphChecker, FourPremiseSixVariableBasisClosesEveryOpenCase) {
     ASSERT_TRUE(result.graph_witness.has_value()) << name;
     EXPECT_TRUE(testing::GraphWitnessHolds(*s, *result.graph_witness)) << name;
   }
-  EXPECT_EQ(cases, 13);
+  EXPECT_EQ(closed, 24);
+  EXPECT_EQ(open, 2);
 }
 
 }  // namespace

@@ -1,0 +1,22 @@
+# mtmr crossval --seed 13, case 133619: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 9 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+  - {id: v8}
+targets:
+  []
+tasks:
+  - {id: k1, type: centroid, robots: [v5, v6, v4]}
+  - {id: k2, constraints: ["C3(v7, v4, v3)", "M(v1, v7, v3)"]}
+  - {id: k3, type: centroid, robots: [v1, v4]}
+  - {id: k4, type: relay, robot: v8, between: [v6, v7]}
+  - {id: k5, type: centroid, robots: [v3, v6]}
+  - {id: k6, constraints: ["R(v4, v5)", "C2(v2, v7)"]}
+  - {id: k7, type: centroid, robots: [v2, v5, v8]}

@@ -1,0 +1,20 @@
+# mtmr crossval --seed 13, case 151428: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 8 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  []
+tasks:
+  - {id: k1, type: centroid, robots: [v1, v3, v7]}
+  - {id: k2, constraints: ["M(v4, v5, v3)"]}
+  - {id: k3, type: centroid, robots: [v6, v1, v4]}
+  - {id: k4, constraints: ["C2(v2, v5)", "M(v7, v4, v6)", "M(v3, v7, v2)"]}
+  - {id: k6, type: relay, robot: v1, between: [v7, v2]}
+  - {id: k7, type: relay, robot: v5, between: [v7, v1]}

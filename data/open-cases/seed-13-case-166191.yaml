@@ -1,0 +1,21 @@
+# mtmr crossval --seed 13, case 166191: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 5 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml does not close it either: it spans 7 variables (6 robots and a target). No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  - {id: t1}
+  - {id: t2}
+tasks:
+  - {id: k1, type: centroid, robots: [v6, v1]}
+  - {id: k2, type: relay, robot: v5, between: [v4, t1]}
+  - {id: k3, constraints: ["M(v3, v6, v7)", "C3(v7, v3, v4)"]}
+  - {id: k4, type: centroid, robots: [v2, v5, v3]}
+  - {id: k5, type: centroid, robots: [v6, v5, v7]}
+  - {id: k6, type: centroid, robots: [v1, v3, v5]}

@@ -1,0 +1,22 @@
+# mtmr crossval --seed 13, case 234781: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+  - {id: v8}
+targets:
+  []
+tasks:
+  - {id: k1, type: relay, robot: v5, between: [v3, v1]}
+  - {id: k2, type: relay, robot: v5, between: [v6, v7]}
+  - {id: k4, type: centroid, robots: [v8, v7, v2]}
+  - {id: k5, type: centroid, robots: [v4, v8, v1]}
+  - {id: k6, type: centroid, robots: [v8, v1, v3]}
+  - {id: k7, constraints: ["C3(v1, v5, v7)"]}
+  - {id: k8, type: centroid, robots: [v7, v6, v8]}

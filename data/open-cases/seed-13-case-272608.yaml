@@ -1,0 +1,21 @@
+# mtmr crossval --seed 13, case 272608: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 7 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  - {id: t1}
+  - {id: t2}
+  - {id: t3}
+tasks:
+  - {id: k1, type: centroid, robots: [v2, v7, v1]}
+  - {id: k2, type: relay, robot: v7, between: [t1, v3]}
+  - {id: k3, constraints: ["C2(v3, v4)", "R(v6, v3)", "C2(v5, v1)"]}
+  - {id: k4, type: relay, robot: v5, between: [v6, v2]}
+  - {id: k5, type: relay, robot: v1, between: [v4, v2]}

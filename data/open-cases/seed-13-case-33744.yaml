@@ -1,0 +1,20 @@
+# mtmr crossval --seed 13, case 33744: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 5 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  - {id: t1}
+tasks:
+  - {id: k1, type: monitor, robot: v7, target: t1}
+  - {id: k2, constraints: ["M(v1, v5, v2)"]}
+  - {id: k3, constraints: ["M(v6, v4, v5)"]}
+  - {id: k4, type: relay, robot: v4, between: [v1, v6]}
+  - {id: k5, type: centroid, robots: [v4, v5]}
+  - {id: k6, type: centroid, robots: [v4, v2, v6]}

@@ -1,0 +1,22 @@
+# mtmr crossval --seed 13, case 40519: exact/graph/numeric = incompatible/compatible/-
+# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
+# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+  - {id: v8}
+targets:
+  - {id: t1}
+  - {id: t2}
+  - {id: t3}
+tasks:
+  - {id: k1, type: centroid, robots: [v2, v3]}
+  - {id: k2, type: centroid, robots: [v2, v5, v1]}
+  - {id: k3, type: relay, robot: v3, between: [v8, t2]}
+  - {id: k4, type: centroid, robots: [v5, v8]}
+  - {id: k5, constraints: ["M(v4, v3, v8)", "G(t2)", "M(v2, v1, v3)"]}
