@@ -127,6 +127,8 @@ class Graph {
       const TrieNode& trie = index_.nodes[root];
       for (int i = 0; i < trie.bound_after; ++i) binding_[i] = key.refs[i];
       path_.assign(1, n);
+      if (unions_.empty()) unions_.resize(1);
+      unions_[0] = nodes_[n].footprint;
       go_on = Walk(root);
     }
     *added = static_cast<int>(nodes_.size()) - delta_end;
@@ -156,6 +158,7 @@ class Graph {
   // Matches the children of trie node `at`, then concludes its rules.
   bool Walk(int at) {
     const TrieNode& trie = index_.nodes[at];
+    if (!trie.subtree_conclusions.empty() && Covered(trie.subtree_conclusions)) return true;
     if (!trie.conclusions.empty() && !Conclude(trie)) return false;
     for (int child : trie.children) {
       const TrieNode& next = index_.nodes[child];
@@ -189,6 +192,10 @@ class Graph {
           return false;
         }
         path_.push_back(id);
+        const size_t depth = path_.size() - 1;
+        if (unions_.size() <= depth) unions_.resize(depth + 1);
+        unions_[depth] = unions_[depth - 1];
+        for (int w = 0; w < words_; ++w) unions_[depth][w] |= node.footprint[w];
         const bool go_on = Walk(child);
         path_.pop_back();
         if (!go_on) return false;
@@ -215,11 +222,32 @@ class Graph {
     return true;
   }
 
+  // Whether every one of `conclusions` (over the bound variables) already
+  // has a derivation whose footprint lies within the path's: then every
+  // application below derives nothing new (footprints only grow).
+  bool Covered(const std::vector<PlanPattern>& conclusions) const {
+    const Footprint& footprint = unions_[path_.size() - 1];
+    for (const PlanPattern& pattern : conclusions) {
+      Key key;
+      key.type = pattern.type;
+      for (int i = 0; i < pattern.arity; ++i) key.refs[i] = binding_[pattern.vars[i]];
+      auto it = live_.find(key);
+      if (it == live_.end() || it->second.empty()) return false;
+      if (!on_duplicate_) continue;  // Closure mode: present is enough.
+      bool covered = false;
+      for (int id : it->second)
+        if (IsSubset(nodes_[id].footprint, footprint)) {
+          covered = true;
+          break;
+        }
+      if (!covered) return false;
+    }
+    return true;
+  }
+
   bool Conclude(const TrieNode& trie) {
     Footprint& footprint = scratch_;  // Reused: most applications add no node.
-    footprint.assign(words_, 0);
-    for (int p : path_)
-      for (int w = 0; w < words_; ++w) footprint[w] |= nodes_[p].footprint[w];
+    footprint = unions_[path_.size() - 1];
     for (const PlanConclusion& c : trie.conclusions) {
       Key key;
       key.type = c.pattern.type;
@@ -328,6 +356,7 @@ class Graph {
   int delta_end_ = 0;
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> path_;     // node ids matched so far, newest premise first
+  std::vector<Footprint> unions_;  // unions_[d]: the footprints of path_[0..d]
   Footprint scratch_;
   bool stopped_ = false;
   bool limit_reached_ = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 
@@ -177,6 +178,28 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       index->nodes[at].conclusions.push_back(std::move(c));
       ++index->plans;
     }
+  }
+  // Subtree conclusions, children before parents (children have larger
+  // numbers than their parents).
+  std::vector<bool> too_many(index->nodes.size(), false);
+  for (size_t n = index->nodes.size(); n-- > 0;) {
+    TrieNode& node = index->nodes[n];
+    std::set<PlanPattern> all;
+    bool fits = true;
+    for (const PlanConclusion& c : node.conclusions) all.insert(c.pattern);
+    for (int child : node.children) {
+      if (too_many[child]) fits = false;
+      all.insert(index->nodes[child].subtree_conclusions.begin(),
+                 index->nodes[child].subtree_conclusions.end());
+    }
+    for (const PlanPattern& p : all)
+      for (int i = 0; i < p.arity; ++i)
+        if (p.vars[i] >= node.bound_after) fits = false;
+    if (!fits || all.size() > kMaxSubtreeConclusions) {
+      too_many[n] = true;
+      continue;
+    }
+    node.subtree_conclusions.assign(all.begin(), all.end());
   }
   return index;
 }

@@ -55,7 +55,14 @@ struct TrieNode {
   int bound_after = 0;
   std::vector<int> children;
   std::vector<PlanConclusion> conclusions;
+  // The distinct conclusions of this node and of every node below it, when
+  // their variables are all bound here and there are at most
+  // kMaxSubtreeConclusions of them; otherwise empty.  A walk whose footprint
+  // already holds a derivation of each of them can add nothing below.
+  std::vector<PlanPattern> subtree_conclusions;
 };
+
+constexpr size_t kMaxSubtreeConclusions = 16;
 
 struct RuleIndex {
   std::vector<TrieNode> nodes;
