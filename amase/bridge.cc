@@ -212,6 +212,14 @@ const char* BridgeCommandKindName(BridgeCommandKind kind) {
   return "?";
 }
 
+const char* BridgeTickTimingName(BridgeTickTiming timing) {
+  switch (timing) {
+    case BridgeTickTiming::kComplete: return "complete";
+    case BridgeTickTiming::kNextInstant: return "next";
+  }
+  return "?";
+}
+
 const char* UncontrolledSourceName(UncontrolledSource source) {
   switch (source) {
     case UncontrolledSource::kAmase: return "amase";
@@ -419,6 +427,15 @@ struct Bridge::Impl {
            now >= next_tick - kTimeEpsilon;
   }
 
+  // Every vehicle that reported in the previous instant has reported in
+  // this one (false in the first instant: nothing to compare with).
+  bool InstantComplete() const {
+    if (expected_ids.empty()) return false;
+    for (int64_t id : expected_ids)
+      if (!instant_ids.count(id)) return false;
+    return true;
+  }
+
   bool Ended() const { return now >= options.duration - kTimeEpsilon; }
 
   void Handle(const Message& message, std::vector<Message>* commands) {
@@ -432,6 +449,11 @@ struct Bridge::Impl {
       if (TickDue()) Tick(commands);
     }
     if (stop != BridgeStop::kNone) return;
+    if (t && (!have_time || *t > now + kTimeEpsilon)) {
+      // A new instant: the vehicles of the one before are what it waits for.
+      if (!instant_ids.empty()) expected_ids = std::move(instant_ids);
+      instant_ids.clear();
+    }
     if (t && (!have_time || *t > now)) {
       now = *t;
       have_time = true;
@@ -461,15 +483,16 @@ struct Bridge::Impl {
       }
       return;
     }
-    if (o.type == kAirVehicleStateType) {
-      const std::optional<AirVehicleState> state = As<AirVehicleState>(o);
+    if (o.type == kAirVehicleStateType || o.type == kEntityStateType) {
+      const bool air = o.type == kAirVehicleStateType;
+      const std::optional<EntityState> state =
+          air ? std::optional<EntityState>(As<AirVehicleState>(o)) : As<EntityState>(o);
       if (!state) return Ignore();
-      return Observe(*state, /*air=*/true);
-    }
-    if (o.type == kEntityStateType) {
-      const std::optional<EntityState> state = As<EntityState>(o);
-      if (!state) return Ignore();
-      return Observe(*state, /*air=*/false);
+      Observe(*state, air);
+      // kComplete: the last state this instant waited for ticks at once.
+      if (options.tick == BridgeTickTiming::kComplete && InstantComplete() && TickDue())
+        Tick(commands);
+      return;
     }
     if (o.type == kAirVehicleConfigurationType || o.type == kEntityConfigurationType) {
       EntityConfiguration configuration;
@@ -585,6 +608,7 @@ struct Bridge::Impl {
     v.speed = state.groundspeed / options.frame.scale;
     v.location = state.location;
     any_state = true;
+    instant_ids.insert(state.id);
     ++summary.states;
   }
 
@@ -799,6 +823,8 @@ struct Bridge::Impl {
   std::map<std::string, LastCommand> last_command;
   std::map<std::string, AmaseEntity> exported;  // By simulation id.
   double reach_speed;                           // MaxAmaseSpeed, AMASE m/s.
+  std::set<int64_t> instant_ids;   // AMASE ids with a state in the instant `now`
+  std::set<int64_t> expected_ids;  // ... and in the instant before
   std::set<int64_t> unknown_ids;
   std::set<int64_t> wrong_kind_ids;
   int mismatch_count = 0;

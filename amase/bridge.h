@@ -16,9 +16,11 @@
 // Time: AMASE's simulation time, the largest AirVehicleState/EntityState
 // Time or SessionStatus ScenarioTime seen so far.  Ticks fall on the grid
 // k / rate: the tick of the first grid point at or after time T runs once
-// every message stamped T has arrived, i.e. when the first message with a
-// later time arrives (AMASE sends each instant's SessionStatus and states
-// together, so a tick sees one consistent instant whatever the TCP chunking).
+// every message stamped T has arrived: by default as soon as every vehicle
+// of the previous instant has reported at T (AMASE sends an instant's
+// SessionStatus, then its states), else when the first message with a later
+// time arrives (BridgeTickTiming), so a tick sees one consistent instant
+// whatever the TCP chunking.
 //
 // Trust (docs/amase.md "What the bridge guarantees"): "connected" only once
 // AMASE answered; the run ends normally at options.duration; states that
@@ -106,6 +108,23 @@ enum class UncontrolledSource {
 };
 const char* UncontrolledSourceName(UncontrolledSource source);  // "amase", ...
 
+// When the tick of an AMASE instant runs (docs/amase.md "Time and rate").
+enum class BridgeTickTiming {
+  // As soon as the instant is complete: AMASE sends an instant's
+  // SessionStatus first and then every entity's state (EntityControl.
+  // sendStates, ../shared/lmcp's capture), so the instant is complete once
+  // every vehicle that reported in the previous instant has reported in this
+  // one; the commands then leave within the frame.  The first instant, and
+  // one where a vehicle stays silent, fall back to kNextInstant.  The
+  // default.
+  kComplete,
+  // When the first message of the next instant arrives, about one state
+  // period (0.5 s) later: commands act that much later than in `mtmr
+  // simulate` with command_delay 0 (the bridge before issue 14's fix).
+  kNextInstant,
+};
+const char* BridgeTickTimingName(BridgeTickTiming timing);  // "complete", "next"
+
 struct BridgeOptions {
   std::string host = "localhost";  // Non-empty.
   int port = 5555;                 // AMASE's LMCP server.  In 1..65535.
@@ -142,6 +161,7 @@ struct BridgeOptions {
   // convoy file's time_step is 0.5 s).  Must be in (0, 100].
   double rate = 2.0;
   BridgeCommandKind command = BridgeCommandKind::kFlight;
+  BridgeTickTiming tick = BridgeTickTiming::kComplete;
   // Altitude of the commanded point when the vehicle has not reported a
   // location with one (it keeps its own altitude otherwise), metres MSL.
   // Default 500 (the export's).  Finite.

@@ -160,6 +160,16 @@ void AddAmaseRun(CLI::App& app, int* status) {
                    "(VehicleActionCommand with a LoiterAction)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
       ->option_text("flight|waypoint|loiter [flight]");
+  const std::map<std::string, amase::BridgeTickTiming> timings = {
+      {"complete", amase::BridgeTickTiming::kComplete},
+      {"next", amase::BridgeTickTiming::kNextInstant}};
+  command
+      ->add_option("--tick", options.tick,
+                   "when an instant's tick runs: complete (as soon as every vehicle of the "
+                   "previous instant has reported in it) or next (when the next instant's first "
+                   "message arrives, one state period later)")
+      ->transform(CLI::CheckedTransformer(timings, CLI::ignore_case))
+      ->option_text("complete|next [complete]");
   const std::map<std::string, amase::UncontrolledSource> sources = {
       {"amase", amase::UncontrolledSource::kAmase},
       {"script", amase::UncontrolledSource::kScript},

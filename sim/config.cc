@@ -134,7 +134,7 @@ class ConfigParser {
   VehicleModel ReadModel(const YAML::Node& node, VehicleModel model) {
     reader_.ExpectKeys(node, {"type", "max_speed", "min_speed", "max_turn_rate",
                               "max_acceleration", "loiter_radius", "approach_gain",
-                              "nominal_speed", "max_bank"},
+                              "nominal_speed", "max_bank", "command_delay"},
                        "vehicle model");
     auto positive = [&](const char* key, double* value) {
       if (node[key].IsDefined()) *value = reader_.Positive(node[key], key);
@@ -155,11 +155,13 @@ class ConfigParser {
         reader_.Fail(node[key], std::string(key) +
                                     " is not a parameter of the amase model (AMASE's aircraft "
                                     "turn at max_bank; see docs/simulation.md)");
-    for (const char* key : {"nominal_speed", "max_bank"})
+    for (const char* key : {"nominal_speed", "max_bank", "command_delay"})
       if (!amase && node[key].IsDefined())
         reader_.Fail(node[key], std::string(key) + " is a parameter of the amase model only");
     positive("nominal_speed", &model.nominal_speed);
     positive("max_bank", &model.max_bank);
+    if (node["command_delay"].IsDefined())
+      model.command_delay = reader_.NonNegative(node["command_delay"], "command_delay");
     positive("max_speed", &model.max_speed);
     positive("min_speed", &model.min_speed);
     positive("max_turn_rate", &model.max_turn_rate);

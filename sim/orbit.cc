@@ -50,13 +50,26 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   const Vec2 p = reference.Position(t + tau);
   const Vec2 v = reference.Velocity(t + tau);
   const Vec2 a = reference.Acceleration(t + tau);
-  const Vec2 desired = v + Capped(gain * (p - ahead), max_correction);
+  // Far from its reference (more than one radius behind it: a new, distant
+  // goal) the aircraft transits instead of orbiting: the reference's
+  // circling is faded out, so it flies straight at the reference instead of
+  // adding the circle's velocity to its course and looping round a circle
+  // that is not yet its own.  `far` is 0 within one radius of the reference
+  // and 1 beyond two.
+  const Vec2 lag = p - ahead;
+  const double far =
+      reference.radius > 0.0
+          ? std::clamp((Norm(lag) - reference.radius) / reference.radius, 0.0, 1.0)
+          : 0.0;
+  const Vec2 circling = v - reference.centre_velocity;
+  const Vec2 desired =
+      reference.centre_velocity + (1.0 - far) * circling + Capped(gain * lag, max_correction);
   FlightCommand command;
   command.speed = std::clamp(Norm(desired), model.min_speed, model.max_speed);
   const double heading = Norm(desired) > 0.0 ? std::atan2(desired.y, desired.x) : state.heading;
   // The turn rate: the reference's own plus a correction of the heading
   // error, within what max_bank allows.
-  const double feedforward = Dot(v, v) > 1.0 ? Cross(v, a) / Dot(v, v) : 0.0;
+  const double feedforward = Dot(v, v) > 1.0 ? (1.0 - far) * Cross(v, a) / Dot(v, v) : 0.0;
   constexpr double kHeadingGain = 1.0;  // 1/s
   const double speed = std::max(state.speed, model.min_speed);
   const double max_rate = kG * std::tan(model.max_bank) / speed;

@@ -49,6 +49,8 @@ bool VehicleModel::IsValid(std::string* error) const {
     if (nominal_speed < min_speed || nominal_speed > max_speed)
       return fail("nominal_speed must lie between min_speed and max_speed");
     if (max_bank > 1.4) return fail("max_bank must be at most 1.4 rad (80 degrees)");
+    if (!(command_delay >= 0.0 && command_delay <= 10.0))
+      return fail("command_delay must lie in [0, 10] seconds");
     return true;
   }
   if (loiter_radius < min_speed / max_turn_rate)
@@ -65,6 +67,7 @@ std::ostream& operator<<(std::ostream& os, const FlightCommand& c) {
 
 bool operator==(const VehicleModel& a, const VehicleModel& b) {
   return a.kind == b.kind && a.nominal_speed == b.nominal_speed && a.max_bank == b.max_bank &&
+         a.command_delay == b.command_delay &&
          a.max_speed == b.max_speed && a.min_speed == b.min_speed &&
          a.max_turn_rate == b.max_turn_rate && a.max_acceleration == b.max_acceleration &&
          a.loiter_radius == b.loiter_radius && a.approach_gain == b.approach_gain;
@@ -295,12 +298,18 @@ void KinematicWorld::Advance(const std::map<std::string, Vec2>& goals,
     if (!v.spec->controlled || v.spec->model.kind != VehicleKind::kAmase) continue;
     const auto command = commands.find(v.state.id);
     const auto goal = goals.find(v.state.id);
-    if (command != commands.end()) {
-      v.flight.command_heading = command->second.heading;
-      v.flight.command_speed = command->second.speed;
-      v.flight.initialized = true;
-    }
+    // The tick's command acts model.command_delay after the tick (at once
+    // when 0); until then the previous one flies.
+    if (command != commands.end())
+      v.pending.emplace_back(time_ + v.spec->model.command_delay, command->second);
     for (int k = 0; k < frames; ++k) {
+      const double frame_time = time_ + k * (seconds / frames);
+      while (!v.pending.empty() && v.pending.front().first <= frame_time + 1e-6) {
+        v.flight.command_heading = v.pending.front().second.heading;
+        v.flight.command_speed = v.pending.front().second.speed;
+        v.flight.initialized = true;
+        v.pending.pop_front();
+      }
       if (command == commands.end() && goal != goals.end())
         AmaseWaypoint(v.state, v.spec->model, goal->second, &v.flight);
       v.state = AmaseFrame(v.state, v.spec->model, &v.flight, seconds / frames);

@@ -244,6 +244,7 @@ TEST(AmaseBridge, StopsWhenTheSessionStopsButNotBeforeItRan) {
   const GeoFrame frame;
   const std::map<std::string, Vec2> at = InitialPositions(config);
   BridgeOptions options;
+  options.tick = BridgeTickTiming::kNextInstant;
   Bridge bridge(config, options);
   std::vector<Message> commands;
   // AMASE before Play: Stopped, which must not end the run.
@@ -930,6 +931,58 @@ TEST(AmaseBridgeMismatch, TheExportedScenarioPasses) {
   EXPECT_EQ(commands.size(), 4u);    // one per controlled vehicle
 }
 
+// --tick complete (the default): an instant in which every vehicle of the
+// previous one has reported ticks on its last state, so its commands leave
+// before AMASE's next instant; --tick next waits for that instant's first
+// message.  A vehicle that stays silent makes the instant wait (fallback).
+TEST(AmaseBridge, ACompleteInstantTicksAtOnceElseAtTheNextInstant) {
+  const sim::SimulationConfig config = LoadConvoy();
+  Bridge ids(config, BridgeOptions{});
+  const int64_t v7 = ids.AmaseId("v7");
+  for (const BridgeTickTiming timing : {BridgeTickTiming::kComplete, BridgeTickTiming::kNextInstant}) {
+    SCOPED_TRACE(BridgeTickTimingName(timing));
+    const bool complete = timing == BridgeTickTiming::kComplete;
+    BridgeOptions options;
+    options.tick = timing;
+    options.min_command_interval = 0.5;  // a command every tick
+    options.resend_period = 0.5;
+    Bridge bridge(config, options);
+    std::vector<Message> commands;
+    // The first instant has nothing to compare with: it ticks with the
+    // first message of the next one, whatever the timing.
+    for (const Message& m : ConvoyInstant(config, 0, "", {}, false)) bridge.Handle(m, &commands);
+    EXPECT_EQ(bridge.summary().ticks, 0);
+    const std::vector<Message> second = ConvoyInstant(config, 500, "", {}, false);
+    for (size_t i = 0; i < second.size(); ++i) {
+      commands.clear();
+      bridge.Handle(second[i], &commands);
+      if (i == 0) {
+        EXPECT_EQ(bridge.summary().ticks, 1);
+        EXPECT_EQ(commands.size(), 4u);  // t = 0: one per controlled vehicle
+      } else if (i + 1 < second.size()) {
+        EXPECT_EQ(bridge.summary().ticks, 1) << i;
+        EXPECT_TRUE(commands.empty()) << i;
+      }
+    }
+    // The last state of t = 0.5: complete ticks now, next does not.
+    EXPECT_EQ(bridge.summary().ticks, complete ? 2 : 1);
+    EXPECT_EQ(commands.size(), complete ? 4u : 0u);
+    // t = 1 without v7's state: no instant is complete, so t = 1 ticks
+    // with the next instant's first message under either timing.
+    std::vector<Message> third = ConvoyInstant(config, 1000, "", {}, false);
+    for (const Message& m : third) {
+      if (m.object.type == lmcp::kAirVehicleStateType && lmcp::As<lmcp::AirVehicleState>(m.object)->id == v7)
+        continue;
+      bridge.Handle(m, &commands);
+    }
+    EXPECT_EQ(bridge.summary().ticks, 2);
+    commands.clear();
+    bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 1500)), &commands);
+    EXPECT_EQ(bridge.summary().ticks, 3);
+    EXPECT_EQ(bridge.summary().time, 1.5);
+  }
+}
+
 TEST(AmaseBridgeMismatch, FarPositionsOtherKindsAndUnknownIdsStopBeforeAnyCommand) {
   const sim::SimulationConfig config = LoadConvoy();
   struct Case {
@@ -989,8 +1042,9 @@ TEST(AmaseBridgeMismatch, ConfigurationLabelsAreChecked) {
   }
 }
 
-// A vehicle the export does not have, appearing mid-run, stops the run at
-// the end of its instant.
+// A vehicle the export does not have, appearing mid-run, stops the run
+// before the next tick: the instant it appears in has ticked already (its
+// known vehicles all reported before it), the next one does not.
 TEST(AmaseBridgeMismatch, AnUnknownVehicleMidRunStops) {
   const sim::SimulationConfig config = LoadConvoy();
   std::vector<Message> messages;
@@ -1003,7 +1057,7 @@ TEST(AmaseBridgeMismatch, AnUnknownVehicleMidRunStops) {
   std::vector<Message> commands;
   const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
   EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
-  EXPECT_EQ(summary.ticks, 3);  // 0, 0.5, 1; the 1.5 s tick would have come with 2 s.
+  EXPECT_EQ(summary.ticks, 4);  // 0, 0.5, 1, 1.5; the 2 s instant does not tick.
   EXPECT_NE(summary.message.find("stopped at t = 1.50 s"), std::string::npos) << summary.message;
   EXPECT_NE(summary.message.find("vehicle 9"), std::string::npos) << summary.message;
 }

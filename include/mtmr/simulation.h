@@ -29,6 +29,7 @@
 #ifndef MTMR_SIMULATION_H_
 #define MTMR_SIMULATION_H_
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -87,6 +88,15 @@ struct VehicleModel {
   // FlightProfile's MaxBankAngle), so AMASE flies the same numbers.
   double nominal_speed = 25.0;    // m/s, the cruise airspeed.  In [min_speed, max_speed].
   double max_bank = 0.7853981633974483;  // rad (45 deg).  In (0, 1.4].
+  // kAmase only.  Seconds from a tick's observation to the moment its
+  // flight commands act (before that the aircraft keeps flying the previous
+  // command): the latency between AMASE and its controller.  AMASE itself
+  // applies a command from its next frame (1/30 s); a bridge adds its own
+  // (`mtmr amase run --tick next` one state period, 0.5 s; the default
+  // `--tick complete` a frame or less, docs/amase.md "Time and rate").  Not
+  // exported (AMASE has no such parameter).  Default 0 (at once).  In
+  // [0, 10].
+  double command_delay = 0.0;
   // AMASE's constants (KinematicFlight.java), fixed there: kept here so
   // that the model states them.
   static constexpr double kAmaseMaxBankRate = 1.0471975511965976;  // rad/s (60 deg/s)
@@ -330,6 +340,9 @@ class KinematicWorld : public World {
     std::optional<Vec2> last_goal;
     Vec2 goal_velocity;
     AmaseFlight flight;  // kAmase: the autopilot's state
+    // kAmase: commands not acting yet (model.command_delay), with the time
+    // they act from, in time order.
+    std::deque<std::pair<double, FlightCommand>> pending;
   };
   void Script(Vehicle* vehicle) const;
   std::optional<Vec2> Evasion(const Vehicle& vehicle) const;
