@@ -293,6 +293,71 @@ TEST(AmaseModel, WaypointFollowerOvershootsAndCirclesBack) {
   EXPECT_LT(farthest_late, 5.0 * r);
 }
 
+// command_delay: a tick's flight command acts that long after the tick;
+// until then the aircraft flies the previous one (here: straight on).
+TEST(AmaseModel, CommandDelayHoldsThePreviousCommand) {
+  auto run = [](double delay) {
+    const std::string text =
+        "simulation: {time_step: 0.5, duration: 10, area: {min: [-2000, -2000], max: [2000, 2000]}}\n"
+        "vehicle_model: {type: amase, min_speed: 15, nominal_speed: 25, max_speed: 40, "
+        "max_bank: 0.7854, command_delay: " + std::to_string(delay) + "}\n"
+        "vehicles:\n  - {id: a, start: [0, 0], heading: 0, speed: 25}\n";
+    Error error;
+    const std::optional<SimulationConfig> config = ParseSimulationConfig(text, "t.yaml", &error);
+    EXPECT_TRUE(config) << error;
+    KinematicWorld world(*config);
+    std::vector<EntityState> states;
+    // Tick 0: straight on; tick 1: turn left (north).
+    world.Advance({}, {{"a", FlightCommand{0.0, 25.0}}}, 0.5);
+    states.push_back(world.State().entities[0]);
+    world.Advance({}, {{"a", FlightCommand{M_PI / 2, 25.0}}}, 0.5);
+    states.push_back(world.State().entities[0]);
+    world.Advance({}, {{"a", FlightCommand{M_PI / 2, 25.0}}}, 0.5);
+    states.push_back(world.State().entities[0]);
+    return states;
+  };
+  const std::vector<EntityState> at_once = run(0.0);
+  const std::vector<EntityState> late = run(0.5);
+  const std::vector<EntityState> frames = run(2.0 / 30.0);
+  // At once: the turn starts in the second tick.
+  EXPECT_GT(at_once[1].heading, 0.05);
+  // Half a second late: the second tick still flies straight east, the
+  // turn starts in the third.
+  EXPECT_NEAR(late[1].heading, 0.0, 1e-12);
+  EXPECT_NEAR(late[1].position.y, 0.0, 1e-9);
+  EXPECT_NEAR(late[1].position.x, 25.0, 1e-9);
+  EXPECT_GT(late[2].heading, 0.05);
+  // Two frames late: in between.
+  EXPECT_GT(frames[1].heading, 0.0);
+  EXPECT_LT(frames[1].heading, at_once[1].heading);
+  EXPECT_EQ(at_once[0], late[0]);  // the first command equals the initial course
+  Error error;
+  EXPECT_FALSE(ParseSimulationConfig(
+      "simulation: {area: {min: [0, 0], max: [1, 1]}}\n"
+      "vehicle_model: {type: agile, command_delay: 0.1}\nvehicles: [{id: a}]\n",
+      "t.yaml", &error));
+  EXPECT_NE(error.ToString().find("command_delay is a parameter of the amase model only"),
+            std::string::npos)
+      << error;
+}
+
+// The latency changes the main job's outcome: with the commands half a
+// second late (the bridge's --tick next) the relay holds on fewer ticks
+// than with the file's command_delay (the measured latency of --tick
+// complete), so `mtmr simulate` no longer flatters a late bridge.
+TEST(SimulationTest, LatencyChangesTheOutcome) {
+  SimulationConfig late = Convoy();
+  ASSERT_LT(late.vehicles[1].model.command_delay, 0.2);
+  for (VehicleSpec& v : late.vehicles)
+    if (v.controlled) v.model.command_delay = 0.5;
+  const SimulationResult result = RunSimulation(late, {});
+  std::map<std::string, TaskHeld> now, then;
+  for (const TaskHeld& t : HeldFractions(ConvoyRun().ticks)) now[t.id] = t;
+  for (const TaskHeld& t : HeldFractions(result.ticks)) then[t.id] = t;
+  EXPECT_LT(then["relay"].held, now["relay"].held);
+  EXPECT_FALSE(result.ticks.back().observed == ConvoyRun().ticks.back().observed);
+}
+
 void ExpectError(const std::string& text, const std::string& expected) {
   Error error;
   EXPECT_FALSE(ParseSimulationConfig(text, "bad.yaml", &error).has_value()) << text;

@@ -30,6 +30,7 @@ vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (Kinema
   nominal_speed: 25     # m/s (NominalSpeed, the Cruise profile)
   max_speed: 40         # m/s (MaximumSpeed)
   max_bank: 0.7853982   # rad = 45 degrees (every FlightProfile's MaxBankAngle)
+  command_delay: 0.0667 # s: a tick's commands act 2 AMASE frames late (measured live, docs/amase.md)
 vehicles:
   - id: v1              # the convoy
     controlled: false
