@@ -167,6 +167,8 @@ std::vector<ConstraintReport> Evaluate(const Scenario& scenario, const Simulatio
 // The obstacle grown by `margin` (mitred vertex offsets), for planning: goals
 // keep their sight lines and clearances that far from the real obstacle.
 // Falls back to the obstacle itself when the grown polygon is not simple.
+}  // namespace
+
 Obstacle Inflate(const Obstacle& obstacle, double margin) {
   if (margin <= 0.0) return obstacle;
   const std::vector<Vec2>& p = obstacle.polygon;
@@ -197,6 +199,8 @@ Obstacle Inflate(const Obstacle& obstacle, double margin) {
   if (!geometry::ValidatePolygon({grown.polygon, {}}, &problem)) return obstacle;
   return grown;
 }
+
+namespace {
 
 }  // namespace
 

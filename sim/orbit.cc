@@ -4,10 +4,16 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace mtmr {
 namespace sim {
 namespace {
+
+// Corners of the transit paths lie this far outside the grown obstacles, m.
+constexpr double kCornerClearance = 5.0;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -87,6 +93,51 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   return command;
 }
 
+Vec2 TransitWaypoint(const geometry::ObstacleMap& map, const std::vector<Vec2>& corners, Vec2 from,
+                     Vec2 to) {
+  if (map.empty() || !map.SegmentBlocked(from, to, nullptr)) return to;
+  // Dijkstra over from (0), to (1) and the corners (2..): few nodes.
+  std::vector<Vec2> nodes = {from, to};
+  nodes.insert(nodes.end(), corners.begin(), corners.end());
+  const size_t n = nodes.size();
+  std::vector<double> distance(n, kInfinity);
+  std::vector<int> previous(n, -1);
+  std::vector<bool> done(n, false);
+  distance[0] = 0.0;
+  for (size_t round = 0; round < n; ++round) {
+    int u = -1;
+    for (size_t i = 0; i < n; ++i)
+      if (!done[i] && distance[i] < kInfinity && (u < 0 || distance[i] < distance[u]))
+        u = static_cast<int>(i);
+    if (u < 0 || u == 1) break;
+    done[u] = true;
+    for (size_t v = 1; v < n; ++v) {
+      if (done[v]) continue;
+      const double d = distance[u] + Norm(nodes[v] - nodes[u]);
+      if (d < distance[v] && !map.SegmentBlocked(nodes[u], nodes[v], nullptr)) {
+        distance[v] = d;
+        previous[v] = u;
+      }
+    }
+  }
+  if (previous[1] < 0) return to;  // no path: straight on
+  int step = 1;
+  while (previous[step] != 0) step = previous[step];
+  return nodes[step];
+}
+
+OrbitPlanner::OrbitPlanner(const SimulationConfig& config)
+    : config_(config), grown_([&] {
+        std::vector<geometry::PolygonWithHoles> polygons;
+        for (const Obstacle& o : config.obstacles)
+          polygons.push_back({Inflate(o, config.controller.obstacle_plan_margin).polygon, {}});
+        return polygons;
+      }()) {
+  for (const Obstacle& o : config.obstacles)
+    for (Vec2 c : Inflate(o, config.controller.obstacle_plan_margin + kCornerClearance).polygon)
+      corners_.push_back(c);
+}
+
 // The phase of a coalition's robot 0: that of a robot already locked to
 // it, else the one that best fits where the robots are now (the mean of
 // their angles about their centres less their slots 2 pi k / n).
@@ -163,6 +214,25 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         orbit.theta = b->second + 2.0 * kPi * locked->second.second / size[key];
       }
       orbit.locked_to = key;
+    }
+    // Far from its orbit (more than two radii from the centre) an aircraft
+    // whose straight way to the centre crosses an obstacle (grown by
+    // obstacle_plan_margin) flies round it, at the first corner of the
+    // shortest way, instead: over an obstacle it would see nothing.
+    if (Norm(state->position - orbit.centre) > 2.0 * o.orbit_radius) {
+      const Vec2 via = TransitWaypoint(grown_, corners_, state->position, orbit.centre);
+      if (!(via == orbit.centre)) {
+        OrbitReference transit;
+        transit.centre = via;
+        transit.time = t;
+        transit.radius = 0.0;
+        transit.omega = omega;
+        // At orbit_speed towards the corner (gain 1/s: full speed until
+        // within orbit_speed metres of it).
+        commands[spec.id] =
+            TrackOrbit(*state, spec.model, transit, t, config_.time_step, 1.0, o.orbit_speed);
+        continue;
+      }
     }
     OrbitReference reference;
     reference.centre = orbit.centre;

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "geometry/geometry.h"
 #include "mtmr/scenario.h"
 #include "mtmr/simulation.h"
 
@@ -37,9 +40,21 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
                          const OrbitReference& reference, double t, double hold,
                          double gain, double max_correction);
 
+// `obstacle` grown outwards by `margin` (mitred corners, at most 3 margin
+// out; the obstacle itself when the result would not be simple).  Holes are
+// dropped.  Defined in controller.cc.
+Obstacle Inflate(const Obstacle& obstacle, double margin);
+
+// The first point to fly at from `from` to reach `to` without crossing the
+// obstacles of `map` (the shortest path over the corners `corners`, each
+// already pushed a little outside them): `to` itself when the segment is
+// clear, or when no path exists (`from` or `to` inside an obstacle).
+Vec2 TransitWaypoint(const geometry::ObstacleMap& map, const std::vector<Vec2>& corners, Vec2 from,
+                     Vec2 to);
+
 class OrbitPlanner {
  public:
-  explicit OrbitPlanner(const SimulationConfig& config) : config_(config) {}
+  explicit OrbitPlanner(const SimulationConfig& config);
   // The commands of one tick: `centres` are the goals (by robot id), `plan`
   // the tasks they were planned for (centroid coalitions are phase-locked).
   std::map<std::string, FlightCommand> Commands(const WorldState& observed,
@@ -60,6 +75,11 @@ class OrbitPlanner {
               double now_phase) const;
   const SimulationConfig& config_;
   std::map<std::string, Orbit> orbits_;
+  // Transits (an aircraft more than two radii from its centre) go round the
+  // obstacles grown by obstacle_plan_margin, over the corners of those grown
+  // a little more.
+  geometry::ObstacleMap grown_;
+  std::vector<Vec2> corners_;
 };
 
 }  // namespace sim
