@@ -22,7 +22,7 @@ controller:
   reoffer_period: 5
   numeric_offer_test: true
   obstacle_plan_margin: 90       # plan around obstacles grown by 90 m
-  goal_rate: 12                  # new formations: goals move at 12 m/s relative
+  goal_rate: 16                  # new formations: goals move at 16 m/s relative
   goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
