@@ -6,7 +6,9 @@
 #include <map>
 #include <string>
 
+#include "geometry/geometry.h"
 #include "mtmr/simulation.h"
+#include "sim/orbit.h"
 
 namespace mtmr {
 namespace sim {
@@ -356,6 +358,30 @@ TEST(SimulationTest, LatencyChangesTheOutcome) {
   for (const TaskHeld& t : HeldFractions(result.ticks)) then[t.id] = t;
   EXPECT_LT(then["relay"].held, now["relay"].held);
   EXPECT_FALSE(result.ticks.back().observed == ConvoyRun().ticks.back().observed);
+}
+
+// A transit whose straight way crosses an obstacle goes round it, over the
+// corner of the shorter way; a clear way, or none at all, is straight.
+TEST(Orbits, TransitGoesRoundObstacles) {
+  Obstacle square;
+  square.polygon = {{-100, -100}, {100, -100}, {100, 100}, {-100, 100}};
+  const geometry::ObstacleMap map({{square.polygon, {}}});
+  const std::vector<Vec2> corners = Inflate(square, 5.0).polygon;
+  ASSERT_EQ(corners.size(), 4u);
+  // Clear: straight at the goal.
+  EXPECT_EQ(TransitWaypoint(map, corners, {-300, 200}, {300, 200}), (Vec2{300, 200}));
+  // Blocked, the north side shorter: the first corner is the north-west one.
+  const Vec2 via = TransitWaypoint(map, corners, {-300, 50}, {300, 50});
+  EXPECT_NEAR(via.x, -105.0, 1e-6);
+  EXPECT_NEAR(via.y, 105.0, 1e-6);
+  EXPECT_FALSE(map.SegmentBlocked({-300, 50}, via, nullptr));
+  // From the corner on, the next one (north-east), then the goal.
+  const Vec2 next = TransitWaypoint(map, corners, via, {300, 50});
+  EXPECT_NEAR(next.x, 105.0, 1e-6);
+  EXPECT_NEAR(next.y, 105.0, 1e-6);
+  EXPECT_EQ(TransitWaypoint(map, corners, next, {300, 50}), (Vec2{300, 50}));
+  // From inside the obstacle there is no way round: straight.
+  EXPECT_EQ(TransitWaypoint(map, corners, {0, 0}, {300, 50}), (Vec2{300, 50}));
 }
 
 void ExpectError(const std::string& text, const std::string& expected) {
