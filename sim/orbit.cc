@@ -4,10 +4,16 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace mtmr {
 namespace sim {
 namespace {
+
+// Corners of the transit paths lie this far outside the grown obstacles, m.
+constexpr double kCornerClearance = 5.0;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -50,13 +56,26 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   const Vec2 p = reference.Position(t + tau);
   const Vec2 v = reference.Velocity(t + tau);
   const Vec2 a = reference.Acceleration(t + tau);
-  const Vec2 desired = v + Capped(gain * (p - ahead), max_correction);
+  // Far from its reference (more than one radius behind it: a new, distant
+  // goal) the aircraft transits instead of orbiting: the reference's
+  // circling is faded out, so it flies straight at the reference instead of
+  // adding the circle's velocity to its course and looping round a circle
+  // that is not yet its own.  `far` is 0 within one radius of the reference
+  // and 1 beyond two.
+  const Vec2 lag = p - ahead;
+  const double far =
+      reference.radius > 0.0
+          ? std::clamp((Norm(lag) - reference.radius) / reference.radius, 0.0, 1.0)
+          : 0.0;
+  const Vec2 circling = v - reference.centre_velocity;
+  const Vec2 desired =
+      reference.centre_velocity + (1.0 - far) * circling + Capped(gain * lag, max_correction);
   FlightCommand command;
   command.speed = std::clamp(Norm(desired), model.min_speed, model.max_speed);
   const double heading = Norm(desired) > 0.0 ? std::atan2(desired.y, desired.x) : state.heading;
   // The turn rate: the reference's own plus a correction of the heading
   // error, within what max_bank allows.
-  const double feedforward = Dot(v, v) > 1.0 ? Cross(v, a) / Dot(v, v) : 0.0;
+  const double feedforward = Dot(v, v) > 1.0 ? (1.0 - far) * Cross(v, a) / Dot(v, v) : 0.0;
   constexpr double kHeadingGain = 1.0;  // 1/s
   const double speed = std::max(state.speed, model.min_speed);
   const double max_rate = kG * std::tan(model.max_bank) / speed;
@@ -72,6 +91,51 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   command.heading =
       WrapAngle(state.heading + (rate >= 0.0 ? 1.0 : -1.0) * (offset + 0.5 * std::abs(rate) * hold));
   return command;
+}
+
+Vec2 TransitWaypoint(const geometry::ObstacleMap& map, const std::vector<Vec2>& corners, Vec2 from,
+                     Vec2 to) {
+  if (map.empty() || !map.SegmentBlocked(from, to, nullptr)) return to;
+  // Dijkstra over from (0), to (1) and the corners (2..): few nodes.
+  std::vector<Vec2> nodes = {from, to};
+  nodes.insert(nodes.end(), corners.begin(), corners.end());
+  const size_t n = nodes.size();
+  std::vector<double> distance(n, kInfinity);
+  std::vector<int> previous(n, -1);
+  std::vector<bool> done(n, false);
+  distance[0] = 0.0;
+  for (size_t round = 0; round < n; ++round) {
+    int u = -1;
+    for (size_t i = 0; i < n; ++i)
+      if (!done[i] && distance[i] < kInfinity && (u < 0 || distance[i] < distance[u]))
+        u = static_cast<int>(i);
+    if (u < 0 || u == 1) break;
+    done[u] = true;
+    for (size_t v = 1; v < n; ++v) {
+      if (done[v]) continue;
+      const double d = distance[u] + Norm(nodes[v] - nodes[u]);
+      if (d < distance[v] && !map.SegmentBlocked(nodes[u], nodes[v], nullptr)) {
+        distance[v] = d;
+        previous[v] = u;
+      }
+    }
+  }
+  if (previous[1] < 0) return to;  // no path: straight on
+  int step = 1;
+  while (previous[step] != 0) step = previous[step];
+  return nodes[step];
+}
+
+OrbitPlanner::OrbitPlanner(const SimulationConfig& config)
+    : config_(config), grown_([&] {
+        std::vector<geometry::PolygonWithHoles> polygons;
+        for (const Obstacle& o : config.obstacles)
+          polygons.push_back({Inflate(o, config.controller.obstacle_plan_margin).polygon, {}});
+        return polygons;
+      }()) {
+  for (const Obstacle& o : config.obstacles)
+    for (Vec2 c : Inflate(o, config.controller.obstacle_plan_margin + kCornerClearance).polygon)
+      corners_.push_back(c);
 }
 
 // The phase of a coalition's robot 0: that of a robot already locked to
@@ -150,6 +214,25 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         orbit.theta = b->second + 2.0 * kPi * locked->second.second / size[key];
       }
       orbit.locked_to = key;
+    }
+    // Far from its orbit (more than two radii from the centre) an aircraft
+    // whose straight way to the centre crosses an obstacle (grown by
+    // obstacle_plan_margin) flies round it, at the first corner of the
+    // shortest way, instead: over an obstacle it would see nothing.
+    if (Norm(state->position - orbit.centre) > 2.0 * o.orbit_radius) {
+      const Vec2 via = TransitWaypoint(grown_, corners_, state->position, orbit.centre);
+      if (!(via == orbit.centre)) {
+        OrbitReference transit;
+        transit.centre = via;
+        transit.time = t;
+        transit.radius = 0.0;
+        transit.omega = omega;
+        // At orbit_speed towards the corner (gain 1/s: full speed until
+        // within orbit_speed metres of it).
+        commands[spec.id] =
+            TrackOrbit(*state, spec.model, transit, t, config_.time_step, 1.0, o.orbit_speed);
+        continue;
+      }
     }
     OrbitReference reference;
     reference.centre = orbit.centre;

@@ -22,7 +22,7 @@ controller:
   reoffer_period: 5
   numeric_offer_test: true
   obstacle_plan_margin: 90       # plan around obstacles grown by 90 m
-  goal_rate: 12                  # new formations: goals move at 12 m/s relative
+  goal_rate: 16                  # new formations: goals move at 16 m/s relative
   goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
@@ -30,6 +30,7 @@ vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (Kinema
   nominal_speed: 25     # m/s (NominalSpeed, the Cruise profile)
   max_speed: 40         # m/s (MaximumSpeed)
   max_bank: 0.7853982   # rad = 45 degrees (every FlightProfile's MaxBankAngle)
+  command_delay: 0.0667 # s: a tick's commands act 2 AMASE frames late (measured live, docs/amase.md)
 vehicles:
   - id: v1              # the convoy
     controlled: false
