@@ -1,7 +1,10 @@
 #include "realize/solve.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace mtmr {
@@ -272,12 +275,138 @@ std::vector<Vec2> PositionsOf(const std::vector<double>& x) {
   return out;
 }
 
+// f(x) = 1/2 sum_k max(0, |w_k(x)| - r_k)^2 over the rows, w_k = d_k + sum_i
+// c_ki x_i, with its gradient and (optionally) its exact Hessian: per
+// violated row, c c^T (x) (u u^T + (e / |w|)(I - u u^T)), u = w / |w|, e the
+// violation (the Gauss-Newton matrix of the scalar hinge lacks the second
+// term, which is why Gauss-Newton creeps on large violations).
+double ViolationCost(const std::vector<ConvexRow>& rows, const Eigen::VectorXd& x,
+                     Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian) {
+  double f = 0.0;
+  if (gradient != nullptr) gradient->setZero(x.size());
+  if (hessian != nullptr) hessian->setZero(x.size(), x.size());
+  for (const ConvexRow& row : rows) {
+    Vec2 w = row.constant;
+    for (const auto& [i, c] : row.terms) w = w + c * Vec2{x[2 * i], x[2 * i + 1]};
+    const double norm = Norm(w);
+    const double e = norm - row.radius;
+    if (!(e > 0.0) || !(norm > 0.0)) continue;
+    f += 0.5 * e * e;
+    const Eigen::Vector2d u(w.x / norm, w.y / norm);
+    if (gradient != nullptr) {
+      for (const auto& [i, c] : row.terms) gradient->segment<2>(2 * i) += (e * c) * u;
+    }
+    if (hessian != nullptr) {
+      const Eigen::Matrix2d uu = u * u.transpose();
+      const Eigen::Matrix2d m = uu + (e / norm) * (Eigen::Matrix2d::Identity() - uu);
+      for (const auto& [i, ci] : row.terms) {
+        for (const auto& [j, cj] : row.terms) hessian->block<2, 2>(2 * i, 2 * j) += (ci * cj) * m;
+      }
+    }
+  }
+  return f;
+}
+
+// Minimises ViolationCost over the box lo <= x <= hi by projected Newton
+// steps (Bertsekas): coordinates at a bound whose gradient pushes outwards
+// are held, the Newton system is solved on the others, and the step is
+// projected onto the box with an Armijo backtracking along the projection
+// arc.  The exact Hessian and the proper handling of active bounds matter
+// here: at the minimiser of an infeasible convex part robots often sit on
+// the workspace's walls, where Ceres' projected trust-region steps stall.
+// Calls `done` after each iteration (true: stop).  Dense: for small teams.
+void MinimizeViolationInBox(const std::vector<ConvexRow>& rows, const Eigen::VectorXd& lo,
+                            const Eigen::VectorXd& hi, int max_iterations, Eigen::VectorXd* x,
+                            const std::function<bool(const Eigen::VectorXd&)>& done) {
+  const Eigen::Index m = x->size();
+  Eigen::VectorXd g, trial;
+  Eigen::MatrixXd h;
+  double f = ViolationCost(rows, *x, &g, &h);
+  for (int iteration = 0; iteration < max_iterations && f > 0.0; ++iteration) {
+    // Coordinates held at their bounds (with a small band, so that a
+    // coordinate next to its bound does not cut every step short).
+    std::vector<Eigen::Index> free;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double band = 1e-9 * std::max(1.0, std::abs((*x)[k]));
+      const bool at_lo = (*x)[k] <= lo[k] + band && g[k] > 0.0;
+      const bool at_hi = (*x)[k] >= hi[k] - band && g[k] < 0.0;
+      if (!at_lo && !at_hi) free.push_back(k);
+    }
+    if (free.empty()) break;
+    const Eigen::Index nf = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd hf(nf, nf);
+    Eigen::VectorXd gf(nf);
+    double diagonal = 0.0;
+    for (Eigen::Index a = 0; a < nf; ++a) {
+      gf[a] = g[free[a]];
+      for (Eigen::Index b = 0; b < nf; ++b) hf(a, b) = h(free[a], free[b]);
+      diagonal = std::max(diagonal, hf(a, a));
+    }
+    if (gf.lpNorm<Eigen::Infinity>() <= 1e-15 * std::max(1.0, f)) break;
+    // A robot in no violated row has a zero block: regularise (the step is
+    // then 0 there, as its gradient is).
+    hf.diagonal().array() += 1e-10 * std::max(1.0, diagonal);
+    const Eigen::VectorXd df = hf.ldlt().solve(-gf);
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(m);
+    for (Eigen::Index a = 0; a < nf; ++a) d[free[a]] = df[a];
+    if (!d.allFinite()) break;
+    // If the Newton direction is not a descent direction (numerically),
+    // fall back to the negative gradient on the free coordinates.
+    if (!(g.dot(d) < 0.0)) {
+      d.setZero();
+      for (Eigen::Index a = 0; a < nf; ++a) d[free[a]] = -gf[a];
+    }
+    bool moved = false;
+    for (double t = 1.0; t > 1e-12; t *= 0.5) {
+      trial = (*x + t * d).cwiseMax(lo).cwiseMin(hi);
+      const double ft = ViolationCost(rows, trial, nullptr, nullptr);
+      if (ft <= f + 1e-4 * g.dot(trial - *x)) {
+        moved = ft < f;
+        *x = trial;
+        break;
+      }
+    }
+    if (!moved) break;
+    f = ViolationCost(rows, *x, &g, &h);
+    if (done(*x)) break;
+  }
+}
+
 }  // namespace
 
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept) {
   const int n = static_cast<int>(model.ids.size());
+  if (n <= kDenseFarkasRobots) {
+    Eigen::VectorXd lo = Eigen::VectorXd::Constant(2 * n, -std::numeric_limits<double>::infinity());
+    Eigen::VectorXd hi = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
+    Eigen::VectorXd x(2 * n);
+    for (int i = 0; i < n; ++i) {
+      x[2 * i] = start[i].x;
+      x[2 * i + 1] = start[i].y;
+      if (!model.workspace) continue;
+      const double r = model.radius[i] - model.feasibility_tolerance;
+      const Workspace& w = *model.workspace;
+      if (w.min.x + r <= w.max.x - r && w.min.y + r <= w.max.y - r) {
+        lo.segment<2>(2 * i) << w.min.x + r, w.min.y + r;
+        hi.segment<2>(2 * i) << w.max.x - r, w.max.y - r;
+      }
+    }
+    x = x.cwiseMax(lo).cwiseMin(hi);
+    auto positions = [n](const Eigen::VectorXd& v) {
+      std::vector<Vec2> out(n);
+      for (int i = 0; i < n; ++i) out[i] = {v[2 * i], v[2 * i + 1]};
+      return out;
+    };
+    FarkasCertificate certificate = CertificateAt(rows, positions(x));
+    if (accept(certificate)) return certificate;
+    MinimizeViolationInBox(rows, lo, hi, 200, &x, [&](const Eigen::VectorXd& v) {
+      certificate = CertificateAt(rows, positions(v));
+      return accept(certificate);
+    });
+    return CertificateAt(rows, positions(x));
+  }
   std::vector<double> x(2 * n);
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;

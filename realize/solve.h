@@ -104,6 +104,10 @@ std::vector<std::pair<int, int>> NearPairs(const std::vector<Vec2>& positions,
 FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows,
                                 const std::vector<Vec2>& positions);
 
+// Up to this many robots SearchFarkas minimises by dense projected Newton
+// steps (exact Hessian, active bounds held); above, by Ceres.
+constexpr int kDenseFarkasRobots = 64;
+
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept);
