@@ -229,6 +229,12 @@ class Search {
     const int max_starts =
         !proof->proven() ? options_.max_starts : options_.solve_when_proven ? 1 : 0;
     if (max_starts == 0) return Judge(guess);
+    if (n > 0 && n <= realize_internal::kDenseFarkasRobots && !proof->proven()) {
+      // A Farkas certificate straight from the guess (cheap at this size):
+      // a clearly infeasible convex part needs no Ceres solve at all.
+      *proof = ProveConvexInfeasible(guess);
+      if (proof->proven() && !options_.solve_when_proven) return Judge(guess);
+    }
     for (int start = 0; start < max_starts; ++start) {
       ++stats_.starts_tried;
       std::vector<Vec2> convex = guess;

@@ -322,7 +322,11 @@ void MinimizeViolationInBox(const std::vector<ConvexRow>& rows, const Eigen::Vec
   Eigen::VectorXd g, trial;
   Eigen::MatrixXd h;
   double f = ViolationCost(rows, *x, &g, &h);
-  for (int iteration = 0; iteration < max_iterations && f > 0.0; ++iteration) {
+  // Below kNoProof the certificate's gap (2 f at a minimiser) is far under
+  // the verifier's rounding guard (1e-12 of the terms' size) unless every
+  // row and position is tiny; stopping only forgoes a proof, never makes one.
+  constexpr double kNoProof = 1e-20;
+  for (int iteration = 0; iteration < max_iterations && f > kNoProof; ++iteration) {
     // Coordinates held at their bounds (with a small band, so that a
     // coordinate next to its bound does not cut every step short).
     std::vector<Eigen::Index> free;
