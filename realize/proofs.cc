@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 
 namespace mtmr {
 namespace realize_internal {
@@ -214,10 +215,13 @@ Proof ProveValuesConsistent(const Model& model) {
 // with what each row implies once all but one of its robots are boxed:
 // |c_j p_j + sum_k c_k p_k + d| <= r puts p_j in the box of
 // (-d - sum_k c_k p_k) / c_j grown by r / |c_j| (interval arithmetic),
-// repeated until no new robot gets a bounded box.
+// repeated until no new robot gets a bounded box.  `rows` names the rows
+// (indices into the ConvexRows) that made a box smaller, with the rows
+// behind the boxes they used: a proof that uses the box rests on them too.
 struct Box {
   Vec2 lo{-kInf, -kInf};
   Vec2 hi{kInf, kInf};
+  std::set<int> rows;
   bool bounded() const {
     return std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) &&
            std::isfinite(hi.y);
@@ -236,7 +240,8 @@ std::vector<Box> RobotBoxes(const Model& model, const std::vector<ConvexRow>& ro
   }
   for (int pass = 0; pass <= n; ++pass) {
     bool changed = false;
-    for (const ConvexRow& row : rows) {
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const ConvexRow& row = rows[r];
       for (const auto& [j, cj] : row.terms) {
         if (cj == 0.0) continue;
         // Interval of -(d + sum_{k != j} c_k p_k), per axis.
@@ -264,8 +269,16 @@ std::vector<Box> RobotBoxes(const Model& model, const std::vector<ConvexRow>& ro
         if (ay > by) std::swap(ay, by);
         Box& box = boxes[j];
         const bool was_bounded = box.bounded();
+        const Box before = box;
         box.lo = {std::max(box.lo.x, ax - reach), std::max(box.lo.y, ay - reach)};
         box.hi = {std::min(box.hi.x, bx + reach), std::min(box.hi.y, by + reach)};
+        if (box.lo.x > before.lo.x || box.lo.y > before.lo.y || box.hi.x < before.hi.x ||
+            box.hi.y < before.hi.y) {
+          box.rows.insert(static_cast<int>(r));
+          for (const auto& [k, ck] : row.terms) {
+            if (k != j) box.rows.insert(boxes[k].rows.begin(), boxes[k].rows.end());
+          }
+        }
         changed = changed || (!was_bounded && box.bounded());
       }
     }
@@ -361,6 +374,10 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
   for (int i = 0; i < n; ++i) {
     if (gx[i] == 0.0L && gy[i] == 0.0L) continue;
     const Vec2 lo = boxes[i].lo, hi = boxes[i].hi;
+    for (int r : boxes[i].rows) {  // The rows that bound this robot's box.
+      const TaskConstraint& source = model.constraints[rows[r].constraint];
+      names.push_back(source.task_id + "/" + KindName(source.kind));
+    }
     const double mx = MinLinear(static_cast<double>(gx[i]), lo.x, hi.x);
     const double my = MinLinear(static_cast<double>(gy[i]), lo.y, hi.y);
     if (!std::isfinite(mx) || !std::isfinite(my)) return false;  // Unbounded robot.
@@ -378,7 +395,8 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
     *reason = "the convex constraints " + Join(names) +
               " cannot all hold (with the workspace): a Farkas combination of them "
               "with " + std::to_string(certificate.terms.size()) +
-              " multipliers is violated by " + FormatNumber(static_cast<double>(gap)) +
+              " multipliers, over the boxes they and the workspace confine the robots to, "
+              "is violated by " + FormatNumber(static_cast<double>(gap)) +
               " for every choice of positions";
   }
   return true;

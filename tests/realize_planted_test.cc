@@ -189,6 +189,35 @@ TEST(Certificates, VerifierRejectsEveryCertificateOfAFeasibleProblem) {
   }
 }
 
+// Two robots within 1 of targets at x = 1.5 and their centroid within 0.5 of
+// a point at x = -5, in a workspace starting at x = 0: the violations'
+// minimiser has both robots on the wall x = 0, so the search must handle
+// active bounds.  From the starts, refusing everything on the way, it must
+// end at a certificate the verifier accepts, naming all three rows.
+constexpr char kInfeasibleAtTheWall[] = R"(
+workspace: {min: [0, 0], max: [20, 20]}
+robots: [{id: v1, start: [10, 8], radius: 0}, {id: v2, start: [12, 12], radius: 0}]
+targets: [{id: t1, position: [1.5, 8]}, {id: t2, position: [1.5, 12]}]
+tasks:
+  - {id: m1, type: monitor, robot: v1, target: t1, range: 1, line_of_sight: false}
+  - {id: m2, type: monitor, robot: v2, target: t2, range: 1, line_of_sight: false}
+  - {id: c1, type: centroid, robots: [v1, v2], at: [-5, 10], tolerance: 0.5}
+)";
+
+TEST(Certificates, SearchReachesTheMinimiserOnTheWorkspaceWall) {
+  ConvexCase c = Build(kInfeasibleAtTheWall);
+  const FarkasCertificate found =
+      realize_internal::SearchFarkas(c.model, c.rows, c.model.initial, Never);
+  std::string reason;
+  ASSERT_TRUE(realize_internal::VerifyFarkas(c.model, c.rows, found, &reason));
+  for (const char* row : {"m1/range", "m2/range", "c1/centroid"}) {
+    EXPECT_NE(reason.find(row), std::string::npos) << reason;
+  }
+  const Realization r = Realize(Parse(kInfeasibleAtTheWall), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "convex_farkas");
+}
+
 TEST(Certificates, NoConvexCertificateOnAnyPlantedScenario) {
   for (int i = 0; i < kPerShard; ++i) {
     const PlantedScenario p = GeneratePlanted(Scenario(i));
