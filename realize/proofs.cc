@@ -350,7 +350,7 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
   std::vector<long double> gx(n, 0.0L), gy(n, 0.0L);
   long double right = 0.0L;  // sum lambda (r - u . d)
   long double scale = 0.0L;  // sum lambda (|d| + r): the size of the terms
-  std::vector<std::string> names;
+  std::vector<int> named;  // Model::constraints behind the proof.
   for (const FarkasCertificate::Term& t : certificate.terms) {
     if (t.row < 0 || t.row >= static_cast<int>(rows.size())) return false;
     if (!(t.lambda >= 0.0) || !std::isfinite(t.lambda)) return false;
@@ -366,18 +366,14 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
     }
     right += static_cast<long double>(t.lambda) * (row.radius - Dot(u, row.constant));
     scale += static_cast<long double>(t.lambda) * (Norm(row.constant) + row.radius);
-    const TaskConstraint& source = model.constraints[row.constraint];
-    names.push_back(source.task_id + "/" + KindName(source.kind));
+    named.push_back(row.constraint);
   }
   long double left = 0.0L;  // >= sum_i min over the box of g_i . p_i
   const std::vector<Box> boxes = RobotBoxes(model, rows);
   for (int i = 0; i < n; ++i) {
     if (gx[i] == 0.0L && gy[i] == 0.0L) continue;
     const Vec2 lo = boxes[i].lo, hi = boxes[i].hi;
-    for (int r : boxes[i].rows) {  // The rows that bound this robot's box.
-      const TaskConstraint& source = model.constraints[rows[r].constraint];
-      names.push_back(source.task_id + "/" + KindName(source.kind));
-    }
+    for (int r : boxes[i].rows) named.push_back(rows[r].constraint);  // Bound its box.
     const double mx = MinLinear(static_cast<double>(gx[i]), lo.x, hi.x);
     const double my = MinLinear(static_cast<double>(gy[i]), lo.y, hi.y);
     if (!std::isfinite(mx) || !std::isfinite(my)) return false;  // Unbounded robot.
@@ -389,6 +385,10 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
   // size is far above the accumulated error in long double.
   const long double gap = left - right;
   if (!(gap > 1e-12L * scale)) return false;
+  std::vector<std::string> names;
+  for (int k : named) {
+    names.push_back(model.constraints[k].task_id + "/" + KindName(model.constraints[k].kind));
+  }
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   if (reason != nullptr) {

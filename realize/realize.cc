@@ -261,7 +261,7 @@ class Search {
 
   Attempt Judge(std::vector<Vec2> positions) const {
     std::vector<CheckedConstraint> checks =
-        realize_internal::Recheck(model_, map_, positions);
+        realize_internal::Recheck(model_, map_, positions, /*details=*/false);
     return Score(std::move(positions), std::move(checks));
   }
 
@@ -353,12 +353,14 @@ Realization InvalidInput(const Scenario& scenario, const RealizeOptions& options
   return result;
 }
 
-// Status, reason and certificate from the best attempt and the proof.
-void Classify(const Model& model, Attempt best, const Proof& proof, int starts,
-              Realization* result) {
+// Status, reason and certificate from the best attempt and the proof; its
+// reports re-checked once more, now with their sentences.
+void Classify(const Model& model, const geometry::ObstacleMap& map, Attempt best,
+              const Proof& proof, int starts, Realization* result) {
   for (size_t i = 0; i < model.ids.size(); ++i) {
     result->positions[model.ids[i]] = best.positions[i];
   }
+  best.checks = realize_internal::Recheck(model, map, best.positions);
   for (CheckedConstraint& c : best.checks) result->constraints.push_back(std::move(c.report));
   const std::vector<std::string> violated = result->ViolatedConstraints();
   if (violated.empty()) {
@@ -579,7 +581,7 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
   Attempt best = search.Run(elapsed, &proof);
 
   Realization result;
-  Classify(model, std::move(best), proof, stats.starts_tried, &result);
+  Classify(model, map, std::move(best), proof, stats.starts_tried, &result);
   if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
   stats.seconds = elapsed();
   return result;

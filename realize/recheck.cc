@@ -126,7 +126,8 @@ void NearestNeighbours(const std::vector<Vec2>& positions,
 
 std::vector<CheckedConstraint> Recheck(const Model& model,
                                        const geometry::ObstacleMap& map,
-                                       const std::vector<Vec2>& positions) {
+                                       const std::vector<Vec2>& positions,
+                                       bool details) {
   const double tol = model.feasibility_tolerance;
   std::vector<CheckedConstraint> out;
   out.reserve(model.constraints.size() + 3 * model.ids.size());
@@ -141,9 +142,11 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
         const double d = Distance(positions[c.robot], PositionOf(c.other, positions));
         r.margin = c.range - d;
         r.satisfied = r.margin >= -tol;
-        r.detail = model.ids[c.robot] + " to " + c.other.id + ": distance " +
-                   FormatNumber(d) + (r.satisfied ? " within" : " beyond") +
-                   " range " + FormatNumber(c.range);
+        if (details) {
+          r.detail = model.ids[c.robot] + " to " + c.other.id + ": distance " +
+                     FormatNumber(d) + (r.satisfied ? " within" : " beyond") +
+                     " range " + FormatNumber(c.range);
+        }
         checked.robots.push_back(c.robot);
         if (c.other.is_robot()) checked.robots.push_back(c.other.robot);
         break;
@@ -157,17 +160,21 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
         if (blocked) {
           r.satisfied = false;
           r.margin = -std::max(0.0, map.SightViolation(a, b, nullptr, nullptr));
-          r.detail = "sight line " + model.ids[c.robot] + " - " + c.other.id +
-                     " blocked by obstacle " +
-                     (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?"));
+          if (details) {
+            r.detail = "sight line " + model.ids[c.robot] + " - " + c.other.id +
+                       " blocked by obstacle " +
+                       (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?"));
+          }
         } else {
           r.satisfied = true;
           const double clearance = SegmentClearance(model, a, b);
           r.margin = std::isfinite(clearance) ? clearance : model.extent;
-          r.detail = model.ids[c.robot] + " sees " + c.other.id +
-                     (std::isfinite(clearance)
-                          ? " (clearance " + FormatNumber(clearance) + ")"
-                          : " (no obstacles)");
+          if (details) {
+            r.detail = model.ids[c.robot] + " sees " + c.other.id +
+                       (std::isfinite(clearance)
+                            ? " (clearance " + FormatNumber(clearance) + ")"
+                            : " (no obstacles)");
+          }
         }
         checked.robots.push_back(c.robot);
         if (c.other.is_robot()) checked.robots.push_back(c.other.robot);
@@ -179,12 +186,16 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
         if (c.kind == Kind::kCentroid) {
           r.margin = c.tolerance - e;
           r.satisfied = r.margin >= -tol;
-          r.detail = c.what + ": off by " + FormatNumber(e) + ", tolerance " +
-                     FormatNumber(c.tolerance);
+          if (details) {
+            r.detail = c.what + ": off by " + FormatNumber(e) + ", tolerance " +
+                       FormatNumber(c.tolerance);
+          }
         } else {
           r.margin = -e;
           r.satisfied = e <= c.tolerance;
-          r.detail = c.what + ": error " + FormatNumber(e);
+          if (details) {
+            r.detail = c.what + ": error " + FormatNumber(e);
+          }
         }
         for (const auto& term : c.terms) checked.robots.push_back(term.first);
         break;
@@ -205,9 +216,11 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
       const double sd = map.SignedDistance(positions[i], nullptr, &obstacle);
       r.margin = sd - model.radius[i];
       r.satisfied = r.margin >= -tol;
-      r.detail = model.ids[i] + ": " + FormatNumber(sd) + " from obstacle " +
-                 (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?")) +
-                 ", radius " + FormatNumber(model.radius[i]);
+      if (details) {
+        r.detail = model.ids[i] + ": " + FormatNumber(sd) + " from obstacle " +
+                   (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?")) +
+                   ", radius " + FormatNumber(model.radius[i]);
+      }
       checked.robots.push_back(i);
       checked.violation = r.satisfied ? 0.0 : -r.margin;
       out.push_back(std::move(checked));
@@ -224,8 +237,10 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
       r.margin = margin[i];
       r.satisfied = r.margin >= -tol;
       const int j = nearest[i];
-      r.detail = model.ids[i] + ": nearest robot " + model.ids[j] +
-                 ", gap " + FormatNumber(margin[i]);
+      if (details) {
+        r.detail = model.ids[i] + ": nearest robot " + model.ids[j] +
+                   ", gap " + FormatNumber(margin[i]);
+      }
       checked.robots = {i, j};
       checked.violation = r.satisfied ? 0.0 : -r.margin;
       out.push_back(std::move(checked));
@@ -242,9 +257,11 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
                                    std::min(p.y - w.min.y, w.max.y - p.y));
       r.margin = side - model.radius[i];
       r.satisfied = r.margin >= -tol;
-      r.detail = model.ids[i] + ": " + FormatNumber(side) +
-                 " from the workspace boundary, radius " +
-                 FormatNumber(model.radius[i]);
+      if (details) {
+        r.detail = model.ids[i] + ": " + FormatNumber(side) +
+                   " from the workspace boundary, radius " +
+                   FormatNumber(model.radius[i]);
+      }
       checked.robots.push_back(i);
       checked.violation = r.satisfied ? 0.0 : -r.margin;
       out.push_back(std::move(checked));

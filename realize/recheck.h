@@ -26,10 +26,13 @@ struct CheckedConstraint {
 };
 
 // Re-checks every constraint at `positions` with exact predicates, in the
-// order documented for Realization::constraints.
+// order documented for Realization::constraints.  With `details` false the
+// reports' `detail` sentences are left empty (the search's own judging needs
+// only the verdicts and margins; formatting them is a good part of its cost).
 std::vector<CheckedConstraint> Recheck(const Model& model,
                                        const geometry::ObstacleMap& map,
-                                       const std::vector<Vec2>& positions);
+                                       const std::vector<Vec2>& positions,
+                                       bool details = true);
 
 }  // namespace realize_internal
 }  // namespace mtmr
