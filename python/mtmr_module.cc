@@ -241,9 +241,11 @@ RealizeOptions MakeRealizeOptions(const py::dict& fields) {
     else if (name == "separation_cutoff") o.separation_cutoff = value.cast<double>();
     else if (name == "max_pair_rounds") o.max_pair_rounds = value.cast<int>();
     else if (name == "max_al_rounds") o.max_al_rounds = value.cast<int>();
+    else if (name == "max_side_rounds") o.max_side_rounds = value.cast<int>();
     else if (name == "dense_robot_limit") o.dense_robot_limit = value.cast<int>();
     else if (name == "num_threads") o.num_threads = value.cast<int>();
     else if (name == "max_seconds") o.max_seconds = value.cast<double>();
+    else if (name == "solve_when_proven") o.solve_when_proven = value.cast<bool>();
     else if (name == "symbolic_cross_check") o.symbolic_cross_check = value.cast<bool>();
     else if (name == "initial_positions") {
       if (!value.is_none()) {
@@ -273,9 +275,11 @@ py::dict RealizeOptionDefaults() {
   d["separation_cutoff"] = o.separation_cutoff;
   d["max_pair_rounds"] = o.max_pair_rounds;
   d["max_al_rounds"] = o.max_al_rounds;
+  d["max_side_rounds"] = o.max_side_rounds;
   d["dense_robot_limit"] = o.dense_robot_limit;
   d["num_threads"] = o.num_threads;
   d["max_seconds"] = o.max_seconds;
+  d["solve_when_proven"] = o.solve_when_proven;
   d["symbolic_cross_check"] = o.symbolic_cross_check;
   return d;
 }

@@ -74,15 +74,17 @@ struct RealizeOptions {
   // robots, solve the convex problem with them" per start (docs/realize.md,
   // "How it solves").  Default 3.  Must be >= 0 (0: no sides).
   int max_side_rounds = 3;
-  // Problems with more robots than this use the sparse normal Cholesky
-  // solver (SuiteSparse), smaller ones dense QR.  Default 64.
+  // Problems with more robots than this use Ceres' sparse normal Cholesky
+  // solver (Eigen's sparse Cholesky), smaller ones dense normal Cholesky.
+  // Default 64.
   int dense_robot_limit = 64;
   // Ceres threads.  Default 1 (results do not depend on it).  Must be >= 1.
   int num_threads = 1;
   // Stop trying further starts after this many seconds.  Default 10.
   double max_seconds = 10.0;
-  // When a cheap proof applies before the search, still solve once so that
-  // the report and the picture show the best attempt.  false: return the
+  // When a proof is found before the search (a cheap proof, or up to 64
+  // robots a Farkas certificate at the initial guesses), still solve once so
+  // that the report and the picture show the best attempt.  false: return the
   // proof at once, the constraints re-checked at the initial guesses (for
   // callers that only need the status, e.g. numeric synergy).  Default true.
   bool solve_when_proven = true;

@@ -355,9 +355,11 @@ def realize(scenario: Scenario, *,
             separation_cutoff: float = _REALIZE_DEFAULTS["separation_cutoff"],
             max_pair_rounds: int = _REALIZE_DEFAULTS["max_pair_rounds"],
             max_al_rounds: int = _REALIZE_DEFAULTS["max_al_rounds"],
+            max_side_rounds: int = _REALIZE_DEFAULTS["max_side_rounds"],
             dense_robot_limit: int = _REALIZE_DEFAULTS["dense_robot_limit"],
             num_threads: int = _REALIZE_DEFAULTS["num_threads"],
             max_seconds: float = _REALIZE_DEFAULTS["max_seconds"],
+            solve_when_proven: bool = _REALIZE_DEFAULTS["solve_when_proven"],
             symbolic_cross_check: bool = _REALIZE_DEFAULTS["symbolic_cross_check"]) -> Realization:
     """Robot positions meeting every task among the obstacles (mtmr::Realize).
 
@@ -375,9 +377,9 @@ def realize(scenario: Scenario, *,
         default_centroid_tolerance=default_centroid_tolerance, max_starts=max_starts,
         movement_iterations=movement_iterations, max_iterations=max_iterations,
         separation_cutoff=separation_cutoff, max_pair_rounds=max_pair_rounds,
-        max_al_rounds=max_al_rounds,
+        max_al_rounds=max_al_rounds, max_side_rounds=max_side_rounds,
         dense_robot_limit=dense_robot_limit, num_threads=num_threads, max_seconds=max_seconds,
-        symbolic_cross_check=symbolic_cross_check)
+        solve_when_proven=solve_when_proven, symbolic_cross_check=symbolic_cross_check)
     if initial_positions:
         options["initial_positions"] = {k: (float(v[0]), float(v[1]))
                                         for k, v in initial_positions.items()}

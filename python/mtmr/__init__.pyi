@@ -121,7 +121,8 @@ def realize(scenario: Scenario, *, initial_positions: Optional[Mapping[str, Poin
             default_centroid_tolerance: float = 0.001, max_starts: int = 4,
             movement_iterations: int = 30, max_iterations: int = 100,
             separation_cutoff: float = -1.0, max_pair_rounds: int = 4, max_al_rounds: int = 8,
-            dense_robot_limit: int = 64, num_threads: int = 1, max_seconds: float = 10.0,
+            max_side_rounds: int = 3, dense_robot_limit: int = 64, num_threads: int = 1,
+            max_seconds: float = 10.0, solve_when_proven: bool = True,
             symbolic_cross_check: bool = True) -> Realization: ...
 
 def monitoring_offer(id: str, target: str, *, range: Optional[float] = None,

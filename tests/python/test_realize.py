@@ -89,6 +89,29 @@ def test_realize_rejects_out_of_range_options():
         mtmr.realize(s, max_start=3)
 
 
+def test_side_rounds_and_solve_when_proven_reach_the_cpp_options():
+    # Two targets 100 m apart for one robot: a cheap proof before the search.
+    s = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [0, 0]}],
+        "targets": [{"id": "a", "position": [0, 0]}, {"id": "b", "position": [100, 0]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 1},
+                  {"type": "monitor", "robot": "v1", "target": "b", "range": 1}]})
+    solved = mtmr.realize(s)                           # default: solve once anyway
+    at_once = mtmr.realize(s, solve_when_proven=False)  # the proof, no solve
+    assert solved.status == at_once.status == "proven_infeasible"
+    assert solved.summary["solves"] >= 1 and at_once.summary["solves"] == 0
+    assert at_once.summary["starts_tried"] == 0
+    # Without a solve the positions are the initial guesses (the start).
+    assert tuple(at_once.positions["v1"]) == (0.0, 0.0)
+    # max_side_rounds: range-checked like the C++ field; 0 (no sides) still
+    # realizes the paper's Fig. 1 setting with its wall.
+    with pytest.raises(ValueError, match="max_side_rounds"):
+        mtmr.realize(s, max_side_rounds=-1)
+    fig1 = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1_obstacle.yaml")
+    no_sides = mtmr.realize(fig1, max_side_rounds=0)
+    assert no_sides.realized and all_hold(fig1, no_sides.positions)
+
+
 def test_realize_needs_positions_and_says_so_as_a_scenario_error():
     s = mtmr.Scenario.from_yaml(
         "robots: [v1]\ntargets: [t1]\ntasks:\n  - {type: monitor, robot: v1, target: t1, range: 5}\n",
