@@ -395,7 +395,7 @@ bool VerifyFarkas(const Model& model, const std::vector<ConvexRow>& rows,
     *reason = "the convex constraints " + Join(names) +
               " cannot all hold (with the workspace): a Farkas combination of them "
               "with " + std::to_string(certificate.terms.size()) +
-              " multipliers, over the boxes they and the workspace confine the robots to, "
+              (certificate.terms.size() == 1 ? " multiplier" : " multipliers") + ", over the boxes they and the workspace confine the robots to, "
               "is violated by " + FormatNumber(static_cast<double>(gap)) +
               " for every choice of positions";
   }
