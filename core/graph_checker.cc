@@ -183,9 +183,9 @@ class Graph {
       for (size_t c = 0; c < candidates->size(); ++c) {
         const int id = (*candidates)[c];
         if (id >= limit) break;  // Lists are in id order.
+        if (dominated_[id]) continue;
+        if (!Match(pattern, step.bound_before, keys_[id])) continue;
         const Node& node = nodes_[id];
-        if (node.dominated) continue;
-        if (!Match(pattern, step.bound_before, node.key)) continue;
         if (max_matches_ > 0 && ++matches_ > max_matches_) {
           limit_reached_ = true;
           stopped_ = true;
@@ -300,6 +300,7 @@ class Graph {
     for (int id : live) {
       if (IsSubset(footprint, nodes_[id].footprint)) {
         nodes_[id].dominated = true;
+        dominated_[id] = 1;
       } else {
         live[kept++] = id;
       }
@@ -332,6 +333,8 @@ class Graph {
         if (mask >> i & 1) entities[i] = node.key.refs[i];
       by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
     }
+    keys_.push_back(node.key);
+    dominated_.push_back(0);
     nodes_.push_back(std::move(node));
     return true;
   }
@@ -349,6 +352,10 @@ class Graph {
   std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
   std::unordered_map<Key, std::vector<int>, KeyHash> live_;
   std::vector<Node> nodes_;
+  // Per node, for the joins' inner loop: its key and whether it is dominated
+  // (the same as in nodes_, kept dense).
+  std::vector<Key> keys_;
+  std::vector<uint8_t> dominated_;
   int level_begin_ = 0;
   // The level being built.
   int level_ = 0;
