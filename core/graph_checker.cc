@@ -97,7 +97,9 @@ class Graph {
         on_duplicate_(std::move(on_duplicate)),
         max_nodes_(max_nodes),
         max_matches_(max_matches),
-        by_type_(types) {
+        by_type_(types),
+        by_position_(static_cast<size_t>(types) * kMaxArity * uncontrolled.size()),
+        entities_(static_cast<int>(uncontrolled.size())) {
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
   }
 
@@ -170,7 +172,13 @@ class Graph {
       int mask = 0;
       for (int i = 0; i < pattern.arity; ++i)
         if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
-      if (mask != 0) {
+      if (mask != 0 && (mask & (mask - 1)) == 0) {
+        // One bound position: a dense index, no hashing.
+        int position = 0;
+        while (!(mask >> position & 1)) ++position;
+        candidates = &by_position_[PositionIndex(pattern.type, position,
+                                                 binding_[pattern.vars[position]])];
+      } else if (mask != 0) {
         std::array<int, kMaxArity> entities{-1, -1, -1, -1};
         for (int i = 0; i < pattern.arity; ++i)
           if (mask >> i & 1) entities[i] = binding_[pattern.vars[i]];
@@ -331,7 +339,13 @@ class Graph {
       std::array<int, kMaxArity> entities{-1, -1, -1, -1};
       for (int i = 0; i < arity; ++i)
         if (mask >> i & 1) entities[i] = node.key.refs[i];
-      by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
+      if ((mask & (mask - 1)) == 0) {
+        int position = 0;
+        while (!(mask >> position & 1)) ++position;
+        by_position_[PositionIndex(node.key.type, position, node.key.refs[position])].push_back(id);
+      } else {
+        by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
+      }
     }
     keys_.push_back(node.key);
     dominated_.push_back(0);
@@ -349,7 +363,14 @@ class Graph {
   int64_t matches_ = 0;
   std::vector<std::vector<int>> by_type_;
   // Nodes by type and the referents at any non-empty set of positions.
+  // (two or more positions; one position is by_position_).
   std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
+  // Nodes by type and the referent at one position, densely.
+  std::vector<std::vector<int>> by_position_;
+  int PositionIndex(int type, int position, int entity) const {
+    return (type * kMaxArity + position) * entities_ + entity;
+  }
+  int entities_ = 0;
   std::unordered_map<Key, std::vector<int>, KeyHash> live_;
   std::vector<Node> nodes_;
   // Per node, for the joins' inner loop: its key and whether it is dominated

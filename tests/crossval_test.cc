@@ -202,7 +202,7 @@ TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButTwoOpenCases) {
     ASSERT_TRUE(result.graph_witness.has_value()) << name;
     EXPECT_TRUE(testing::GraphWitnessHolds(*s, *result.graph_witness)) << name;
   }
-  EXPECT_EQ(closed, 24);
+  EXPECT_EQ(closed, 28);
   EXPECT_EQ(open, 2);
 }
 

@@ -1,0 +1,19 @@
+# mtmr crossval --cases 200000 --seed 103 --robots 1:6 --targets 3 --tasks 6 --no-numeric, case 37255: exact/graph = incompatible/compatible
+# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
+# the 141-rule basis of 4 premises over 5 variables and data/domains/uav-p4v6.yaml close it. No test asserts the wrong verdict.
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+targets:
+  - {id: t1}
+  - {id: t2}
+  - {id: t3}
+tasks:
+  - {id: k1, type: relay, robot: v1, between: [v4, v2]}
+  - {id: k2, constraints: ["C2(v1, v2)"]}
+  - {id: k3, type: relay, robot: v4, between: [v5, t1]}
+  - {id: k4, type: centroid, robots: [v2, v3, v4]}
+  - {id: k5, type: relay, robot: v2, between: [v3, t1]}

@@ -1,0 +1,18 @@
+# mtmr crossval --cases 200000 --seed 103 --robots 1:6 --targets 3 --tasks 6 --no-numeric, case 82360: exact/graph = incompatible/compatible
+# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
+# the 141-rule basis of 4 premises over 5 variables and data/domains/uav-p4v6.yaml close it. No test asserts the wrong verdict.
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+targets:
+  - {id: t1}
+  - {id: t2}
+tasks:
+  - {id: k1, constraints: ["C3(t1, v5, v4)"]}
+  - {id: k2, constraints: ["C2(t1, t2)"]}
+  - {id: k3, type: relay, robot: v4, between: [t1, v2]}
+  - {id: k4, type: centroid, robots: [v3, v2, v4]}
+  - {id: k5, constraints: ["M(v3, v4, v5)"]}
