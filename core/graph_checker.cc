@@ -48,7 +48,6 @@ struct Node {
   int rule = -1;               // -1: leaf
   std::vector<int> premises;   // node ids, in the rule's premise order
   int leaf = -1;               // leaf number, or -1 for an environment leaf
-  bool dominated = false;      // a later derivation of key uses fewer leaves
 };
 
 bool IsSubset(const Footprint& a, const Footprint& b) {
@@ -122,7 +121,7 @@ class Graph {
     delta_end_ = delta_end;
     bool go_on = true;
     for (int n = delta_begin; n < delta_end && go_on; ++n) {
-      if (nodes_[n].dominated) continue;
+      if (dominated_[n]) continue;
       const Key& key = nodes_[n].key;
       const int root = index_.roots[key.type];
       if (root < 0) continue;
@@ -157,6 +156,34 @@ class Graph {
     return key;
   }
 
+  // The position of a mask's only bit, or -1 when it has none or several.
+  static int OnlyPosition(int mask) {
+    if (mask == 0 || (mask & (mask - 1)) != 0) return -1;
+    int position = 0;
+    while (!(mask >> position & 1)) ++position;
+    return position;
+  }
+
+  int PositionIndex(int type, int position, int entity) const {
+    return (type * kMaxArity + position) * entities_ + entity;
+  }
+
+  // The instance `pattern` names under the current binding.
+  Key Bound(const PlanPattern& pattern) const {
+    Key key;
+    key.type = pattern.type;
+    for (int i = 0; i < pattern.arity; ++i) key.refs[i] = binding_[pattern.vars[i]];
+    return key;
+  }
+
+  // Whether one of the derivations `live` uses a subset of `footprint` (then
+  // a derivation with `footprint` adds nothing).
+  bool HasDerivationWithin(const std::vector<int>& live, const Footprint& footprint) const {
+    for (int id : live)
+      if (IsSubset(nodes_[id].footprint, footprint)) return true;
+    return false;
+  }
+
   // Matches the children of trie node `at`, then concludes its rules.
   bool Walk(int at) {
     const TrieNode& trie = index_.nodes[at];
@@ -172,10 +199,8 @@ class Graph {
       int mask = 0;
       for (int i = 0; i < pattern.arity; ++i)
         if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
-      if (mask != 0 && (mask & (mask - 1)) == 0) {
+      if (const int position = OnlyPosition(mask); position >= 0) {
         // One bound position: a dense index, no hashing.
-        int position = 0;
-        while (!(mask >> position & 1)) ++position;
         candidates = &by_position_[PositionIndex(pattern.type, position,
                                                  binding_[pattern.vars[position]])];
       } else if (mask != 0) {
@@ -236,32 +261,18 @@ class Graph {
   bool Covered(const std::vector<PlanPattern>& conclusions) const {
     const Footprint& footprint = unions_[path_.size() - 1];
     for (const PlanPattern& pattern : conclusions) {
-      Key key;
-      key.type = pattern.type;
-      for (int i = 0; i < pattern.arity; ++i) key.refs[i] = binding_[pattern.vars[i]];
-      auto it = live_.find(key);
+      auto it = live_.find(Bound(pattern));
       if (it == live_.end() || it->second.empty()) return false;
-      if (!on_duplicate_) continue;  // Closure mode: present is enough.
-      bool covered = false;
-      for (int id : it->second)
-        if (IsSubset(nodes_[id].footprint, footprint)) {
-          covered = true;
-          break;
-        }
-      if (!covered) return false;
+      // In closure mode the instance being present is enough.
+      if (on_duplicate_ && !HasDerivationWithin(it->second, footprint)) return false;
     }
     return true;
   }
 
   bool Conclude(const TrieNode& trie) {
-    Footprint& footprint = scratch_;  // Reused: most applications add no node.
-    footprint = unions_[path_.size() - 1];
-    for (const PlanConclusion& c : trie.conclusions) {
-      Key key;
-      key.type = c.pattern.type;
-      for (int i = 0; i < c.pattern.arity; ++i) key.refs[i] = binding_[c.pattern.vars[i]];
-      if (!Derive(key, footprint, c.rule, -1, &c)) return false;
-    }
+    const Footprint& footprint = unions_[path_.size() - 1];
+    for (const PlanConclusion& c : trie.conclusions)
+      if (!Derive(Bound(c.pattern), footprint, c.rule, -1, &c)) return false;
     return true;
   }
 
@@ -287,8 +298,7 @@ class Graph {
       return Append(std::move(node), &live);
     }
     if (!on_duplicate_ && !live.empty()) return true;  // Closure mode.
-    for (int id : live)
-      if (IsSubset(nodes_[id].footprint, footprint)) return true;  // Nothing new.
+    if (HasDerivationWithin(live, footprint)) return true;  // Nothing new.
     std::vector<int> premises;
     if (c) {
       premises.resize(c->premise_at.size());
@@ -307,7 +317,6 @@ class Graph {
     size_t kept = 0;
     for (int id : live) {
       if (IsSubset(footprint, nodes_[id].footprint)) {
-        nodes_[id].dominated = true;
         dominated_[id] = 1;
       } else {
         live[kept++] = id;
@@ -339,9 +348,7 @@ class Graph {
       std::array<int, kMaxArity> entities{-1, -1, -1, -1};
       for (int i = 0; i < arity; ++i)
         if (mask >> i & 1) entities[i] = node.key.refs[i];
-      if ((mask & (mask - 1)) == 0) {
-        int position = 0;
-        while (!(mask >> position & 1)) ++position;
+      if (const int position = OnlyPosition(mask); position >= 0) {
         by_position_[PositionIndex(node.key.type, position, node.key.refs[position])].push_back(id);
       } else {
         by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
@@ -367,14 +374,12 @@ class Graph {
   std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
   // Nodes by type and the referent at one position, densely.
   std::vector<std::vector<int>> by_position_;
-  int PositionIndex(int type, int position, int entity) const {
-    return (type * kMaxArity + position) * entities_ + entity;
-  }
   int entities_ = 0;
   std::unordered_map<Key, std::vector<int>, KeyHash> live_;
   std::vector<Node> nodes_;
-  // Per node, for the joins' inner loop: its key and whether it is dominated
-  // (the same as in nodes_, kept dense).
+  // Per node, dense for the joins' inner loop: its key (a copy of
+  // nodes_[id].key), and whether a later derivation of the key uses fewer
+  // leaves (then it no longer joins).
   std::vector<Key> keys_;
   std::vector<uint8_t> dominated_;
   int level_begin_ = 0;
@@ -385,7 +390,6 @@ class Graph {
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> path_;     // node ids matched so far, newest premise first
   std::vector<Footprint> unions_;  // unions_[d]: the footprints of path_[0..d]
-  Footprint scratch_;
   bool stopped_ = false;
   bool limit_reached_ = false;
 };

@@ -114,7 +114,7 @@ void Combine(long a, const IntRow& y, const IntRow& y_extra, long b, IntRow* x,
 // premises that uses all n variables, once or more per class of renaming
 // (always from a pick that introduces its variables in order, which the
 // smallest pick of each class does).  For each pick with at least one
-// conclusion, `visit(pick, conclusions)` gets indexes into `all`.
+// conclusion, `visit(premises, conclusions)` gets the patterns.
 class RuleEnumerator {
  public:
   RuleEnumerator(const std::vector<InfoType>& types, int n) : n_(n) {
@@ -135,10 +135,11 @@ class RuleEnumerator {
     }
   }
 
-  const std::vector<Pattern>& all() const { return all_; }
+  using Visit = std::function<void(const std::vector<Pattern>& premises,
+                                   const std::vector<Pattern>& conclusions)>;
 
   void Run(int premises,
-           const std::function<void(const std::vector<int>&, const std::vector<int>&)>& visit) {
+           const Visit& visit) {
     premises_ = premises;
     visit_ = &visit;
     pick_.clear();
@@ -220,16 +221,19 @@ class RuleEnumerator {
   // Conclusions: rows in the span of the pick whose expression needs every
   // premise.  Reducing s * c gives s * c = sum of mu_i * premise_i.
   void Conclude() {
-    std::vector<int> conclusions;
+    std::vector<Pattern> conclusions;
     for (size_t c = 0; c < all_.size(); ++c) {
       if (std::find(pick_.begin(), pick_.end(), static_cast<int>(c)) != pick_.end()) continue;
       IntRow values = rows_[c];
       IntRow combination(premises_, 0);
       if (Reduce(&values, &combination)) continue;
       if (std::all_of(combination.begin(), combination.end(), [](long v) { return v != 0; }))
-        conclusions.push_back(static_cast<int>(c));
+        conclusions.push_back(all_[c]);
     }
-    if (!conclusions.empty()) (*visit_)(pick_, conclusions);
+    if (conclusions.empty()) return;
+    std::vector<Pattern> premises;
+    for (int i : pick_) premises.push_back(all_[i]);
+    (*visit_)(premises, conclusions);
   }
 
   int n_;
@@ -239,7 +243,7 @@ class RuleEnumerator {
   std::vector<Pattern> all_;
   std::vector<IntRow> rows_;
   int premises_ = 0;
-  const std::function<void(const std::vector<int>&, const std::vector<int>&)>* visit_ = nullptr;
+  const Visit* visit_ = nullptr;
   std::vector<int> pick_;
   std::vector<EchelonRow> echelon_;
 };
@@ -259,10 +263,9 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
   for (int n = 1; n <= options.max_variables; ++n) {
     RuleEnumerator enumerator(types, n);
     for (int k = 1; k <= MaxPremises(options, n); ++k)
-      enumerator.Run(k, [&](const std::vector<int>& pick, const std::vector<int>& conclusions) {
-        std::vector<Pattern> premises;
-        for (int i : pick) premises.push_back(enumerator.all()[i]);
-        for (int c : conclusions) found.insert(Canonical(premises, enumerator.all()[c]));
+      enumerator.Run(k, [&](const std::vector<Pattern>& premises,
+                            const std::vector<Pattern>& conclusions) {
+        for (const Pattern& c : conclusions) found.insert(Canonical(premises, c));
       });
   }
   std::vector<CanonicalRule> ordered(found.begin(), found.end());
@@ -292,21 +295,19 @@ std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
     for (int n = 1; n <= options.max_variables; ++n) {
       if (k > MaxPremises(options, n)) continue;
       RuleEnumerator& enumerator = enumerators[n - 1];
-      enumerator.Run(k, [&](const std::vector<int>& pick, const std::vector<int>& conclusions) {
+      enumerator.Run(k, [&](const std::vector<Pattern>& premises,
+                            const std::vector<Pattern>& conclusions) {
         ++stats.premise_sets;
         stats.candidates += conclusions.size();
-        std::vector<Instance> premises;
-        for (int i : pick) premises.push_back(ToInstance(types, enumerator.all()[i]));
-        std::vector<Instance> closure = InferenceClosure(kept, premises);
-        for (int c : conclusions) {
-          const Pattern& conclusion = enumerator.all()[c];
+        std::vector<Instance> instances;
+        for (const Pattern& p : premises) instances.push_back(ToInstance(types, p));
+        std::vector<Instance> closure = InferenceClosure(kept, instances);
+        for (const Pattern& conclusion : conclusions) {
           if (std::binary_search(closure.begin(), closure.end(), ToInstance(types, conclusion)))
             continue;
-          std::vector<Pattern> pattern_premises;
-          for (int i : pick) pattern_premises.push_back(enumerator.all()[i]);
-          basis.push_back(Canonical(pattern_premises, conclusion));
+          basis.push_back(Canonical(premises, conclusion));
           kept.rules.push_back(ToRule(types, basis.back()));
-          closure = InferenceClosure(kept, premises);
+          closure = InferenceClosure(kept, instances);
         }
       });
     }

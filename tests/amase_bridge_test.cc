@@ -143,6 +143,23 @@ BridgeOptions TestOptions(int port) {
   return options;
 }
 
+// What a TestAmase sends: v2's state at scenario times 500 * k ms, for k from
+// `first` to `last`.
+void SendV2States(TestAmase* amase, TcpStream* client, const std::map<std::string, Vec2>& at,
+                  int first, int last) {
+  for (int k = first; k <= last; ++k)
+    amase->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+}
+
+// Options of a bridge that waits up to 20 s for AMASE and plays 1 s.
+BridgeOptions WaitingOptions(int port, std::ostringstream* said) {
+  BridgeOptions options = TestOptions(port);
+  options.wait = 20.0;
+  options.duration = 1.0;
+  options.messages = said;
+  return options;
+}
+
 // The waypoint of a MissionCommand, in scenario metres.
 std::optional<Vec2> CommandedPoint(const Message& message, const GeoFrame& frame,
                                    int64_t* vehicle) {
@@ -665,8 +682,7 @@ TEST(AmaseBridgeConnection, ConnectedOnlyOnceAmaseAnswers) {
     self->Hold(client, 300);
     self->Send(client, SessionFrame(SimulationStatusType::kRunning, 0));
     self->Hold(client, 300);
-    for (int k = 0; k < 3; ++k)
-      self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+    SendV2States(self, client, at, 0, 2);
   });
   std::ostringstream said;
   BridgeOptions options = TestOptions(amase.port());
@@ -695,16 +711,10 @@ TEST(AmaseBridgeConnection, WaitRetriesUntilAmaseIsUp) {
   std::thread starter([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     amase = std::make_unique<TestAmase>(port);
-    amase->Start([&](TestAmase* self, TcpStream* client) {
-      for (int k = 0; k < 3; ++k)
-        self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
-    });
+    amase->Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 2); });
   });
   std::ostringstream said;
-  BridgeOptions options = TestOptions(port);
-  options.wait = 20.0;
-  options.duration = 1.0;
-  options.messages = &said;
+  const BridgeOptions options = WaitingOptions(port, &said);
   BridgeSummary summary;
   const int status = RunBridge(config, options, &summary);
   starter.join();
@@ -742,16 +752,10 @@ TEST(AmaseBridgeConnection, ClosedBeforeAnswerIsRetriedWhileWaiting) {
     first->Join();
     first.reset();  // Stops listening.
     second = std::make_unique<TestAmase>(port);
-    second->Start([&](TestAmase* self, TcpStream* client) {
-      for (int k = 0; k < 3; ++k)
-        self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
-    });
+    second->Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 2); });
   });
   std::ostringstream said;
-  BridgeOptions options = TestOptions(port);
-  options.wait = 20.0;
-  options.duration = 1.0;
-  options.messages = &said;
+  const BridgeOptions options = WaitingOptions(port, &said);
   BridgeSummary summary;
   const int status = RunBridge(config, options, &summary);
   restarter.join();
@@ -809,10 +813,7 @@ TEST(AmaseBridgeConnection, ClosingBeforeTheEndIsExitOne) {
   const sim::SimulationConfig config = LoadConvoy();
   const std::map<std::string, Vec2> at = InitialPositions(config);
   TestAmase amase;
-  amase.Start([&](TestAmase* self, TcpStream* client) {
-    for (int k = 0; k < 4; ++k)
-      self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
-  });
+  amase.Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 3); });
   const std::string dir = TempDir("early-close");
   BridgeOptions options = TestOptions(amase.port());
   options.duration = 60.0;
@@ -844,8 +845,7 @@ TEST(AmaseBridgeConnection, ReachingTheDurationIsExitZero) {
     amase.Start(
         [&](TestAmase* self, TcpStream* client) {
           // Closed: the last state at 4.5 s of 5; open: states up to 5 s.
-          for (int k = 0; k <= (stays_open ? 10 : 9); ++k)
-            self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
+          SendV2States(self, client, at, 0, stays_open ? 10 : 9);
           if (stays_open) self->Hold(client, 10000);
         },
         stays_open ? AfterScript::kKeepOpen : AfterScript::kHalfClose);
@@ -880,10 +880,7 @@ TEST(AmaseBridgeConnection, MaxTicksIsExitZero) {
   const sim::SimulationConfig config = LoadConvoy();
   const std::map<std::string, Vec2> at = InitialPositions(config);
   TestAmase amase;
-  amase.Start([&](TestAmase* self, TcpStream* client) {
-    for (int k = 0; k < 10; ++k)
-      self->Send(client, StateFrame(GeoFrame{}, 1, true, at.at("v2"), 500 * k));
-  });
+  amase.Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 9); });
   BridgeOptions options = TestOptions(amase.port());
   options.max_ticks = 3;
   BridgeSummary summary;
