@@ -2,6 +2,7 @@
 // query.  Commands and results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,8 +18,9 @@ namespace {
 // 2 or 3, relay, raw G, raw R) over `robots` robots and robots/2 targets.
 class SettingGenerator {
  public:
-  SettingGenerator(int robots, uint64_t seed) : robots_(robots), rng_(seed) {
-    scenario_.domain = BuiltinUavDomain();
+  SettingGenerator(int robots, uint64_t seed, const Domain& domain = BuiltinUavDomain())
+      : robots_(robots), rng_(seed) {
+    scenario_.domain = domain;
     for (int i = 0; i < robots; ++i) scenario_.robots.push_back(Robot{"v" + std::to_string(i)});
     for (int i = 0; i < std::max(1, robots / 2); ++i)
       scenario_.targets.push_back(Target{"t" + std::to_string(i)});
@@ -118,6 +120,27 @@ void BM_GraphCheckPaperSize(benchmark::State& state) {
   state.counters["nodes"] = nodes;
 }
 BENCHMARK(BM_GraphCheckPaperSize)->Unit(benchmark::kMillisecond);
+
+// The same setting with the 267-rule basis of data/domains/uav-p4v6.yaml
+// (4 premises over 6 variables).
+void BM_GraphCheckPaperSizeP4V6(benchmark::State& state) {
+  Error error;
+  const std::optional<Domain> domain =
+      LoadDomain(std::string(MTMR_SOURCE_DIR) + "/data/domains/uav-p4v6.yaml", &error);
+  if (!domain) {
+    state.SkipWithError(error.ToString().c_str());
+    return;
+  }
+  SettingGenerator gen(7, 3, *domain);
+  const Scenario s = gen.Compatible(25);
+  CheckOptions options;
+  options.method = CheckMethod::kGraph;
+  int nodes = 0;
+  for (auto _ : state) nodes = Check(s, options).graph_nodes;
+  state.counters["tasks"] = static_cast<double>(s.tasks.size());
+  state.counters["nodes"] = nodes;
+}
+BENCHMARK(BM_GraphCheckPaperSizeP4V6)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
 // of about one task per robot).

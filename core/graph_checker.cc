@@ -33,6 +33,73 @@ struct KeyHash {
   }
 };
 
+// Lists of node ids by instance (or index key): open addressing with linear
+// probing, which the joins' lookups need to be cheap.  References returned
+// stay valid until the next insertion of a new key.
+class KeyLists {
+ public:
+  KeyLists() : slots_(16), mask_(15) {}
+
+  // The list of `key`, or nullptr when it has none.
+  const std::vector<int>* Find(const Key& key) const {
+    for (size_t i = Hash(key) & mask_;; i = (i + 1) & mask_) {
+      const Slot& slot = slots_[i];
+      if (slot.list < 0) return nullptr;
+      if (slot.key == key) return &lists_[slot.list];
+    }
+  }
+
+  // The list of `key`, made empty if it had none.
+  std::vector<int>& operator[](const Key& key) {
+    for (size_t i = Hash(key) & mask_;; i = (i + 1) & mask_) {
+      Slot& slot = slots_[i];
+      if (slot.list >= 0) {
+        if (slot.key == key) return lists_[slot.list];
+        continue;
+      }
+      if (2 * (lists_.size() + 1) > slots_.size()) {
+        Grow();
+        return (*this)[key];
+      }
+      slot.key = key;
+      slot.list = static_cast<int>(lists_.size());
+      lists_.emplace_back();
+      return lists_.back();
+    }
+  }
+
+ private:
+  struct Slot {
+    Key key;
+    int list = -1;  // Index into lists_, or -1 for an empty slot.
+  };
+
+  static size_t Hash(const Key& key) {
+    uint64_t h = static_cast<uint64_t>(key.type) + 1;
+    for (int r : key.refs) h = (h * 0x100000001B3ull) ^ static_cast<uint64_t>(r + 1);
+    h ^= h >> 33;
+    h *= 0xFF51AFD7ED558CCDull;
+    h ^= h >> 33;
+    return static_cast<size_t>(h);
+  }
+
+  void Grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.size() * 2, Slot{});
+    mask_ = slots_.size() - 1;
+    for (const Slot& slot : old) {
+      if (slot.list < 0) continue;
+      size_t i = Hash(slot.key) & mask_;
+      while (slots_[i].list >= 0) i = (i + 1) & mask_;
+      slots_[i] = slot;
+    }
+  }
+
+  std::vector<Slot> slots_;
+  size_t mask_;
+  std::vector<std::vector<int>> lists_;
+};
+
 // A set of leaf numbers as a bitset of a fixed number of 64-bit words.
 using Footprint = std::vector<uint64_t>;
 
@@ -70,83 +137,113 @@ std::vector<int> Members(const Footprint& f) {
   return out;
 }
 
-// The graph over one set of leaves.  In checking mode (the main graph) a new
-// derivation of an instance that is already present is tested against each
-// of its minimal derivations; in closure mode (no callback) only the first
-// derivation of each instance is kept.
+// The graph over one set of leaves, built smallest footprint first.
+//
+// Every derivation of an instance whose footprint is minimal (no other
+// derivation of it uses a subset of its leaves) becomes a node; its level is
+// one more than its premises' highest (leaves: level 0), as in the paper.
+// New derivations wait in an agenda ordered by footprint size and join the
+// graph in that order.  A derivation that uses fewer leaves than another
+// uses strictly fewer, so it joins first: a node, once in the graph, is
+// never superseded, and no join is spent on a derivation that a smaller one
+// later makes redundant.  The set of nodes (instance and footprint) is the
+// same as a level-by-level construction reaches, whatever the order of
+// tasks, constraints and rules (docs/checkers.md, "Order").
+//
+// In checking mode (the main graph) a node joining the graph is tested
+// against each node of its instance already there; in closure mode (no
+// callback) only the first derivation of each instance is kept.
 class Graph {
  public:
-  // A second derivation whose footprint is not a superset of an existing
-  // one's: `existing` is that node, `footprint` the new one.  Return false
-  // to stop (the footprints' intersection does not infer the instance).
-  using OnDuplicate =
-      std::function<bool(int existing, const Footprint& footprint, int rule,
-                         const std::vector<int>& premises, int leaf)>;
+  // Node `added` has the instance of node `existing`, with a footprint
+  // neither contains.  Return false to stop (the footprints' intersection
+  // does not infer the instance).
+  using OnDuplicate = std::function<bool(int existing, int added)>;
 
   // uncontrolled[e]: entity e is fixed by the world.  Unless
   // environment_nodes, instances over uncontrolled entities alone are
   // environment facts (NOTES.md) and are not built as nodes.
   Graph(const RuleIndex& index, int types, const std::vector<bool>& uncontrolled,
         bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes,
-        int64_t max_matches = 0)
+        int max_levels, int64_t max_matches = 0)
       : index_(index),
         words_(std::max(1, (leaves + 63) / 64)),
         uncontrolled_(uncontrolled),
         environment_nodes_(environment_nodes),
         on_duplicate_(std::move(on_duplicate)),
         max_nodes_(max_nodes),
+        max_levels_(max_levels),
         max_matches_(max_matches),
-        by_type_(types),
-        by_position_(static_cast<size_t>(types) * kMaxArity * uncontrolled.size()),
         entities_(static_cast<int>(uncontrolled.size())) {
+    for (Round& round : rounds_) {
+      round.by_type.resize(types);
+      round.by_position.resize(static_cast<size_t>(types) * kMaxArity * uncontrolled.size());
+    }
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
   }
 
-  // Adds a task leaf (leaf >= 0) or an environment leaf (leaf == -1).
-  // Returns false if the duplicate test stopped the graph.
+  // Adds a task leaf (leaf >= 0) or an environment leaf (leaf == -1) to the
+  // agenda.  Returns false if a limit stopped the graph.
   bool AddLeaf(const Key& key, int leaf) {
     path_.clear();
-    return Derive(key, LeafSet(words_, leaf), -1, leaf, nullptr);
+    return Derive(key, LeafSet(words_, leaf), -1, leaf, nullptr, 0);
   }
 
-  // Builds level `level` from the nodes of the previous level.  Returns false
-  // if the duplicate test or the node limit stopped it; *added receives the
-  // number of new nodes.
-  bool BuildLevel(int level, int* added) {
-    const int delta_begin = level_begin_;
-    const int delta_end = static_cast<int>(nodes_.size());
-    level_begin_ = delta_end;
-    level_ = level;
-    delta_begin_ = delta_begin;
-    delta_end_ = delta_end;
-    bool go_on = true;
-    for (int n = delta_begin; n < delta_end && go_on; ++n) {
-      if (dominated_[n]) continue;
-      const Key& key = nodes_[n].key;
-      const int root = index_.roots[key.type];
-      if (root < 0) continue;
-      const TrieNode& trie = index_.nodes[root];
-      for (int i = 0; i < trie.bound_after; ++i) binding_[i] = key.refs[i];
-      path_.assign(1, n);
-      if (unions_.empty()) unions_.resize(1);
-      unions_[0] = nodes_[n].footprint;
-      go_on = Walk(root);
+  // Joins the agenda's derivations to the graph, smallest footprint first,
+  // each one with the nodes already there, until the agenda is empty.
+  // Returns false if the duplicate test or a limit stopped it.
+  bool Build() {
+    for (;;) {
+      int id = Pop(&rounds_[0]);
+      if (id >= 0) {
+        if (!Join(0, id)) return false;
+        continue;
+      }
+      id = Pop(&rounds_[1]);
+      if (id < 0) break;
+      if (!Join(1, id)) return false;
     }
-    *added = static_cast<int>(nodes_.size()) - delta_end;
-    return go_on && !stopped_;
+    return !stopped_;
   }
 
   const std::vector<Node>& nodes() const { return nodes_; }
-  size_t size() const { return nodes_.size(); }
-  bool limit_reached() const { return limit_reached_; }
-  // Live derivations of `key` (empty when it is not in the graph).
-  const std::vector<int>& DerivationsOf(const Key& key) const {
-    static const std::vector<int> kNone;
-    auto it = live_.find(key);
-    return it == live_.end() ? kNone : it->second;
+  // The nodes in the graph: derivations that joined it and that no smaller
+  // derivation superseded.
+  int size() const {
+    int count = 0;
+    for (size_t id = 0; id < nodes_.size(); ++id) count += InGraph(static_cast<int>(id));
+    return count;
   }
+  // The highest level of a node in the graph.
+  int levels() const {
+    int levels = 0;
+    for (size_t id = 0; id < nodes_.size(); ++id)
+      if (InGraph(static_cast<int>(id))) levels = std::max(levels, nodes_[id].level);
+    return levels;
+  }
+  bool limit_reached() const { return limit_reached_; }
+  // Whether node `id` is in the graph.
+  bool InGraph(int id) const { return rounds_[0].joined[id] && !dominated_[id]; }
 
  private:
+  struct Bucket {
+    std::vector<int> ids;
+    size_t head = 0;  // ids before it have left the agenda
+  };
+  // The small rules' round (0) and the large rules' (1): docs/checkers.md.
+  struct Round {
+    // agenda[k]: derivations with k leaves waiting to join the round, in
+    // the order made; next_size: no smaller bucket holds any.
+    std::vector<Bucket> agenda;
+    size_t next_size = 0;
+    std::vector<uint8_t> joined;  // per derivation
+    // The nodes that joined the round by type, and by type and the
+    // referents at two or more positions, in the order they joined.
+    std::vector<std::vector<int>> by_type;
+    KeyLists by_bound;
+    // The same by type and the referent at one position, densely.
+    std::vector<std::vector<int>> by_position;
+  };
   // The index key of the nodes of `type` with these entities at the
   // positions in `mask` (other positions -1).
   static Key BoundKey(int type, int mask, const std::array<int, kMaxArity>& entities) {
@@ -184,6 +281,63 @@ class Graph {
     return false;
   }
 
+  // The next derivation waiting for `round`, smallest footprint first and in
+  // the order made among equals; -1 when none waits.
+  int Pop(Round* round) {
+    for (; round->next_size < round->agenda.size(); ++round->next_size) {
+      Bucket& bucket = round->agenda[round->next_size];
+      while (bucket.head < bucket.ids.size()) {
+        const int id = bucket.ids[bucket.head++];
+        if (!dominated_[id]) return id;
+      }
+      bucket = Bucket{};
+    }
+    return -1;
+  }
+
+  void Push(Round* round, int id, size_t size) {
+    if (round->agenda.size() <= size) round->agenda.resize(size + 1);
+    round->agenda[size].ids.push_back(id);
+    round->next_size = std::min(round->next_size, size);
+  }
+
+  // Node `id` joins round `r`: every application of the round's rules in
+  // which it is the newest premise.  Joining round 0 is joining the graph,
+  // after the duplicate test against the nodes of its instance there.
+  bool Join(int r, int id) {
+    const Key key = nodes_[id].key;
+    Round& round = rounds_[r];
+    if (r == 0) {
+      if (on_duplicate_) {
+        // Every other live derivation of the key is incomparable with this
+        // one: a subset would have superseded it, and it superseded every
+        // superset.
+        const std::vector<int>& live = live_[key];
+        for (size_t i = 0; i < live.size(); ++i) {
+          const int other = live[i];
+          if (other == id || !rounds_[0].joined[other]) continue;
+          if (!on_duplicate_(other, id)) {
+            stopped_ = true;
+            return false;
+          }
+        }
+      }
+      Push(&rounds_[1], id, Size(nodes_[id].footprint));
+    }
+    round.joined[id] = 1;
+    Index(&round, id);
+    const int root = index_.roots[r][key.type];
+    if (root < 0) return true;
+    const TrieNode& trie = index_.nodes[root];
+    for (int i = 0; i < trie.bound_after; ++i) binding_[i] = key.refs[i];
+    round_ = &round;
+    newest_ = id;
+    path_.assign(1, id);
+    if (unions_.empty()) unions_.resize(1);
+    unions_[0] = nodes_[id].footprint;
+    return Walk(root);
+  }
+
   // Matches the children of trie node `at`, then concludes its rules.
   bool Walk(int at) {
     const TrieNode& trie = index_.nodes[at];
@@ -195,40 +349,51 @@ class Graph {
       const PlanPattern& pattern = step.pattern;
       // The nodes whose referents at the bound positions are the bound
       // entities, from the index of every combination of bound positions.
-      const std::vector<int>* candidates = &by_type_[pattern.type];
+      const std::vector<int>* candidates = &round_->by_type[pattern.type];
       int mask = 0;
       for (int i = 0; i < pattern.arity; ++i)
         if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
       if (const int position = OnlyPosition(mask); position >= 0) {
         // One bound position: a dense index, no hashing.
-        candidates = &by_position_[PositionIndex(pattern.type, position,
-                                                 binding_[pattern.vars[position]])];
+        candidates = &round_->by_position[PositionIndex(pattern.type, position,
+                                                        binding_[pattern.vars[position]])];
       } else if (mask != 0) {
         std::array<int, kMaxArity> entities{-1, -1, -1, -1};
         for (int i = 0; i < pattern.arity; ++i)
           if (mask >> i & 1) entities[i] = binding_[pattern.vars[i]];
-        auto it = by_bound_.find(BoundKey(pattern.type, mask, entities));
-        if (it == by_bound_.end()) continue;
-        candidates = &it->second;
+        candidates = round_->by_bound.Find(BoundKey(pattern.type, mask, entities));
+        if (!candidates) continue;
       }
-      const int limit = step.older_only ? delta_begin_ : delta_end_;
-      // Appending nodes may reallocate the list: index it, never iterate it.
-      for (size_t c = 0; c < candidates->size(); ++c) {
-        const int id = (*candidates)[c];
-        if (id >= limit) break;  // Lists are in id order.
-        if (dominated_[id]) continue;
+      // When the conclusions below are bound already, a candidate's
+      // footprint alone tells whether the walk below it would be covered.
+      const size_t depth = path_.size();
+      int groups = 0;
+      if (next.conclusions_bound_before) {
+        groups = Residuals(next.subtree_conclusions, depth);
+        if (groups < 0) continue;  // Covered whatever the candidate.
+      }
+      // Every node in the lists has joined the round (and may have been
+      // superseded since).  A premise before the newest one in the rule's
+      // order must be an older node, so that each application is enumerated
+      // once.  Nothing is added to the lists during the walk (new
+      // derivations wait in the agenda).
+      const int excluded = step.older_only ? newest_ : -1;
+      for (const int id : *candidates) {
+        if (id == excluded || dominated_[id]) continue;
+        if (groups > 0 && CoveredWith(depth, groups, nodes_[id].footprint)) continue;
         if (!Match(pattern, step.bound_before, keys_[id])) continue;
-        const Node& node = nodes_[id];
         if (max_matches_ > 0 && ++matches_ > max_matches_) {
           limit_reached_ = true;
           stopped_ = true;
           return false;
         }
         path_.push_back(id);
-        const size_t depth = path_.size() - 1;
         if (unions_.size() <= depth) unions_.resize(depth + 1);
-        unions_[depth] = unions_[depth - 1];
-        for (int w = 0; w < words_; ++w) unions_[depth][w] |= node.footprint[w];
+        Footprint& footprint = unions_[depth];
+        const Footprint& before = unions_[depth - 1];
+        const Footprint& own = nodes_[id].footprint;
+        footprint.resize(words_);
+        for (int w = 0; w < words_; ++w) footprint[w] = before[w] | own[w];
         const bool go_on = Walk(child);
         path_.pop_back();
         if (!go_on) return false;
@@ -261,29 +426,86 @@ class Graph {
   bool Covered(const std::vector<PlanPattern>& conclusions) const {
     const Footprint& footprint = unions_[path_.size() - 1];
     for (const PlanPattern& pattern : conclusions) {
-      auto it = live_.find(Bound(pattern));
-      if (it == live_.end() || it->second.empty()) return false;
+      const std::vector<int>* live = live_.Find(Bound(pattern));
+      if (!live || live->empty()) return false;
       // In closure mode the instance being present is enough.
-      if (on_duplicate_ && !HasDerivationWithin(it->second, footprint)) return false;
+      if (on_duplicate_ && !HasDerivationWithin(*live, footprint)) return false;
+    }
+    return true;
+  }
+
+  // For a step whose conclusions are bound before it, at walk depth
+  // `depth`: the leaves each live derivation of each conclusion has outside
+  // the path's footprint, into residuals_[depth] as one group per
+  // conclusion (its number of derivations, then words_ words for each).
+  // Returns the number of groups; 0 when some conclusion has no derivation
+  // (every candidate must be walked); -1 when the path's footprint already
+  // covers them all.
+  int Residuals(const std::vector<PlanPattern>& conclusions, size_t depth) {
+    if (residuals_.size() <= depth) residuals_.resize(depth + 1);
+    std::vector<uint64_t>& out = residuals_[depth];
+    out.clear();
+    const Footprint& footprint = unions_[depth - 1];
+    bool all_covered = true;
+    for (const PlanPattern& pattern : conclusions) {
+      const std::vector<int>* live = live_.Find(Bound(pattern));
+      if (!live || live->empty()) return 0;
+      if (!on_duplicate_) continue;  // Closure mode: present is enough.
+      bool covered = false;
+      out.push_back(live->size());
+      for (int id : *live) {
+        const Footprint& own = nodes_[id].footprint;
+        bool empty = true;
+        for (int w = 0; w < words_; ++w) {
+          const uint64_t rest = own[w] & ~footprint[w];
+          empty = empty && rest == 0;
+          out.push_back(rest);
+        }
+        covered = covered || empty;
+      }
+      all_covered = all_covered && covered;
+    }
+    return all_covered ? -1 : static_cast<int>(conclusions.size());
+  }
+
+  // Whether a candidate with footprint `own` covers every group of
+  // residuals_[depth]: each group has a derivation whose residual lies in it.
+  bool CoveredWith(size_t depth, int groups, const Footprint& own) const {
+    const uint64_t* r = residuals_[depth].data();
+    for (int g = 0; g < groups; ++g) {
+      const uint64_t count = *r++;
+      bool covered = false;
+      for (uint64_t d = 0; d < count; ++d, r += words_) {
+        bool within = true;
+        for (int w = 0; w < words_; ++w) within = within && (r[w] & ~own[w]) == 0;
+        covered = covered || within;
+      }
+      if (!covered) return false;
     }
     return true;
   }
 
   bool Conclude(const TrieNode& trie) {
     const Footprint& footprint = unions_[path_.size() - 1];
+    int level = 0;
+    for (int id : path_) level = std::max(level, nodes_[id].level);
     for (const PlanConclusion& c : trie.conclusions)
-      if (!Derive(Bound(c.pattern), footprint, c.rule, -1, &c)) return false;
+      if (!Derive(Bound(c.pattern), footprint, c.rule, -1, &c, level + 1)) return false;
     return true;
   }
 
-  // A derivation of `key` with `footprint`: by rule `rule` from the nodes on
-  // the current path (c gives their order), or the leaf `leaf` (rule -1).
+  // A derivation of `key` with `footprint` at `level`: by rule `rule` from
+  // the nodes on the current path (c gives their order), or the leaf `leaf`
+  // (rule -1).  Unless a derivation of the key within `footprint` exists, it
+  // goes into the agenda, and supersedes every waiting derivation of the key
+  // that uses more leaves.
   bool Derive(const Key& key, const Footprint& footprint, int rule, int leaf,
-              const PlanConclusion* c) {
+              const PlanConclusion* c, int level) {
     bool environment_fact = true;
     for (int i = 0; i < kMaxArity && key.refs[i] >= 0; ++i)
       environment_fact = environment_fact && uncontrolled_[key.refs[i]];
     std::vector<int>& live = live_[key];
+    Node node;
     if (environment_fact) {
       // An instance over uncontrolled entities alone is an environment fact
       // (NOTES.md), whatever derivation reached it: its footprint is empty
@@ -291,29 +513,21 @@ class Graph {
       // environment leaf, so later derivations through it carry no task
       // constraints it does not need.
       if ((!environment_nodes_ && rule >= 0) || !live.empty()) return true;
-      Node node;
       node.key = key;
-      node.level = level_;
+      node.level = level;
       node.footprint.assign(words_, 0);
       return Append(std::move(node), &live);
     }
     if (!on_duplicate_ && !live.empty()) return true;  // Closure mode.
     if (HasDerivationWithin(live, footprint)) return true;  // Nothing new.
-    std::vector<int> premises;
-    if (c) {
-      premises.resize(c->premise_at.size());
-      for (size_t k = 0; k < premises.size(); ++k) premises[k] = path_[c->premise_at[k]];
+    if (level > max_levels_) {
+      limit_reached_ = true;
+      stopped_ = true;
+      return false;
     }
-    if (on_duplicate_) {
-      for (int id : live) {
-        if (IsSubset(footprint, nodes_[id].footprint)) continue;  // The new one is smaller.
-        if (!on_duplicate_(id, footprint, rule, premises, leaf)) {
-          stopped_ = true;
-          return false;
-        }
-      }
-    }
-    // The new derivation is minimal; it dominates every one it is a subset of.
+    node.premises.resize(c ? c->premise_at.size() : 0);
+    for (size_t k = 0; k < node.premises.size(); ++k) node.premises[k] = path_[c->premise_at[k]];
+    // The new derivation supersedes every one it is a subset of.
     size_t kept = 0;
     for (int id : live) {
       if (IsSubset(footprint, nodes_[id].footprint)) {
@@ -323,16 +537,15 @@ class Graph {
       }
     }
     live.resize(kept);
-    Node node;
     node.key = key;
-    node.level = rule < 0 ? 0 : level_;
+    node.level = level;
     node.footprint = footprint;
     node.rule = rule;
-    node.premises = std::move(premises);
     node.leaf = leaf;
     return Append(std::move(node), &live);
   }
 
+  // Stores a derivation and puts it in the agenda.
   bool Append(Node node, std::vector<int>* live) {
     if (static_cast<int>(nodes_.size()) >= max_nodes_) {
       limit_reached_ = true;
@@ -341,23 +554,36 @@ class Graph {
     }
     const int id = static_cast<int>(nodes_.size());
     live->push_back(id);
-    by_type_[node.key.type].push_back(id);
-    int arity = 0;
-    while (arity < kMaxArity && node.key.refs[arity] >= 0) ++arity;
-    for (int mask = 1; mask < (1 << arity); ++mask) {
-      std::array<int, kMaxArity> entities{-1, -1, -1, -1};
-      for (int i = 0; i < arity; ++i)
-        if (mask >> i & 1) entities[i] = node.key.refs[i];
-      if (const int position = OnlyPosition(mask); position >= 0) {
-        by_position_[PositionIndex(node.key.type, position, node.key.refs[position])].push_back(id);
-      } else {
-        by_bound_[BoundKey(node.key.type, mask, entities)].push_back(id);
-      }
-    }
+    Push(&rounds_[0], id, Size(node.footprint));
     keys_.push_back(node.key);
     dominated_.push_back(0);
+    for (Round& round : rounds_) round.joined.push_back(0);
     nodes_.push_back(std::move(node));
     return true;
+  }
+
+  static size_t Size(const Footprint& footprint) {
+    size_t size = 0;
+    for (uint64_t w : footprint) size += static_cast<size_t>(__builtin_popcountll(w));
+    return size;
+  }
+
+  // Node `id` joins the index of the nodes in `round`.
+  void Index(Round* round, int id) {
+    const Key& key = keys_[id];
+    round->by_type[key.type].push_back(id);
+    int arity = 0;
+    while (arity < kMaxArity && key.refs[arity] >= 0) ++arity;
+    for (int mask = 1; mask < (1 << arity); ++mask) {
+      if (const int position = OnlyPosition(mask); position >= 0) {
+        round->by_position[PositionIndex(key.type, position, key.refs[position])].push_back(id);
+        continue;
+      }
+      std::array<int, kMaxArity> entities{-1, -1, -1, -1};
+      for (int i = 0; i < arity; ++i)
+        if (mask >> i & 1) entities[i] = key.refs[i];
+      round->by_bound[BoundKey(key.type, mask, entities)].push_back(id);
+    }
   }
 
   const RuleIndex& index_;
@@ -366,30 +592,25 @@ class Graph {
   bool environment_nodes_;
   OnDuplicate on_duplicate_;
   int max_nodes_;
+  int max_levels_;
   int64_t max_matches_;
   int64_t matches_ = 0;
-  std::vector<std::vector<int>> by_type_;
-  // Nodes by type and the referents at any non-empty set of positions.
-  // (two or more positions; one position is by_position_).
-  std::unordered_map<Key, std::vector<int>, KeyHash> by_bound_;
-  // Nodes by type and the referent at one position, densely.
-  std::vector<std::vector<int>> by_position_;
   int entities_ = 0;
-  std::unordered_map<Key, std::vector<int>, KeyHash> live_;
+  std::array<Round, 2> rounds_;
+  Round* round_ = nullptr;    // The round being joined.
+  // Per instance, its derivations not superseded (in the graph or waiting).
+  KeyLists live_;
+  // Every derivation made, in the graph or not.
   std::vector<Node> nodes_;
-  // Per node, dense for the joins' inner loop: its key (a copy of
-  // nodes_[id].key), and whether a later derivation of the key uses fewer
-  // leaves (then it no longer joins).
+  // Per derivation, dense: its key (a copy of nodes_[id].key), and whether a
+  // smaller derivation superseded it.
   std::vector<Key> keys_;
   std::vector<uint8_t> dominated_;
-  int level_begin_ = 0;
-  // The level being built.
-  int level_ = 0;
-  int delta_begin_ = 0;
-  int delta_end_ = 0;
+  int newest_ = -1;           // The node joining the graph.
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> path_;     // node ids matched so far, newest premise first
   std::vector<Footprint> unions_;  // unions_[d]: the footprints of path_[0..d]
+  std::vector<std::vector<uint64_t>> residuals_;  // per walk depth (Residuals)
   bool stopped_ = false;
   bool limit_reached_ = false;
 };
@@ -423,46 +644,31 @@ class GraphChecker {
         leaf_keys_.push_back(key);
       }
     }
-    int level = 0;
     Graph graph(
         *index_, types, uncontrolled_, options_.graph_environment_nodes,
         static_cast<int>(leaves_.size()),
-        [&](int existing, const Footprint& footprint, int rule, const std::vector<int>& premises,
-            int leaf) {
-          if (Consistent(graph_->nodes()[existing].footprint, footprint,
-                         graph_->nodes()[existing].key))
-            return true;
-          Report(*graph_, existing, footprint, rule, premises, leaf, level, result);
+        [&](int existing, int added) {
+          const Node& old = graph_->nodes()[existing];
+          if (Consistent(old.footprint, graph_->nodes()[added].footprint, old.key)) return true;
+          Report(*graph_, existing, added, result);
           return false;
         },
-        options_.max_graph_nodes, options_.max_graph_matches);
+        options_.max_graph_nodes, options_.max_graph_levels, options_.max_graph_matches);
     graph_ = &graph;
-    // Level 0.  The environment comes first; the order of leaves does not
-    // change the verdict (every minimal derivation is kept), only which
-    // witness is found first.
+    // Level 0: the environment, then the task leaves.  Neither their order
+    // nor the rules' changes the verdict (every minimal derivation is kept),
+    // only which witness is found first.
     bool go_on = true;
     for (const Key& key : environment_) go_on = go_on && graph.AddLeaf(key, -1);
     for (size_t leaf = 0; leaf < leaves_.size() && go_on; ++leaf)
       go_on = graph.AddLeaf(leaf_keys_[leaf], static_cast<int>(leaf));
-    while (go_on) {
-      ++level;
-      if (level > options_.max_graph_levels) {
-        result->verdict = Verdict::kLimitReached;
-        break;
-      }
-      int added = 0;
-      go_on = graph.BuildLevel(level, &added);
-      if (go_on && added == 0) {
-        result->verdict = Verdict::kCompatible;
-        break;
-      }
-    }
+    if (go_on && graph.Build()) result->verdict = Verdict::kCompatible;
     if (graph.limit_reached()) {
       result->verdict = Verdict::kLimitReached;
       result->graph_witness.reset();
     }
     graph_ = nullptr;
-    result->graph_levels = level;
+    result->graph_levels = graph.levels();
     result->graph_nodes = static_cast<int>(graph.size());
   }
 
@@ -470,14 +676,10 @@ class GraphChecker {
   std::vector<Instance> Closure(const std::vector<Instance>& instances) {
     const int types = static_cast<int>(scenario_.domain.types.size());
     Graph graph(*index_, types, uncontrolled_, true, static_cast<int>(instances.size()), nullptr,
-                std::numeric_limits<int>::max());
+                std::numeric_limits<int>::max(), std::numeric_limits<int>::max());
     for (size_t i = 0; i < instances.size(); ++i)
       graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i));
-    for (int level = 1;; ++level) {
-      int added = 0;
-      graph.BuildLevel(level, &added);
-      if (added == 0) break;
-    }
+    graph.Build();
     std::vector<Instance> out;
     for (const Node& n : graph.nodes()) out.push_back(ToInstance(n.key));
     return out;
@@ -543,15 +745,13 @@ class GraphChecker {
     if (cached == closures_.end()) {
       Graph closure(*index_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
                     options_.graph_environment_nodes, static_cast<int>(leaves_.size()), nullptr,
-                    options_.max_graph_nodes);
+                    options_.max_graph_nodes, options_.max_graph_levels);
       for (const Key& e : environment_) closure.AddLeaf(e, -1);
       for (int leaf : Members(common)) closure.AddLeaf(leaf_keys_[leaf], leaf);
-      for (int level = 1; level <= options_.max_graph_levels; ++level) {
-        int added = 0;
-        if (!closure.BuildLevel(level, &added) || added == 0) break;
-      }
+      closure.Build();
       std::unordered_set<Key, KeyHash> keys;
-      for (const Node& n : closure.nodes()) keys.insert(n.key);
+      for (size_t id = 0; id < closure.nodes().size(); ++id)
+        if (closure.InGraph(static_cast<int>(id))) keys.insert(closure.nodes()[id].key);
       cached = closures_.emplace(common, std::move(keys)).first;
     }
     return cached->second.count(key) > 0;
@@ -596,23 +796,17 @@ class GraphChecker {
     return refs;
   }
 
-  void Report(const Graph& graph, int existing, const Footprint& footprint, int rule,
-              const std::vector<int>& premises, int new_leaf, int level, CheckResult* result) {
+  // The witness: node `added` duplicates node `existing`.
+  void Report(const Graph& graph, int existing, int added, CheckResult* result) {
     GraphWitness w;
     const Node& old = graph.nodes()[existing];
+    const Node& node = graph.nodes()[added];
     w.instance = ToInstance(old.key);
     w.first_footprint = Refs(old.footprint);
-    w.second_footprint = Refs(footprint);
+    w.second_footprint = Refs(node.footprint);
     w.first = Tree(graph, existing);
-    if (rule < 0) {
-      w.second.instance = w.instance;
-      w.second.leaf = leaves_[new_leaf];
-    } else {
-      w.second.instance = w.instance;
-      w.second.rule = rule;
-      for (int p : premises) w.second.premises.push_back(Tree(graph, p));
-    }
-    w.level = level;
+    w.second = Tree(graph, added);
+    w.level = std::max(old.level, node.level);
     result->verdict = Verdict::kIncompatible;
     result->graph_witness = std::move(w);
   }

@@ -96,7 +96,7 @@ PlanPattern Rename(const RawPattern& raw, std::vector<int>* renaming, int* bound
 std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
   auto index = std::make_shared<RuleIndex>();
   const int types = static_cast<int>(domain.types.size());
-  index->roots.assign(types, -1);
+  for (std::vector<int>& roots : index->roots) roots.assign(types, -1);
   index->rules = static_cast<int>(domain.rules.size());
   // Children by step while building, for the merge.
   std::vector<std::map<JoinStep, int>> children;
@@ -121,18 +121,23 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       std::vector<int> renaming(variables.size(), -1);
       int bound = 0;
       const PlanPattern first = Rename(premises[newest], &renaming, &bound);
-      int& root = index->roots[first.type];
+      const int round = k + static_cast<int>(variables.size()) <= kSmallRuleSize ? 0 : 1;
+      int& root = index->roots[round][first.type];
       if (root < 0) root = new_node(JoinStep{}, first.arity);
       int at = root;
       std::vector<int> path{newest};
       std::vector<bool> used(k, false);
       used[newest] = true;
-      // Greedy join order: the premise with the most bound variables next,
-      // ties broken by the step itself (deterministic, and equal prefixes
-      // merge).
+      // Greedy join order: the premise that leaves the fewest of the
+      // conclusion's variables unbound next, then the one with the most
+      // bound variables, ties broken by the step itself (deterministic, and
+      // equal prefixes merge).  Once the conclusion is bound, the walk can
+      // stop wherever the path's footprint holds a derivation of it
+      // (TrieNode::subtree_conclusions), and measured at the paper's size
+      // that saves more than joining on bound variables first.
       for (int step = 1; step < k; ++step) {
         int best = -1;
-        int best_bound_count = -1;
+        int best_score = -1;
         JoinStep best_step;
         std::vector<int> best_renaming;
         int best_bound = 0;
@@ -140,16 +145,23 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
           if (used[q]) continue;
           int bound_count = 0;
           for (int v : premises[q].vars) bound_count += renaming[v] >= 0;
+          int unbound_after = 0;  // conclusion variables still unbound
+          for (int v : conclusion.vars) {
+            if (renaming[v] >= 0) continue;
+            if (std::find(premises[q].vars.begin(), premises[q].vars.end(), v) ==
+                premises[q].vars.end())
+              ++unbound_after;
+          }
+          const int score = (kMaxArity + 1 - unbound_after) * (kMaxArity + 1) + bound_count;
           std::vector<int> trial = renaming;
           int trial_bound = bound;
           JoinStep candidate;
           candidate.bound_before = bound;
           candidate.pattern = Rename(premises[q], &trial, &trial_bound);
           candidate.older_only = q < newest;
-          if (bound_count > best_bound_count ||
-              (bound_count == best_bound_count && candidate < best_step)) {
+          if (score > best_score || (score == best_score && candidate < best_step)) {
             best = q;
-            best_bound_count = bound_count;
+            best_score = score;
             best_step = candidate;
             best_renaming = std::move(trial);
             best_bound = trial_bound;
@@ -200,6 +212,11 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       continue;
     }
     node.subtree_conclusions.assign(all.begin(), all.end());
+    bool bound_before = true;
+    for (const PlanPattern& p : all)
+      for (int i = 0; i < p.arity; ++i)
+        if (p.vars[i] >= node.step.bound_before) bound_before = false;
+    node.conclusions_bound_before = bound_before && !node.subtree_conclusions.empty();
   }
   return index;
 }
