@@ -69,19 +69,11 @@ struct TrieNode {
 
 constexpr size_t kMaxSubtreeConclusions = 16;
 
-// The rules of at most this many premises and variables together are the
-// small ones (the shipped basis has only these).  The graph joins a node with
-// them first and with the larger rules only once the small rules have nothing
-// left to derive, so that a large rule's walk usually finds its conclusion
-// derived already and stops early (docs/checkers.md, "Speed").
-constexpr int kSmallRuleSize = 8;
-
 struct RuleIndex {
   std::vector<TrieNode> nodes;
-  // roots[round][type]: the trie node whose path starts with a newest premise
-  // of that type (its variables 0 .. arity-1 in position order), for the
-  // small rules (round 0) or the large ones (round 1); -1 if none.
-  std::array<std::vector<int>, 2> roots;
+  // roots[type]: the trie node whose path starts with a newest premise of
+  // that type (its variables 0 .. arity-1 in position order); -1 if none.
+  std::vector<int> roots;
   int max_variables = 0;
   int rules = 0;
   int plans = 0;  // (rule, newest premise) pairs
