@@ -2,6 +2,8 @@
 // query.  Commands and results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <random>
 #include <string>
@@ -121,17 +123,24 @@ void BM_GraphCheckPaperSize(benchmark::State& state) {
 }
 BENCHMARK(BM_GraphCheckPaperSize)->Unit(benchmark::kMillisecond);
 
-// The same setting with the 267-rule basis of data/domains/uav-p4v6.yaml
-// (4 premises over 6 variables).
-void BM_GraphCheckPaperSizeP4V6(benchmark::State& state) {
-  Error error;
-  const std::optional<Domain> domain =
-      LoadDomain(std::string(MTMR_SOURCE_DIR) + "/data/domains/uav-p4v6.yaml", &error);
-  if (!domain) {
-    state.SkipWithError(error.ToString().c_str());
-    return;
-  }
-  SettingGenerator gen(7, 3, *domain);
+// The former builtin rule set, data/domains/uav-s8.yaml (58 rules of at most
+// 4 premises over 5 variables, 8 together), for comparison.
+const Domain& SmallBasis() {
+  static const Domain domain = [] {
+    Error error;
+    std::optional<Domain> d =
+        LoadDomain(std::string(MTMR_SOURCE_DIR) + "/data/domains/uav-s8.yaml", &error);
+    if (!d) {
+      std::fprintf(stderr, "%s\n", error.ToString().c_str());
+      std::abort();
+    }
+    return *d;
+  }();
+  return domain;
+}
+
+void BM_GraphCheckPaperSizeSmallBasis(benchmark::State& state) {
+  SettingGenerator gen(7, 3, SmallBasis());
   const Scenario s = gen.Compatible(25);
   CheckOptions options;
   options.method = CheckMethod::kGraph;
@@ -140,13 +149,14 @@ void BM_GraphCheckPaperSizeP4V6(benchmark::State& state) {
   state.counters["tasks"] = static_cast<double>(s.tasks.size());
   state.counters["nodes"] = nodes;
 }
-BENCHMARK(BM_GraphCheckPaperSizeP4V6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphCheckPaperSizeSmallBasis)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
-// of about one task per robot).
-void BM_GraphCheckGrowth(benchmark::State& state) {
+// of about one task per robot), with the builtin rules and with the small
+// basis.
+void GraphCheckGrowth(benchmark::State& state, const Domain& domain) {
   const int n = static_cast<int>(state.range(0));
-  SettingGenerator gen(n, 4);
+  SettingGenerator gen(n, 4, domain);
   const Scenario s = gen.Compatible(n);
   CheckOptions options;
   options.method = CheckMethod::kGraph;
@@ -156,7 +166,17 @@ void BM_GraphCheckGrowth(benchmark::State& state) {
   state.counters["tasks"] = static_cast<double>(s.tasks.size());
   state.counters["nodes"] = nodes;
 }
-BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Arg(18)->Arg(22)->Arg(26)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckGrowth(benchmark::State& state) { GraphCheckGrowth(state, BuiltinUavDomain()); }
+BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckGrowthSmallBasis(benchmark::State& state) {
+  GraphCheckGrowth(state, SmallBasis());
+}
+BENCHMARK(BM_GraphCheckGrowthSmallBasis)
+    ->DenseRange(4, 14, 2)
+    ->Arg(18)
+    ->Arg(22)
+    ->Arg(26)
+    ->Unit(benchmark::kMillisecond);
 
 // "Would adding this task keep the setting compatible?" with about 0.9 tasks
 // per robot already held.

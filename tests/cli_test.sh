@@ -54,9 +54,10 @@ expect_status 2 "no subcommand" -- "$mtmr"
 expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
 
 expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
-expect_in out "58 rules" "rule count"
+expect_in out "267 rules" "rule count"
 # Each shipped domain file is the derivation's output below its three header
-# lines.  (The first line of each names the path it was given.)
+# lines.  (The first line of each names the path it was given.)  The builtin
+# uav.yaml takes minutes to derive: derive_builtin_test.sh checks it.
 check_derived() {
   local file=$1
   shift
@@ -69,7 +70,7 @@ check_derived() {
     failures=$((failures + 1))
   fi
 }
-check_derived uav.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
+check_derived uav-s8.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
 check_derived uav-p3.yaml --max-premises 3 --max-variables 5 --reduce
 check_derived uav-p2.yaml --reduce
 

@@ -168,17 +168,14 @@ TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
   EXPECT_EQ(four_premise, 1);
 }
 
-// data/open-cases/: dependencies the shipped 58-rule basis misses (kept as
-// data, since a test that pinned that verdict would pin a wrong answer).  The
-// basis of every rule of at most 4 premises over at most 6 variables
-// (data/domains/uav-p4v6.yaml) catches all but two of them, with a witness
-// that verifies, as the exact checker does.  The two it misses span 7
-// variables; nothing is asserted of its verdict there.
-TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButTwoOpenCases) {
+// data/open-cases/: dependencies the former builtin 58-rule basis
+// (data/domains/uav-s8.yaml) misses, found in long crossval runs.  The
+// builtin basis of every rule of at most 4 premises over at most 6 variables
+// catches all but two of them, with a witness that verifies, as the exact
+// checker does.  The two it misses span 7 variables; nothing is asserted of
+// its verdict there (a test that pinned it would pin a wrong answer).
+TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
   Error error;
-  const std::optional<Domain> deep =
-      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p4v6.yaml", &error);
-  ASSERT_TRUE(deep.has_value()) << error;
   const std::set<std::string> still_open = {"seed-13-case-166191.yaml",
                                             "seed-13-case-207270.yaml"};
   int closed = 0, open = 0;
@@ -194,7 +191,6 @@ TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButTwoOpenCases) {
       continue;
     }
     ++closed;
-    s->domain = *deep;
     CheckOptions graph;
     graph.method = CheckMethod::kGraph;
     const CheckResult result = Check(*s, graph);
@@ -202,7 +198,7 @@ TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButTwoOpenCases) {
     ASSERT_TRUE(result.graph_witness.has_value()) << name;
     EXPECT_TRUE(testing::GraphWitnessHolds(*s, *result.graph_witness)) << name;
   }
-  EXPECT_EQ(closed, 28);
+  EXPECT_EQ(closed, 30);
   EXPECT_EQ(open, 2);
 }
 

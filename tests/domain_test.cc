@@ -36,16 +36,21 @@ TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
   EXPECT_EQ(two->rules.size(), 30u);
 }
 
-TEST(Domain, ShippedRuleBasisHasThreeAndFourPremiseRules) {
+TEST(Domain, BuiltinRuleBasisHasRulesOfUpToFourPremisesOverSixVariables) {
   const Domain& uav = BuiltinUavDomain();
-  EXPECT_EQ(uav.rules.size(), 58u);
-  size_t three = 0, four = 0;
+  EXPECT_EQ(uav.rules.size(), 267u);
+  std::vector<size_t> by_premises(5, 0);
+  size_t six_variables = 0;
   for (const Rule& r : uav.rules) {
-    three += r.premises.size() == 3;
-    four += r.premises.size() == 4;
+    ASSERT_LE(r.premises.size(), 4u) << r;
+    ++by_premises[r.premises.size()];
+    std::set<std::string> variables;
+    for (const Instance& p : r.premises) variables.insert(p.referents.begin(), p.referents.end());
+    EXPECT_LE(variables.size(), 6u) << r;
+    six_variables += variables.size() == 6;
   }
-  EXPECT_EQ(three, 19u);
-  EXPECT_EQ(four, 9u);
+  EXPECT_EQ(by_premises, (std::vector<size_t>{0, 5, 25, 21, 216}));
+  EXPECT_EQ(six_variables, 126u);
   // A basis: no rule follows from the ones before it.
   EXPECT_EQ(ReduceRules(uav.types, uav.rules.rules()), uav.rules.rules());
 }

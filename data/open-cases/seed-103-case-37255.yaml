@@ -1,6 +1,6 @@
 # mtmr crossval --cases 200000 --seed 103 --robots 1:6 --targets 3 --tasks 6 --no-numeric, case 37255: exact/graph = incompatible/compatible
-# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
-# the 141-rule basis of 4 premises over 5 variables and data/domains/uav-p4v6.yaml close it. No test asserts the wrong verdict.
+# Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 4 constraints
+# (the exact witness, `mtmr check`). The builtin rule set (4 premises over 6 variables) closes it.
 robots:
   - {id: v1}
   - {id: v2}

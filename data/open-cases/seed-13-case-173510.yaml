@@ -1,6 +1,6 @@
 # mtmr crossval --seed 13, case 173510: exact/graph/numeric = incompatible/compatible/-
-# Open: the 58-rule basis misses this dependency of 4 constraints (the exact witness, `mtmr check`);
-# data/domains/uav-p4v6.yaml closes it. No test asserts the wrong verdict. docs/validation.md, "What is left".
+# Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 4 constraints
+# (the exact witness, `mtmr check`). The builtin rule set (4 premises over 6 variables) closes it. Held out: found after that rule set was chosen.
 robots:
   - {id: v1}
   - {id: v2}

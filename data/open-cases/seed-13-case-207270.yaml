@@ -1,6 +1,6 @@
 # mtmr crossval --seed 13, case 207270: exact/graph/numeric = incompatible/compatible/-
-# Open: the 58-rule basis misses this dependency of 6 constraints (the exact witness, `mtmr check`);
-# data/domains/uav-p4v6.yaml does not close it either: it spans 7 robots. No test asserts the wrong verdict. docs/validation.md, "What is left".
+# Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 6 constraints
+# (the exact witness, `mtmr check`). Open: the builtin rule set does not close it either; it spans 7 variables (7 robots). No test asserts the wrong verdict.
 robots:
   - {id: v1}
   - {id: v2}
