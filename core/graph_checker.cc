@@ -146,15 +146,16 @@ std::vector<int> Members(const Footprint& f) {
 // derivation of it uses a subset of its leaves) becomes a node; its level is
 // one more than its premises' highest (leaves: level 0), as in the paper.
 // New derivations wait in an agenda ordered by footprint size and join the
-// graph in that order.  A derivation that uses fewer leaves than another
-// uses strictly fewer, so it joins first: a node, once in the graph, is
-// never superseded, and no join is spent on a derivation that a smaller one
-// later makes redundant.  The set of nodes (instance and footprint) is the
-// same as a level-by-level construction reaches, whatever the order of
-// tasks, constraints and rules (docs/checkers.md, "Order").
+// graph in that order, first with the small rules (round 0) until these
+// derive nothing more, then each with the large rules (round 1).  Within a
+// round a derivation that uses fewer leaves than another joins first, so
+// little join work is spent on a derivation that a smaller one later makes
+// redundant.  The set of nodes (instance and footprint) is the same as a
+// level-by-level construction reaches, whatever the order of tasks,
+// constraints and rules (docs/checkers.md, "Order").
 //
-// In checking mode (the main graph) a node joining the graph is tested
-// against each node of its instance already there; in closure mode (no
+// In checking mode (the main graph) each derivation is tested, when it is
+// made, against every other derivation of its instance; in closure mode (no
 // callback) only the first derivation of each instance is kept.
 class Graph {
  public:
@@ -177,9 +178,11 @@ class Graph {
         max_nodes_(max_nodes),
         max_levels_(max_levels),
         max_matches_(max_matches),
-        by_type_(types),
-        by_position_(static_cast<size_t>(types) * kMaxArity * uncontrolled.size()),
         entities_(static_cast<int>(uncontrolled.size())) {
+    for (Round& round : rounds_) {
+      round.by_type.resize(types);
+      round.by_position.resize(static_cast<size_t>(types) * kMaxArity * uncontrolled.size());
+    }
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
     used_.assign(uncontrolled.size(), 0);
   }
@@ -191,32 +194,64 @@ class Graph {
     return Derive(key, LeafSet(words_, leaf), -1, leaf, nullptr, 0);
   }
 
-  // Joins the agenda's derivations to the graph, smallest footprint first,
-  // each one with the nodes already there, until the agenda is empty.
+  // Joins the agenda's derivations to the graph until none waits: in round
+  // 0 with the small rules, smallest footprint first; when round 0 has
+  // nothing left, the smallest waiting node joins round 1, the large rules.
   // Returns false if the duplicate test or a limit stopped it.
   bool Build() {
-    for (size_t size = 0; size < agenda_.size(); ++size) {
-      // The bucket grows while it is read: index it, never iterate it.
-      for (size_t i = 0; i < agenda_[size].size(); ++i) {
-        const int id = agenda_[size][i];
-        if (dominated_[id]) continue;
-        if (!Join(id)) return false;
+    for (;;) {
+      int id = Pop(&rounds_[0]);
+      if (id >= 0) {
+        if (!Join(0, id)) return false;
+        continue;
       }
-      std::vector<int>().swap(agenda_[size]);
+      id = Pop(&rounds_[1]);
+      if (id < 0) break;
+      if (!Join(1, id)) return false;
     }
     return !stopped_;
   }
 
   const std::vector<Node>& nodes() const { return nodes_; }
-  // The nodes in the graph (derivations that joined it).
-  int size() const { return joined_; }
+  // The nodes in the graph: derivations that joined it and that no smaller
+  // derivation superseded since.
+  int size() const {
+    int count = 0;
+    for (size_t id = 0; id < nodes_.size(); ++id) count += InGraph(static_cast<int>(id));
+    return count;
+  }
   // The highest level of a node in the graph.
-  int levels() const { return levels_; }
+  int levels() const {
+    int levels = 0;
+    for (size_t id = 0; id < nodes_.size(); ++id)
+      if (InGraph(static_cast<int>(id))) levels = std::max(levels, nodes_[id].level);
+    return levels;
+  }
   bool limit_reached() const { return limit_reached_; }
-  // Whether node `id` joined the graph.
-  bool joined(int id) const { return joined_flag_[id] != 0; }
+  // Whether node `id` is in the graph.
+  bool InGraph(int id) const { return rounds_[0].joined[id] && !dominated_[id]; }
 
  private:
+  struct Bucket {
+    std::vector<int> ids;
+    size_t head = 0;  // ids before it have left the agenda
+  };
+  // Round 0 joins nodes with the small rules, round 1 with the large ones
+  // (RuleIndex::roots).
+  struct Round {
+    // agenda[k]: derivations with k leaves waiting to join the round, in
+    // the order made; no bucket before next_size holds any.
+    std::vector<Bucket> agenda;
+    size_t next_size = 0;
+    std::vector<uint8_t> joined;  // per derivation
+    // The nodes that joined the round by type, and by type and the
+    // referents at two or more positions, in the order they joined.
+    std::vector<std::vector<int>> by_type;
+    KeyLists by_bound;
+    // The same by type and the referent at one position, densely.
+    std::vector<std::vector<int>> by_position;
+  };
+
   // The index key of the nodes of `type` with these entities at the
   // positions in `mask` (other positions -1).
   static Key BoundKey(int type, int mask, const std::array<int, kMaxArity>& entities) {
@@ -254,29 +289,36 @@ class Graph {
     return false;
   }
 
-  // Node `id` joins the graph: the duplicate test against the nodes of its
-  // instance, then every rule application in which it is the newest premise.
-  bool Join(int id) {
-    const Key key = nodes_[id].key;
-    if (on_duplicate_) {
-      // Every other live derivation of the key is incomparable with this
-      // one: none is a subset (this one would be dominated) and none that
-      // joined is a superset (it would be larger, so it joins later).
-      const std::vector<int>& live = live_[key];
-      for (size_t i = 0; i < live.size(); ++i) {
-        const int other = live[i];
-        if (other == id || !joined_flag_[other]) continue;
-        if (!on_duplicate_(other, id)) {
-          stopped_ = true;
-          return false;
-        }
+  // The next derivation waiting for `round`, smallest footprint first and in
+  // the order made among equals; -1 when none waits.
+  int Pop(Round* round) {
+    for (; round->next_size < round->agenda.size(); ++round->next_size) {
+      Bucket& bucket = round->agenda[round->next_size];
+      while (bucket.head < bucket.ids.size()) {
+        const int id = bucket.ids[bucket.head++];
+        if (!dominated_[id]) return id;
       }
+      bucket = Bucket{};
     }
-    joined_flag_[id] = 1;
-    ++joined_;
-    levels_ = std::max(levels_, nodes_[id].level);
-    Index(id);
-    const int root = index_.roots[key.type];
+    return -1;
+  }
+
+  void Push(Round* round, int id, size_t size) {
+    if (round->agenda.size() <= size) round->agenda.resize(size + 1);
+    round->agenda[size].ids.push_back(id);
+    round->next_size = std::min(round->next_size, size);
+  }
+
+  // Node `id` joins round `r`: every application of the round's rules in
+  // which it is the newest premise.  Joining round 0 is joining the graph.
+  bool Join(int r, int id) {
+    const Key key = nodes_[id].key;
+    Round& round = rounds_[r];
+    if (r == 0) Push(&rounds_[1], id, Size(nodes_[id].footprint));
+    round.joined[id] = 1;
+    Index(&round, id);
+    round_ = &round;
+    const int root = index_.roots[r][key.type];
     if (root < 0) return true;
     const TrieNode& trie = index_.nodes[root];
     for (int i = 0; i < trie.bound_after; ++i) {
@@ -303,19 +345,19 @@ class Graph {
       const PlanPattern& pattern = step.pattern;
       // The nodes whose referents at the bound positions are the bound
       // entities, from the index of every combination of bound positions.
-      const std::vector<int>* candidates = &by_type_[pattern.type];
+      const std::vector<int>* candidates = &round_->by_type[pattern.type];
       int mask = 0;
       for (int i = 0; i < pattern.arity; ++i)
         if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
       if (const int position = OnlyPosition(mask); position >= 0) {
         // One bound position: a dense index, no hashing.
-        candidates = &by_position_[PositionIndex(pattern.type, position,
-                                                 binding_[pattern.vars[position]])];
+        candidates = &round_->by_position[PositionIndex(pattern.type, position,
+                                                        binding_[pattern.vars[position]])];
       } else if (mask != 0) {
         std::array<int, kMaxArity> entities{-1, -1, -1, -1};
         for (int i = 0; i < pattern.arity; ++i)
           if (mask >> i & 1) entities[i] = binding_[pattern.vars[i]];
-        candidates = by_bound_.Find(BoundKey(pattern.type, mask, entities));
+        candidates = round_->by_bound.Find(BoundKey(pattern.type, mask, entities));
         if (!candidates) continue;
       }
       // When the conclusions below are bound already, a candidate's
@@ -326,13 +368,14 @@ class Graph {
         groups = Residuals(next.subtree_conclusions, depth);
         if (groups < 0) continue;  // Covered whatever the candidate.
       }
-      // Every node in the lists has joined the graph.  A premise before the
-      // newest one in the rule's order must be an older node, so that each
-      // application is enumerated once.  Nothing is added to the lists
-      // during the walk (new derivations wait in the agenda).
+      // Every node in the lists has joined the round (a smaller derivation
+      // may have superseded it since).  A premise before the newest one in
+      // the rule's order must be an older node, so that each application is
+      // enumerated once.  Nothing is added to the lists during the walk (new
+      // derivations wait in the agenda).
       const int excluded = step.older_only ? newest_ : -1;
       for (const int id : *candidates) {
-        if (id == excluded) continue;
+        if (id == excluded || dominated_[id]) continue;
         if (groups > 0 && CoveredWith(depth, groups, nodes_[id].footprint)) continue;
         if (!Match(pattern, step.bound_before, keys_[id])) continue;
         if (max_matches_ > 0 && ++matches_ > max_matches_) {
@@ -489,8 +532,9 @@ class Graph {
     }
     node.premises.resize(c ? c->premise_at.size() : 0);
     for (size_t k = 0; k < node.premises.size(); ++k) node.premises[k] = path_[c->premise_at[k]];
-    // The new derivation supersedes every waiting one it is a subset of (a
-    // node in the graph is never a superset: it would be larger).
+    // The new derivation supersedes every one it is a subset of.  (In round
+    // 0 that is never a node in the graph, which would be larger; a node
+    // that round 1 derives can supersede one.)
     size_t kept = 0;
     for (int id : live) {
       if (IsSubset(footprint, nodes_[id].footprint)) {
@@ -505,7 +549,19 @@ class Graph {
     node.footprint = footprint;
     node.rule = rule;
     node.leaf = leaf;
-    return Append(std::move(node), &live);
+    if (!Append(std::move(node), &live)) return false;
+    // The duplicate test, as soon as the derivation is made: against every
+    // other derivation of the instance, each incomparable with this one.
+    if (on_duplicate_) {
+      const int added = live.back();
+      for (size_t i = 0; i < kept; ++i) {
+        if (!on_duplicate_(live[i], added)) {
+          stopped_ = true;
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   // Stores a derivation and puts it in the agenda.
@@ -517,32 +573,35 @@ class Graph {
     }
     const int id = static_cast<int>(nodes_.size());
     live->push_back(id);
-    size_t size = 0;
-    for (uint64_t w : node.footprint) size += static_cast<size_t>(__builtin_popcountll(w));
-    if (agenda_.size() <= size) agenda_.resize(size + 1);
-    agenda_[size].push_back(id);
+    Push(&rounds_[0], id, Size(node.footprint));
     keys_.push_back(node.key);
     dominated_.push_back(0);
-    joined_flag_.push_back(0);
+    for (Round& round : rounds_) round.joined.push_back(0);
     nodes_.push_back(std::move(node));
     return true;
   }
 
-  // Node `id` joins the index of the nodes in the graph.
-  void Index(int id) {
+  static size_t Size(const Footprint& footprint) {
+    size_t size = 0;
+    for (uint64_t w : footprint) size += static_cast<size_t>(__builtin_popcountll(w));
+    return size;
+  }
+
+  // Node `id` joins the index of the nodes in `round`.
+  void Index(Round* round, int id) {
     const Key& key = keys_[id];
-    by_type_[key.type].push_back(id);
+    round->by_type[key.type].push_back(id);
     int arity = 0;
     while (arity < kMaxArity && key.refs[arity] >= 0) ++arity;
     for (int mask = 1; mask < (1 << arity); ++mask) {
       if (const int position = OnlyPosition(mask); position >= 0) {
-        by_position_[PositionIndex(key.type, position, key.refs[position])].push_back(id);
+        round->by_position[PositionIndex(key.type, position, key.refs[position])].push_back(id);
         continue;
       }
       std::array<int, kMaxArity> entities{-1, -1, -1, -1};
       for (int i = 0; i < arity; ++i)
         if (mask >> i & 1) entities[i] = key.refs[i];
-      by_bound_[BoundKey(key.type, mask, entities)].push_back(id);
+      round->by_bound[BoundKey(key.type, mask, entities)].push_back(id);
     }
   }
 
@@ -555,26 +614,17 @@ class Graph {
   int max_levels_;
   int64_t max_matches_;
   int64_t matches_ = 0;
-  // The nodes in the graph by type, and by type and the referents at two or
-  // more positions, in the order they joined.
-  std::vector<std::vector<int>> by_type_;
-  KeyLists by_bound_;
-  // The same by type and the referent at one position, densely.
-  std::vector<std::vector<int>> by_position_;
   int entities_ = 0;
+  std::array<Round, 2> rounds_;
+  Round* round_ = nullptr;  // The round being joined.
   // Per instance, its derivations not superseded (in the graph or waiting).
   KeyLists live_;
   // Every derivation made, in the graph or not.
   std::vector<Node> nodes_;
-  // Per derivation, dense: its key (a copy of nodes_[id].key), whether a
-  // smaller derivation superseded it while it waited, whether it joined.
+  // Per derivation, dense: its key (a copy of nodes_[id].key), and whether a
+  // smaller derivation superseded it.
   std::vector<Key> keys_;
   std::vector<uint8_t> dominated_;
-  std::vector<uint8_t> joined_flag_;
-  // agenda_[k]: waiting derivations with k leaves, in the order made.
-  std::vector<std::vector<int>> agenda_;
-  int joined_ = 0;
-  int levels_ = 0;
   int newest_ = -1;           // The node joining the graph.
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> used_;     // entity -> bound variables that take it
@@ -721,7 +771,7 @@ class GraphChecker {
       closure.Build();
       std::unordered_set<Key, KeyHash> keys;
       for (size_t id = 0; id < closure.nodes().size(); ++id)
-        if (closure.joined(static_cast<int>(id))) keys.insert(closure.nodes()[id].key);
+        if (closure.InGraph(static_cast<int>(id))) keys.insert(closure.nodes()[id].key);
       cached = closures_.emplace(common, std::move(keys)).first;
     }
     return cached->second.count(key) > 0;

@@ -96,7 +96,7 @@ PlanPattern Rename(const RawPattern& raw, std::vector<int>* renaming, int* bound
 std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
   auto index = std::make_shared<RuleIndex>();
   const int types = static_cast<int>(domain.types.size());
-  index->roots.assign(types, -1);
+  for (std::vector<int>& roots : index->roots) roots.assign(types, -1);
   index->rules = static_cast<int>(domain.rules.size());
   // Children by step while building, for the merge.
   std::vector<std::map<JoinStep, int>> children;
@@ -121,7 +121,8 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       std::vector<int> renaming(variables.size(), -1);
       int bound = 0;
       const PlanPattern first = Rename(premises[newest], &renaming, &bound);
-      int& root = index->roots[first.type];
+      const int round = k + static_cast<int>(variables.size()) <= kSmallRuleSize ? 0 : 1;
+      int& root = index->roots[round][first.type];
       if (root < 0) root = new_node(JoinStep{}, first.arity);
       int at = root;
       std::vector<int> path{newest};

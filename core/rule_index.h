@@ -69,11 +69,19 @@ struct TrieNode {
 
 constexpr size_t kMaxSubtreeConclusions = 16;
 
+// The rules of at most this many premises and variables together are the
+// small ones (data/domains/uav-s8.yaml has only these).  The graph joins its
+// nodes with the small rules until they derive nothing more, and only then
+// with the large ones: a setting whose conflict the small rules reach is
+// decided at about their cost (docs/checkers.md, "Speed").
+constexpr int kSmallRuleSize = 8;
+
 struct RuleIndex {
   std::vector<TrieNode> nodes;
-  // roots[type]: the trie node whose path starts with a newest premise of
-  // that type (its variables 0 .. arity-1 in position order); -1 if none.
-  std::vector<int> roots;
+  // roots[round][type]: the trie node whose path starts with a newest premise
+  // of that type (its variables 0 .. arity-1 in position order), among the
+  // small rules (round 0) or the large ones (round 1); -1 if none.
+  std::array<std::vector<int>, 2> roots;
   int max_variables = 0;
   int rules = 0;
   int plans = 0;  // (rule, newest premise) pairs
