@@ -29,8 +29,8 @@ if(TARGET mtmr_validation)
   gtest_discover_tests(crossval_test DISCOVERY_TIMEOUT 60)
 
   # The graph and exact checkers agree on fresh random settings of 1 to 6
-  # robots and up to 6 tasks (the long runs, and the rare settings of more
-  # tasks and robots the shipped rules still miss: docs/validation.md).
+  # robots and up to 6 tasks (the long runs, and the rare settings of 7 or
+  # more robots the builtin rules still miss: docs/validation.md).
   set(MTMR_CROSSVAL_CASES 10000 CACHE STRING "settings of the crossval_agreement test")
   add_test(NAME crossval_agreement
     COMMAND $<TARGET_FILE:mtmr> crossval --cases ${MTMR_CROSSVAL_CASES}
