@@ -109,20 +109,6 @@ void BM_ExactCheckRandom(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactCheckRandom)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 
-// The paper's experiment size: 7 robots, 25 tasks offered; the setting a
-// synergy assignment accepts is compatible, so the graph runs to its end.
-void BM_GraphCheckPaperSize(benchmark::State& state) {
-  SettingGenerator gen(7, 3);
-  const Scenario s = gen.Compatible(25);
-  CheckOptions options;
-  options.method = CheckMethod::kGraph;
-  int nodes = 0;
-  for (auto _ : state) nodes = Check(s, options).graph_nodes;
-  state.counters["tasks"] = static_cast<double>(s.tasks.size());
-  state.counters["nodes"] = nodes;
-}
-BENCHMARK(BM_GraphCheckPaperSize)->Unit(benchmark::kMillisecond);
-
 // The former builtin rule set, data/domains/uav-s8.yaml (58 rules of at most
 // 4 premises over 5 variables, 8 together), for comparison.
 const Domain& SmallBasis() {
@@ -139,8 +125,11 @@ const Domain& SmallBasis() {
   return domain;
 }
 
-void BM_GraphCheckPaperSizeSmallBasis(benchmark::State& state) {
-  SettingGenerator gen(7, 3, SmallBasis());
+// The paper's experiment size: 7 robots, 25 tasks offered; the setting a
+// synergy assignment accepts is compatible, so the graph runs to its end.
+// With the builtin rules and with the small basis.
+void GraphCheckPaperSize(benchmark::State& state, const Domain& domain) {
+  SettingGenerator gen(7, 3, domain);
   const Scenario s = gen.Compatible(25);
   CheckOptions options;
   options.method = CheckMethod::kGraph;
@@ -148,6 +137,13 @@ void BM_GraphCheckPaperSizeSmallBasis(benchmark::State& state) {
   for (auto _ : state) nodes = Check(s, options).graph_nodes;
   state.counters["tasks"] = static_cast<double>(s.tasks.size());
   state.counters["nodes"] = nodes;
+}
+void BM_GraphCheckPaperSize(benchmark::State& state) {
+  GraphCheckPaperSize(state, BuiltinUavDomain());
+}
+BENCHMARK(BM_GraphCheckPaperSize)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckPaperSizeSmallBasis(benchmark::State& state) {
+  GraphCheckPaperSize(state, SmallBasis());
 }
 BENCHMARK(BM_GraphCheckPaperSizeSmallBasis)->Unit(benchmark::kMillisecond);
 
