@@ -77,9 +77,11 @@ class KeyLists {
     int list = -1;  // Index into lists_, or -1 for an empty slot.
   };
 
+  // The fields packed into one word (exact while types and entities stay
+  // below 4,096; beyond, keys merely collide more), then mixed.
   static size_t Hash(const Key& key) {
-    uint64_t h = static_cast<uint64_t>(key.type) + 1;
-    for (int r : key.refs) h = (h * 0x100000001B3ull) ^ static_cast<uint64_t>(r + 1);
+    uint64_t h = static_cast<uint64_t>(key.type) & 0xFFF;
+    for (int r : key.refs) h = h << 12 | (static_cast<uint64_t>(r + 1) & 0xFFF);
     h ^= h >> 33;
     h *= 0xFF51AFD7ED558CCDull;
     h ^= h >> 33;
