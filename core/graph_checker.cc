@@ -154,7 +154,7 @@ std::vector<int> Members(const Footprint& f) {
 // little join work is spent on a derivation that a smaller one later makes
 // redundant.  The set of nodes (instance and footprint) is the same as a
 // level-by-level construction reaches, whatever the order of tasks,
-// constraints and rules (docs/checkers.md, "Order").
+// constraints and rules (docs/checkers.md, "Why the method is complete").
 //
 // In checking mode (the main graph) each derivation is tested, when it is
 // made, against every other derivation of its instance; in closure mode (no

@@ -73,7 +73,7 @@ constexpr size_t kMaxSubtreeConclusions = 16;
 // small ones (data/domains/uav-s8.yaml has only these).  The graph joins its
 // nodes with the small rules until they derive nothing more, and only then
 // with the large ones: a setting whose conflict the small rules reach is
-// decided at about their cost (docs/checkers.md, "Speed").
+// decided at about their cost (docs/checkers.md, "Speed of the graph").
 constexpr int kSmallRuleSize = 8;
 
 struct RuleIndex {
