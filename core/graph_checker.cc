@@ -105,6 +105,64 @@ class KeyLists {
   std::vector<std::vector<int>> lists_;
 };
 
+// Lists of node ids by instance: for a type whose entity tuples are few
+// (entities^arity up to kMaxDenseSlots over all types), a dense table indexed
+// by the tuple, since the joins look conclusions up in their inner loop;
+// for the others, KeyLists.  References returned stay valid until the next
+// insertion of a new key.
+class InstanceLists {
+ public:
+  InstanceLists(const std::vector<int>& arities, int entities)
+      : arities_(arities), offsets_(arities.size(), -1), entities_(entities) {
+    size_t total = 0;
+    for (size_t type = 0; type < arities.size(); ++type) {
+      size_t size = 1;
+      for (int i = 0; i < arities[type] && size <= kMaxDenseSlots; ++i)
+        size *= static_cast<size_t>(entities);
+      if (total + size > kMaxDenseSlots) continue;
+      offsets_[type] = static_cast<int64_t>(total);
+      total += size;
+    }
+    slots_.assign(total, -1);
+  }
+
+  // The list of `key`, or nullptr when it has none.
+  const std::vector<int>* Find(const Key& key) const {
+    const int64_t offset = offsets_[key.type];
+    if (offset < 0) return hashed_.Find(key);
+    const int list = slots_[offset + Tuple(key)];
+    return list < 0 ? nullptr : &lists_[list];
+  }
+
+  // The list of `key`, made empty if it had none.
+  std::vector<int>& operator[](const Key& key) {
+    const int64_t offset = offsets_[key.type];
+    if (offset < 0) return hashed_[key];
+    int& list = slots_[offset + Tuple(key)];
+    if (list < 0) {
+      list = static_cast<int>(lists_.size());
+      lists_.emplace_back();
+    }
+    return lists_[list];
+  }
+
+ private:
+  static constexpr size_t kMaxDenseSlots = size_t{1} << 20;
+
+  int64_t Tuple(const Key& key) const {
+    int64_t tuple = 0;
+    for (int i = arities_[key.type]; i-- > 0;) tuple = tuple * entities_ + key.refs[i];
+    return tuple;
+  }
+
+  std::vector<int> arities_;
+  std::vector<int64_t> offsets_;  // per type: its first slot, or -1 (hashed)
+  int64_t entities_;
+  std::vector<int> slots_;        // list number, or -1
+  std::vector<std::vector<int>> lists_;
+  KeyLists hashed_;
+};
+
 // A set of leaf numbers as a bitset of a fixed number of 64-bit words.
 using Footprint = std::vector<uint64_t>;
 
@@ -169,7 +227,9 @@ class Graph {
   // uncontrolled[e]: entity e is fixed by the world.  Unless
   // environment_nodes, instances over uncontrolled entities alone are
   // environment facts (NOTES.md) and are not built as nodes.
-  Graph(const RuleIndex& index, int types, const std::vector<bool>& uncontrolled,
+  // arities[type]: the number of referents of each type.
+  Graph(const RuleIndex& index, const std::vector<int>& arities,
+        const std::vector<bool>& uncontrolled,
         bool environment_nodes, int leaves, OnDuplicate on_duplicate, int max_nodes,
         int max_levels, int64_t max_matches = 0)
       : index_(index),
@@ -180,12 +240,15 @@ class Graph {
         max_nodes_(max_nodes),
         max_levels_(max_levels),
         max_matches_(max_matches),
-        entities_(static_cast<int>(uncontrolled.size())) {
+        entities_(static_cast<int>(uncontrolled.size())),
+        live_(arities, entities_) {
+    const int types = static_cast<int>(arities.size());
     for (Round& round : rounds_) {
       round.by_type.resize(types);
       round.by_position.resize(static_cast<size_t>(types) * kMaxArity * uncontrolled.size());
     }
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
+    unions_.assign(static_cast<size_t>(index_.max_premises + 1) * words_, 0);
     used_.assign(uncontrolled.size(), 0);
   }
 
@@ -193,7 +256,7 @@ class Graph {
   // agenda.  Returns false if a limit stopped the graph.
   bool AddLeaf(const Key& key, int leaf) {
     path_.clear();
-    return Derive(key, LeafSet(words_, leaf), -1, leaf, nullptr, 0);
+    return Derive(key, LeafSet(words_, leaf).data(), -1, leaf, nullptr, 0);
   }
 
   // Joins the agenda's derivations to the graph until none waits: in round
@@ -283,11 +346,22 @@ class Graph {
     return key;
   }
 
+  const uint64_t* FootprintOf(int id) const {
+    return footprints_.data() + static_cast<size_t>(id) * words_;
+  }
+
+  // Whether the leaves in `a` are all in `b` (words_ words each).
+  bool Within(const uint64_t* a, const uint64_t* b) const {
+    for (int w = 0; w < words_; ++w)
+      if (a[w] & ~b[w]) return false;
+    return true;
+  }
+
   // Whether one of the derivations `live` uses a subset of `footprint` (then
   // a derivation with `footprint` adds nothing).
-  bool HasDerivationWithin(const std::vector<int>& live, const Footprint& footprint) const {
+  bool HasDerivationWithin(const std::vector<int>& live, const uint64_t* footprint) const {
     for (int id : live)
-      if (IsSubset(nodes_[id].footprint, footprint)) return true;
+      if (Within(FootprintOf(id), footprint)) return true;
     return false;
   }
 
@@ -316,7 +390,7 @@ class Graph {
   bool Join(int r, int id) {
     const Key key = nodes_[id].key;
     Round& round = rounds_[r];
-    if (r == 0) Push(&rounds_[1], id, Size(nodes_[id].footprint));
+    if (r == 0) Push(&rounds_[1], id, Size(FootprintOf(id)));
     round.joined[id] = 1;
     Index(&round, id);
     round_ = &round;
@@ -329,17 +403,23 @@ class Graph {
     }
     newest_ = id;
     path_.assign(1, id);
-    if (unions_.empty()) unions_.resize(1);
-    unions_[0] = nodes_[id].footprint;
-    const bool go_on = Walk(root);
+    std::copy(FootprintOf(id), FootprintOf(id) + words_, unions_.begin());
+    const bool go_on = (!trie.subtree_conclusions.empty() &&
+                        Covered(trie.subtree_conclusions, unions_.data())) ||
+                       Walk(root);
     for (int i = 0; i < trie.bound_after; ++i) --used_[key.refs[i]];
     return go_on;
   }
 
-  // Matches the children of trie node `at`, then concludes its rules.
+  // The union of the footprints of path_[0 .. depth].
+  uint64_t* UnionAt(size_t depth) { return unions_.data() + depth * words_; }
+  const uint64_t* UnionAt(size_t depth) const { return unions_.data() + depth * words_; }
+
+  // Concludes the rules of trie node `at`, then matches its children.  The
+  // caller has found that the path's footprint does not cover the node's
+  // subtree conclusions (TrieNode::subtree_conclusions).
   bool Walk(int at) {
     const TrieNode& trie = index_.nodes[at];
-    if (!trie.subtree_conclusions.empty() && Covered(trie.subtree_conclusions)) return true;
     if (!trie.conclusions.empty() && !Conclude(trie)) return false;
     for (int child : trie.children) {
       const TrieNode& next = index_.nodes[child];
@@ -363,13 +443,18 @@ class Graph {
         if (!candidates) continue;
       }
       // When the conclusions below are bound already, a candidate's
-      // footprint alone tells whether the walk below it would be covered.
+      // footprint alone tells whether the walk below it would be covered;
+      // when the step binds them, the test follows the match.
       const size_t depth = path_.size();
       int groups = 0;
       if (next.conclusions_bound_before) {
         groups = Residuals(next.subtree_conclusions, depth);
         if (groups < 0) continue;  // Covered whatever the candidate.
       }
+      const bool test_after_match =
+          !next.subtree_conclusions.empty() && !next.conclusions_bound_before;
+      uint64_t* footprint = UnionAt(depth);
+      const uint64_t* before = UnionAt(depth - 1);
       // Every node in the lists has joined the round (a smaller derivation
       // may have superseded it since).  A premise before the newest one in
       // the rule's order must be an older node, so that each application is
@@ -378,20 +463,17 @@ class Graph {
       const int excluded = step.older_only ? newest_ : -1;
       for (const int id : *candidates) {
         if (id == excluded || dominated_[id]) continue;
-        if (groups > 0 && CoveredWith(depth, groups, nodes_[id].footprint)) continue;
+        const uint64_t* own = FootprintOf(id);
+        if (groups > 0 && CoveredWith(depth, groups, own)) continue;
         if (!Match(pattern, step.bound_before, keys_[id])) continue;
         if (max_matches_ > 0 && ++matches_ > max_matches_) {
           limit_reached_ = true;
           stopped_ = true;
           return false;
         }
-        path_.push_back(id);
-        if (unions_.size() <= depth) unions_.resize(depth + 1);
-        Footprint& footprint = unions_[depth];
-        const Footprint& before = unions_[depth - 1];
-        const Footprint& own = nodes_[id].footprint;
-        footprint.resize(words_);
         for (int w = 0; w < words_; ++w) footprint[w] = before[w] | own[w];
+        if (test_after_match && Covered(next.subtree_conclusions, footprint)) continue;
+        path_.push_back(id);
         Mark(pattern, step.bound_before, 1);
         const bool go_on = Walk(child);
         Mark(pattern, step.bound_before, -1);
@@ -430,8 +512,7 @@ class Graph {
   // Whether every one of `conclusions` (over the bound variables) already
   // has a derivation whose footprint lies within the path's: then every
   // application below derives nothing new (footprints only grow).
-  bool Covered(const std::vector<PlanPattern>& conclusions) const {
-    const Footprint& footprint = unions_[path_.size() - 1];
+  bool Covered(const std::vector<PlanPattern>& conclusions, const uint64_t* footprint) const {
     for (const PlanPattern& pattern : conclusions) {
       const std::vector<int>* live = live_.Find(Bound(pattern));
       if (!live || live->empty()) return false;
@@ -452,7 +533,7 @@ class Graph {
     if (residuals_.size() <= depth) residuals_.resize(depth + 1);
     std::vector<uint64_t>& out = residuals_[depth];
     out.clear();
-    const Footprint& footprint = unions_[depth - 1];
+    const uint64_t* footprint = UnionAt(depth - 1);
     bool all_covered = true;
     for (const PlanPattern& pattern : conclusions) {
       const std::vector<int>* live = live_.Find(Bound(pattern));
@@ -461,7 +542,7 @@ class Graph {
       bool covered = false;
       out.push_back(live->size());
       for (int id : *live) {
-        const Footprint& own = nodes_[id].footprint;
+        const uint64_t* own = FootprintOf(id);
         bool empty = true;
         for (int w = 0; w < words_; ++w) {
           const uint64_t rest = own[w] & ~footprint[w];
@@ -477,7 +558,7 @@ class Graph {
 
   // Whether a candidate with footprint `own` covers every group of
   // residuals_[depth]: each group has a derivation whose residual lies in it.
-  bool CoveredWith(size_t depth, int groups, const Footprint& own) const {
+  bool CoveredWith(size_t depth, int groups, const uint64_t* own) const {
     const uint64_t* r = residuals_[depth].data();
     for (int g = 0; g < groups; ++g) {
       const uint64_t count = *r++;
@@ -493,7 +574,7 @@ class Graph {
   }
 
   bool Conclude(const TrieNode& trie) {
-    const Footprint& footprint = unions_[path_.size() - 1];
+    const uint64_t* footprint = UnionAt(path_.size() - 1);
     int level = 0;
     for (int id : path_) level = std::max(level, nodes_[id].level);
     for (const PlanConclusion& c : trie.conclusions)
@@ -506,7 +587,7 @@ class Graph {
   // (rule -1).  Unless a derivation of the key within `footprint` exists, it
   // goes into the agenda, and supersedes every waiting derivation of the key
   // that uses more leaves.
-  bool Derive(const Key& key, const Footprint& footprint, int rule, int leaf,
+  bool Derive(const Key& key, const uint64_t* footprint, int rule, int leaf,
               const PlanConclusion* c, int level) {
     bool environment_fact = true;
     for (int i = 0; i < kMaxArity && key.refs[i] >= 0; ++i)
@@ -539,7 +620,7 @@ class Graph {
     // that round 1 derives can supersede one.)
     size_t kept = 0;
     for (int id : live) {
-      if (IsSubset(footprint, nodes_[id].footprint)) {
+      if (Within(footprint, FootprintOf(id))) {
         dominated_[id] = 1;
       } else {
         live[kept++] = id;
@@ -548,7 +629,7 @@ class Graph {
     live.resize(kept);
     node.key = key;
     node.level = level;
-    node.footprint = footprint;
+    node.footprint.assign(footprint, footprint + words_);
     node.rule = rule;
     node.leaf = leaf;
     if (!Append(std::move(node), &live)) return false;
@@ -575,17 +656,18 @@ class Graph {
     }
     const int id = static_cast<int>(nodes_.size());
     live->push_back(id);
-    Push(&rounds_[0], id, Size(node.footprint));
+    Push(&rounds_[0], id, Size(node.footprint.data()));
     keys_.push_back(node.key);
     dominated_.push_back(0);
+    footprints_.insert(footprints_.end(), node.footprint.begin(), node.footprint.end());
     for (Round& round : rounds_) round.joined.push_back(0);
     nodes_.push_back(std::move(node));
     return true;
   }
 
-  static size_t Size(const Footprint& footprint) {
+  size_t Size(const uint64_t* footprint) const {
     size_t size = 0;
-    for (uint64_t w : footprint) size += static_cast<size_t>(__builtin_popcountll(w));
+    for (int w = 0; w < words_; ++w) size += static_cast<size_t>(__builtin_popcountll(footprint[w]));
     return size;
   }
 
@@ -620,18 +702,21 @@ class Graph {
   std::array<Round, 2> rounds_;
   Round* round_ = nullptr;  // The round being joined.
   // Per instance, its derivations not superseded (in the graph or waiting).
-  KeyLists live_;
+  InstanceLists live_;
   // Every derivation made, in the graph or not.
   std::vector<Node> nodes_;
   // Per derivation, dense: its key (a copy of nodes_[id].key), and whether a
   // smaller derivation superseded it.
   std::vector<Key> keys_;
   std::vector<uint8_t> dominated_;
+  // Per derivation, its footprint (words_ words from id * words_), a dense
+  // copy of nodes_[id].footprint for the joins.
+  std::vector<uint64_t> footprints_;
   int newest_ = -1;           // The node joining the graph.
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> used_;     // entity -> bound variables that take it
   std::vector<int> path_;     // node ids matched so far, newest premise first
-  std::vector<Footprint> unions_;  // unions_[d]: the footprints of path_[0..d]
+  std::vector<uint64_t> unions_;  // UnionAt(d): the footprints of path_[0..d]
   std::vector<std::vector<uint64_t>> residuals_;  // per walk depth (Residuals)
   bool stopped_ = false;
   bool limit_reached_ = false;
@@ -645,10 +730,10 @@ class GraphChecker {
     for (const Robot& r : scenario.robots) Entity(r.id, false);
     for (const Target& t : scenario.targets) Entity(t.id, true);
     g_type_ = scenario.domain.FindType("G");
+    for (const InfoType& type : scenario.domain.types) arities_.push_back(type.arity());
   }
 
   void Run(CheckResult* result) {
-    const int types = static_cast<int>(scenario_.domain.types.size());
     // Leaves: the task-chosen constraints, numbered in task order; and the
     // environment facts: G(e) for every uncontrolled entity a task refers to,
     // and the instances over uncontrolled entities alone that tasks list.
@@ -667,7 +752,7 @@ class GraphChecker {
       }
     }
     Graph graph(
-        *index_, types, uncontrolled_, options_.graph_environment_nodes,
+        *index_, arities_, uncontrolled_, options_.graph_environment_nodes,
         static_cast<int>(leaves_.size()),
         [&](int existing, int added) {
           const Node& old = graph_->nodes()[existing];
@@ -696,8 +781,7 @@ class GraphChecker {
 
   // C(S) for instances over the scenario's entities (no environment).
   std::vector<Instance> Closure(const std::vector<Instance>& instances) {
-    const int types = static_cast<int>(scenario_.domain.types.size());
-    Graph graph(*index_, types, uncontrolled_, true, static_cast<int>(instances.size()), nullptr,
+    Graph graph(*index_, arities_, uncontrolled_, true, static_cast<int>(instances.size()), nullptr,
                 std::numeric_limits<int>::max(), std::numeric_limits<int>::max());
     for (size_t i = 0; i < instances.size(); ++i)
       graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i));
@@ -765,7 +849,7 @@ class GraphChecker {
       return InfersSemantically(common, key);
     auto cached = closures_.find(common);
     if (cached == closures_.end()) {
-      Graph closure(*index_, static_cast<int>(scenario_.domain.types.size()), uncontrolled_,
+      Graph closure(*index_, arities_, uncontrolled_,
                     options_.graph_environment_nodes, static_cast<int>(leaves_.size()), nullptr,
                     options_.max_graph_nodes, options_.max_graph_levels);
       for (const Key& e : environment_) closure.AddLeaf(e, -1);
@@ -839,6 +923,7 @@ class GraphChecker {
   std::shared_ptr<const RuleIndex> index_;
   Graph* graph_ = nullptr;  // The main graph, while Run builds it.
   int g_type_ = -1;
+  std::vector<int> arities_;  // per type
   std::unordered_map<std::string, int> entity_of_;
   std::vector<std::string> entity_names_;
   std::vector<bool> uncontrolled_;

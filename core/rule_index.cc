@@ -117,6 +117,7 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
     const RawPattern conclusion = Compile(domain, rule.conclusion, &variables);
     const int k = static_cast<int>(premises.size());
     index->max_variables = std::max(index->max_variables, static_cast<int>(variables.size()));
+    index->max_premises = std::max(index->max_premises, k);
     for (int newest = 0; newest < k; ++newest) {
       std::vector<int> renaming(variables.size(), -1);
       int bound = 0;

@@ -83,6 +83,7 @@ struct RuleIndex {
   // small rules (round 0) or the large ones (round 1); -1 if none.
   std::array<std::vector<int>, 2> roots;
   int max_variables = 0;
+  int max_premises = 0;
   int rules = 0;
   int plans = 0;  // (rule, newest premise) pairs
 };
