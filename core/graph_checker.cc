@@ -105,17 +105,22 @@ class KeyLists {
   std::vector<std::vector<int>> lists_;
 };
 
-// Lists of node ids by instance: for a type whose entity tuples are few
-// (entities^arity up to kMaxDenseSlots over all types), a dense table indexed
-// by the tuple, since the joins look conclusions up in their inner loop;
-// for the others, KeyLists.  References returned stay valid until the next
-// insertion of a new key.
+// Lists of node ids by instance (or index key): for a type whose entity
+// tuples are few (entities^arity up to kMaxDenseSlots over all types), a
+// dense table indexed by the tuple, since the joins look instances up in
+// their inner loop; for the others, KeyLists.  A key of a type of arity k has
+// its entities at positions 0 .. k-1.  References returned stay valid until
+// the next insertion of a new key.
 class InstanceLists {
  public:
+  InstanceLists() = default;
+  // arities[type]: the number of entities of a key of that type, or -1 for
+  // a type that has no keys.
   InstanceLists(const std::vector<int>& arities, int entities)
       : arities_(arities), offsets_(arities.size(), -1), entities_(entities) {
     size_t total = 0;
     for (size_t type = 0; type < arities.size(); ++type) {
+      if (arities[type] < 0) continue;
       size_t size = 1;
       for (int i = 0; i < arities[type] && size <= kMaxDenseSlots; ++i)
         size *= static_cast<size_t>(entities);
@@ -131,6 +136,22 @@ class InstanceLists {
     const int64_t offset = offsets_[key.type];
     if (offset < 0) return hashed_.Find(key);
     const int list = slots_[offset + Tuple(key)];
+    return list < 0 ? nullptr : &lists_[list];
+  }
+
+  // The list of the instance `pattern` names when its variables take the
+  // entities in `binding`, or nullptr when it has none.
+  const std::vector<int>* Find(const PlanPattern& pattern, const std::vector<int>& binding) const {
+    const int64_t offset = offsets_[pattern.type];
+    if (offset < 0) {
+      Key key;
+      key.type = pattern.type;
+      for (int i = 0; i < pattern.arity; ++i) key.refs[i] = binding[pattern.vars[i]];
+      return hashed_.Find(key);
+    }
+    int64_t tuple = 0;
+    for (int i = pattern.arity; i-- > 0;) tuple = tuple * entities_ + binding[pattern.vars[i]];
+    const int list = slots_[offset + tuple];
     return list < 0 ? nullptr : &lists_[list];
   }
 
@@ -157,7 +178,7 @@ class InstanceLists {
 
   std::vector<int> arities_;
   std::vector<int64_t> offsets_;  // per type: its first slot, or -1 (hashed)
-  int64_t entities_;
+  int64_t entities_ = 0;
   std::vector<int> slots_;        // list number, or -1
   std::vector<std::vector<int>> lists_;
   KeyLists hashed_;
@@ -243,7 +264,14 @@ class Graph {
         entities_(static_cast<int>(uncontrolled.size())),
         live_(arities, entities_) {
     const int types = static_cast<int>(arities.size());
+    // The index keys' arities: the bound positions of masks of two or more.
+    std::vector<int> bound_arities(static_cast<size_t>(types) << kMaxArity, -1);
+    for (int type = 0; type < types; ++type)
+      for (int mask = 0; mask < (1 << arities[type]); ++mask)
+        if (__builtin_popcount(mask) >= 2)
+          bound_arities[(type << kMaxArity) + mask] = __builtin_popcount(mask);
     for (Round& round : rounds_) {
+      round.by_bound = InstanceLists(bound_arities, entities_);
       round.by_type.resize(types);
       round.by_position.resize(static_cast<size_t>(types) * kMaxArity * uncontrolled.size());
     }
@@ -312,17 +340,20 @@ class Graph {
     // The nodes that joined the round by type, and by type and the
     // referents at two or more positions, in the order they joined.
     std::vector<std::vector<int>> by_type;
-    KeyLists by_bound;
+    InstanceLists by_bound;
     // The same by type and the referent at one position, densely.
     std::vector<std::vector<int>> by_position;
   };
 
   // The index key of the nodes of `type` with these entities at the
-  // positions in `mask` (other positions -1).
+  // positions in `mask` (other positions ignored): of type type * 2^kMaxArity
+  // + mask, with the entities in position order.
   static Key BoundKey(int type, int mask, const std::array<int, kMaxArity>& entities) {
     Key key;
     key.type = type * (1 << kMaxArity) + mask;
-    key.refs = entities;
+    int k = 0;
+    for (int i = 0; i < kMaxArity; ++i)
+      if (mask >> i & 1) key.refs[k++] = entities[i];
     return key;
   }
 
@@ -352,6 +383,7 @@ class Graph {
 
   // Whether the leaves in `a` are all in `b` (words_ words each).
   bool Within(const uint64_t* a, const uint64_t* b) const {
+    if (words_ == 1) return (a[0] & ~b[0]) == 0;
     for (int w = 0; w < words_; ++w)
       if (a[w] & ~b[w]) return false;
     return true;
@@ -514,7 +546,7 @@ class Graph {
   // application below derives nothing new (footprints only grow).
   bool Covered(const std::vector<PlanPattern>& conclusions, const uint64_t* footprint) const {
     for (const PlanPattern& pattern : conclusions) {
-      const std::vector<int>* live = live_.Find(Bound(pattern));
+      const std::vector<int>* live = live_.Find(pattern, binding_);
       if (!live || live->empty()) return false;
       // In closure mode the instance being present is enough.
       if (on_duplicate_ && !HasDerivationWithin(*live, footprint)) return false;
@@ -536,7 +568,7 @@ class Graph {
     const uint64_t* footprint = UnionAt(depth - 1);
     bool all_covered = true;
     for (const PlanPattern& pattern : conclusions) {
-      const std::vector<int>* live = live_.Find(Bound(pattern));
+      const std::vector<int>* live = live_.Find(pattern, binding_);
       if (!live || live->empty()) return 0;
       if (!on_duplicate_) continue;  // Closure mode: present is enough.
       bool covered = false;
