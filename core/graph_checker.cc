@@ -39,12 +39,13 @@ struct KeyHash {
 // Lists of node ids by instance (or index key): open addressing with linear
 // probing, which the joins' lookups need to be cheap.  References returned
 // stay valid until the next insertion of a new key.
+template <typename T>
 class KeyLists {
  public:
   KeyLists() : slots_(16), mask_(15) {}
 
   // The list of `key`, or nullptr when it has none.
-  const std::vector<int>* Find(const Key& key) const {
+  const std::vector<T>* Find(const Key& key) const {
     for (size_t i = Hash(key) & mask_;; i = (i + 1) & mask_) {
       const Slot& slot = slots_[i];
       if (slot.list < 0) return nullptr;
@@ -53,7 +54,7 @@ class KeyLists {
   }
 
   // The list of `key`, made empty if it had none.
-  std::vector<int>& operator[](const Key& key) {
+  std::vector<T>& operator[](const Key& key) {
     for (size_t i = Hash(key) & mask_;; i = (i + 1) & mask_) {
       Slot& slot = slots_[i];
       if (slot.list >= 0) {
@@ -102,7 +103,7 @@ class KeyLists {
 
   std::vector<Slot> slots_;
   size_t mask_;
-  std::vector<std::vector<int>> lists_;
+  std::vector<std::vector<T>> lists_;
 };
 
 // Lists of node ids by instance (or index key): for a type whose entity
@@ -111,6 +112,7 @@ class KeyLists {
 // their inner loop; for the others, KeyLists.  A key of a type of arity k has
 // its entities at positions 0 .. k-1.  References returned stay valid until
 // the next insertion of a new key.
+template <typename T>
 class InstanceLists {
  public:
   InstanceLists() = default;
@@ -132,7 +134,7 @@ class InstanceLists {
   }
 
   // The list of `key`, or nullptr when it has none.
-  const std::vector<int>* Find(const Key& key) const {
+  const std::vector<T>* Find(const Key& key) const {
     const int64_t offset = offsets_[key.type];
     if (offset < 0) return hashed_.Find(key);
     const int list = slots_[offset + Tuple(key)];
@@ -141,7 +143,7 @@ class InstanceLists {
 
   // The list of the instance `pattern` names when its variables take the
   // entities in `binding`, or nullptr when it has none.
-  const std::vector<int>* Find(const PlanPattern& pattern, const std::vector<int>& binding) const {
+  const std::vector<T>* Find(const PlanPattern& pattern, const std::vector<int>& binding) const {
     const int64_t offset = offsets_[pattern.type];
     if (offset < 0) {
       Key key;
@@ -156,7 +158,7 @@ class InstanceLists {
   }
 
   // The list of `key`, made empty if it had none.
-  std::vector<int>& operator[](const Key& key) {
+  std::vector<T>& operator[](const Key& key) {
     const int64_t offset = offsets_[key.type];
     if (offset < 0) return hashed_[key];
     int& list = slots_[offset + Tuple(key)];
@@ -180,8 +182,16 @@ class InstanceLists {
   std::vector<int64_t> offsets_;  // per type: its first slot, or -1 (hashed)
   int64_t entities_ = 0;
   std::vector<int> slots_;        // list number, or -1
-  std::vector<std::vector<int>> lists_;
-  KeyLists hashed_;
+  std::vector<std::vector<T>> lists_;
+  KeyLists<T> hashed_;
+};
+
+// A node in a round's index: its id, and the set of its entities (bit e for
+// entity e, when there are at most 64 entities; else 0), which rejects most
+// candidates of a join step without reading the node.
+struct Candidate {
+  int id;
+  uint64_t entities;
 };
 
 // A set of leaf numbers as a bitset of a fixed number of 64-bit words.
@@ -271,7 +281,7 @@ class Graph {
         if (__builtin_popcount(mask) >= 2)
           bound_arities[(type << kMaxArity) + mask] = __builtin_popcount(mask);
     for (Round& round : rounds_) {
-      round.by_bound = InstanceLists(bound_arities, entities_);
+      round.by_bound = InstanceLists<Candidate>(bound_arities, entities_);
       round.by_type.resize(types);
       round.by_position.resize(static_cast<size_t>(types) * kMaxArity * uncontrolled.size());
     }
@@ -296,6 +306,21 @@ class Graph {
       int id = Pop(&rounds_[0]);
       if (id >= 0) {
         if (!Join(0, id)) return false;
+        continue;
+      }
+      if (!batch_done_ && !getenv("MTMR_NO_BATCH")) {
+        // The first time round 0 is done: every waiting node joins round 1
+        // at once, and the large rules' all-node plans join them.
+        batch_done_ = true;
+        std::vector<int> batch;
+        while ((id = Pop(&rounds_[1])) >= 0) {
+          rounds_[1].joined[id] = 1;
+          Index(&rounds_[1], id);
+          batch.push_back(id);
+        }
+        round_ = &rounds_[1];
+        for (int member : batch)
+          if (!dominated_[member] && !WalkFrom(index_.roots[2], member)) return false;
         continue;
       }
       id = Pop(&rounds_[1]);
@@ -339,10 +364,10 @@ class Graph {
     std::vector<uint8_t> joined;  // per derivation
     // The nodes that joined the round by type, and by type and the
     // referents at two or more positions, in the order they joined.
-    std::vector<std::vector<int>> by_type;
-    InstanceLists by_bound;
+    std::vector<std::vector<Candidate>> by_type;
+    InstanceLists<Candidate> by_bound;
     // The same by type and the referent at one position, densely.
-    std::vector<std::vector<int>> by_position;
+    std::vector<std::vector<Candidate>> by_position;
   };
 
   // The index key of the nodes of `type` with these entities at the
@@ -420,18 +445,25 @@ class Graph {
   // Node `id` joins round `r`: every application of the round's rules in
   // which it is the newest premise.  Joining round 0 is joining the graph.
   bool Join(int r, int id) {
-    const Key key = nodes_[id].key;
     Round& round = rounds_[r];
     if (r == 0) Push(&rounds_[1], id, Size(FootprintOf(id)));
     round.joined[id] = 1;
     Index(&round, id);
     round_ = &round;
-    const int root = index_.roots[r][key.type];
+    return WalkFrom(index_.roots[r], id);
+  }
+
+  // Every application of the plans under `roots` whose first premise is
+  // node `id`, among the nodes that joined round_.
+  bool WalkFrom(const std::vector<int>& roots, int id) {
+    const Key key = nodes_[id].key;
+    const int root = roots[key.type];
     if (root < 0) return true;
     const TrieNode& trie = index_.nodes[root];
     for (int i = 0; i < trie.bound_after; ++i) {
       binding_[i] = key.refs[i];
       ++used_[key.refs[i]];
+      used_entities_ ^= EntityBit(key.refs[i]);
     }
     newest_ = id;
     path_.assign(1, id);
@@ -439,7 +471,10 @@ class Graph {
     const bool go_on = (!trie.subtree_conclusions.empty() &&
                         Covered(trie.subtree_conclusions, unions_.data())) ||
                        Walk(root);
-    for (int i = 0; i < trie.bound_after; ++i) --used_[key.refs[i]];
+    for (int i = 0; i < trie.bound_after; ++i) {
+      --used_[key.refs[i]];
+      used_entities_ ^= EntityBit(key.refs[i]);
+    }
     return go_on;
   }
 
@@ -459,10 +494,14 @@ class Graph {
       const PlanPattern& pattern = step.pattern;
       // The nodes whose referents at the bound positions are the bound
       // entities, from the index of every combination of bound positions.
-      const std::vector<int>* candidates = &round_->by_type[pattern.type];
+      const std::vector<Candidate>* candidates = &round_->by_type[pattern.type];
       int mask = 0;
-      for (int i = 0; i < pattern.arity; ++i)
-        if (pattern.vars[i] < step.bound_before) mask |= 1 << i;
+      uint64_t bound_entities = 0;  // the entities at the bound positions
+      for (int i = 0; i < pattern.arity; ++i) {
+        if (pattern.vars[i] >= step.bound_before) continue;
+        mask |= 1 << i;
+        bound_entities |= EntityBit(binding_[pattern.vars[i]]);
+      }
       if (const int position = OnlyPosition(mask); position >= 0) {
         // One bound position: a dense index, no hashing.
         candidates = &round_->by_position[PositionIndex(pattern.type, position,
@@ -493,7 +532,12 @@ class Graph {
       // enumerated once.  Nothing is added to the lists during the walk (new
       // derivations wait in the agenda).
       const int excluded = step.older_only ? newest_ : -1;
-      for (const int id : *candidates) {
+      for (const Candidate& candidate : *candidates) {
+        // A candidate's entities at the bound positions are the bound ones;
+        // one at a fresh position that a variable has already taken fails
+        // the match.
+        if ((candidate.entities & used_entities_) != bound_entities) continue;
+        const int id = candidate.id;
         if (id == excluded || dominated_[id]) continue;
         const uint64_t* own = FootprintOf(id);
         if (groups > 0 && CoveredWith(depth, groups, own)) continue;
@@ -537,9 +581,16 @@ class Graph {
   // Adds (delta 1) or removes (-1) the fresh variables of a match of
   // `pattern` to the used entities.
   void Mark(const PlanPattern& pattern, int bound_before, int delta) {
-    for (int i = 0; i < pattern.arity; ++i)
-      if (pattern.vars[i] >= bound_before) used_[binding_[pattern.vars[i]]] += delta;
+    for (int i = 0; i < pattern.arity; ++i) {
+      if (pattern.vars[i] < bound_before) continue;
+      const int e = binding_[pattern.vars[i]];
+      used_[e] += delta;
+      used_entities_ ^= EntityBit(e);
+    }
   }
+
+  // The bit of entity e in Candidate::entities (0 beyond 64 entities).
+  uint64_t EntityBit(int e) const { return entities_ <= 64 ? uint64_t{1} << e : 0; }
 
   // Whether every one of `conclusions` (over the bound variables) already
   // has a derivation whose footprint lies within the path's: then every
@@ -706,18 +757,21 @@ class Graph {
   // Node `id` joins the index of the nodes in `round`.
   void Index(Round* round, int id) {
     const Key& key = keys_[id];
-    round->by_type[key.type].push_back(id);
     int arity = 0;
     while (arity < kMaxArity && key.refs[arity] >= 0) ++arity;
+    Candidate candidate{id, 0};
+    for (int i = 0; i < arity; ++i) candidate.entities |= EntityBit(key.refs[i]);
+    round->by_type[key.type].push_back(candidate);
     for (int mask = 1; mask < (1 << arity); ++mask) {
       if (const int position = OnlyPosition(mask); position >= 0) {
-        round->by_position[PositionIndex(key.type, position, key.refs[position])].push_back(id);
+        round->by_position[PositionIndex(key.type, position, key.refs[position])].push_back(
+            candidate);
         continue;
       }
       std::array<int, kMaxArity> entities{-1, -1, -1, -1};
       for (int i = 0; i < arity; ++i)
         if (mask >> i & 1) entities[i] = key.refs[i];
-      round->by_bound[BoundKey(key.type, mask, entities)].push_back(id);
+      round->by_bound[BoundKey(key.type, mask, entities)].push_back(candidate);
     }
   }
 
@@ -734,7 +788,7 @@ class Graph {
   std::array<Round, 2> rounds_;
   Round* round_ = nullptr;  // The round being joined.
   // Per instance, its derivations not superseded (in the graph or waiting).
-  InstanceLists live_;
+  InstanceLists<int> live_;
   // Every derivation made, in the graph or not.
   std::vector<Node> nodes_;
   // Per derivation, dense: its key (a copy of nodes_[id].key), and whether a
@@ -747,11 +801,13 @@ class Graph {
   int newest_ = -1;           // The node joining the graph.
   std::vector<int> binding_;  // plan variable -> entity
   std::vector<int> used_;     // entity -> bound variables that take it
+  uint64_t used_entities_ = 0;  // the entities bound variables take (EntityBit)
   std::vector<int> path_;     // node ids matched so far, newest premise first
   std::vector<uint64_t> unions_;  // UnionAt(d): the footprints of path_[0..d]
   std::vector<std::vector<uint64_t>> residuals_;  // per walk depth (Residuals)
   bool stopped_ = false;
   bool limit_reached_ = false;
+  bool batch_done_ = false;
 };
 
 class GraphChecker {

@@ -1,6 +1,7 @@
 #include "core/rule_index.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -93,6 +94,128 @@ PlanPattern Rename(const RawPattern& raw, std::vector<int>* renaming, int* bound
   return out;
 }
 
+// A plan's join order (premise numbers, `newest` first).  Greedy: the
+// premise that leaves the fewest of the conclusion's variables unbound next,
+// then the one with the most bound variables, ties broken by the step itself
+// (deterministic, and equal prefixes merge).  Once the conclusion is bound,
+// the walk can stop wherever the path's footprint holds a derivation of it
+// (TrieNode::subtree_conclusions), and measured at the paper's size that
+// saves more than joining on bound variables first.
+std::vector<int> JoinOrder(const std::vector<RawPattern>& premises, const RawPattern& conclusion,
+                           int newest, int variables) {
+  const int k = static_cast<int>(premises.size());
+  std::vector<int> renaming(variables, -1);
+  int bound = 0;
+  Rename(premises[newest], &renaming, &bound);
+  std::vector<int> order{newest};
+  std::vector<bool> used(k, false);
+  used[newest] = true;
+  for (int step = 1; step < k; ++step) {
+    int best = -1;
+    int best_score = -1;
+    JoinStep best_step;
+    std::vector<int> best_renaming;
+    int best_bound = 0;
+    for (int q = 0; q < k; ++q) {
+      if (used[q]) continue;
+      int bound_count = 0;
+      for (int v : premises[q].vars) bound_count += renaming[v] >= 0;
+      int unbound_after = 0;  // conclusion variables still unbound
+      for (int v : conclusion.vars) {
+        if (renaming[v] >= 0) continue;
+        if (std::find(premises[q].vars.begin(), premises[q].vars.end(), v) ==
+            premises[q].vars.end())
+          ++unbound_after;
+      }
+      const int score = (kMaxArity + 1 - unbound_after) * (kMaxArity + 1) + bound_count;
+      std::vector<int> trial = renaming;
+      int trial_bound = bound;
+      JoinStep candidate;
+      candidate.bound_before = bound;
+      candidate.pattern = Rename(premises[q], &trial, &trial_bound);
+      candidate.older_only = q < newest;
+      if (score > best_score || (score == best_score && candidate < best_step)) {
+        best = q;
+        best_score = score;
+        best_step = candidate;
+        best_renaming = std::move(trial);
+        best_bound = trial_bound;
+      }
+    }
+    used[best] = true;
+    order.push_back(best);
+    renaming = std::move(best_renaming);
+    bound = best_bound;
+  }
+  return order;
+}
+
+// The number of variables bound when `order` has bound the conclusion's.
+int VariablesBoundAtConclusion(const std::vector<RawPattern>& premises,
+                               const RawPattern& conclusion, const std::vector<int>& order,
+                               int variables) {
+  std::vector<bool> bound(variables, false);
+  int count = 0;
+  for (int q : order) {
+    for (int v : premises[q].vars) {
+      if (!bound[v]) ++count;
+      bound[v] = true;
+    }
+    bool all = true;
+    for (int v : conclusion.vars) all = all && bound[v];
+    if (all) return count;
+  }
+  return count;
+}
+
+// Adds rule `rule`'s plan in `order` to the trie under `roots`.  all_nodes:
+// the plan matches every premise among all nodes (no newest premise).
+void AddPlan(int rule, const std::vector<RawPattern>& premises, const RawPattern& conclusion,
+             const std::vector<int>& order, int variables, bool all_nodes,
+             std::vector<int>* roots, RuleIndex* index,
+             std::vector<std::map<JoinStep, int>>* children) {
+  auto new_node = [&](const JoinStep& step, int bound_after) {
+    TrieNode node;
+    node.step = step;
+    node.bound_after = bound_after;
+    index->nodes.push_back(std::move(node));
+    children->emplace_back();
+    return static_cast<int>(index->nodes.size()) - 1;
+  };
+  const int k = static_cast<int>(premises.size());
+  const int newest = order[0];
+  std::vector<int> renaming(variables, -1);
+  int bound = 0;
+  const PlanPattern first = Rename(premises[newest], &renaming, &bound);
+  int& root = (*roots)[first.type];
+  if (root < 0) root = new_node(JoinStep{}, first.arity);
+  int at = root;
+  for (int step = 1; step < k; ++step) {
+    const int q = order[step];
+    JoinStep join;
+    join.bound_before = bound;
+    join.pattern = Rename(premises[q], &renaming, &bound);
+    join.older_only = !all_nodes && q < newest;
+    auto it = (*children)[at].find(join);
+    if (it == (*children)[at].end()) {
+      const int child = new_node(join, bound);
+      (*children)[at].emplace(join, child);
+      index->nodes[at].children.push_back(child);
+      at = child;
+    } else {
+      at = it->second;
+    }
+  }
+  PlanConclusion c;
+  c.rule = rule;
+  c.pattern = Rename(conclusion, &renaming, &bound);
+  Expects(bound == variables, "conclusion variable in no premise");
+  c.premise_at.assign(k, -1);
+  for (int pos = 0; pos < k; ++pos) c.premise_at[order[pos]] = pos;
+  index->nodes[at].conclusions.push_back(std::move(c));
+  if (!all_nodes) ++index->plans;
+}
+
 std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
   auto index = std::make_shared<RuleIndex>();
   const int types = static_cast<int>(domain.types.size());
@@ -100,14 +223,6 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
   index->rules = static_cast<int>(domain.rules.size());
   // Children by step while building, for the merge.
   std::vector<std::map<JoinStep, int>> children;
-  auto new_node = [&](const JoinStep& step, int bound_after) {
-    TrieNode node;
-    node.step = step;
-    node.bound_after = bound_after;
-    index->nodes.push_back(std::move(node));
-    children.emplace_back();
-    return static_cast<int>(index->nodes.size()) - 1;
-  };
   for (size_t r = 0; r < domain.rules.size(); ++r) {
     const Rule& rule = domain.rules[r];
     std::map<std::string, int> variables;
@@ -116,81 +231,29 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       premises.push_back(Compile(domain, premise, &variables));
     const RawPattern conclusion = Compile(domain, rule.conclusion, &variables);
     const int k = static_cast<int>(premises.size());
-    index->max_variables = std::max(index->max_variables, static_cast<int>(variables.size()));
+    const int variable_count = static_cast<int>(variables.size());
+    index->max_variables = std::max(index->max_variables, variable_count);
     index->max_premises = std::max(index->max_premises, k);
+    const int round = k + variable_count <= kSmallRuleSize ? 0 : 1;
+    // One plan per premise as the newest (semi-naive); for a large rule,
+    // also one plan over every node (RuleIndex::roots[2]), from the premise
+    // whose order binds the conclusion with the fewest variables bound.
+    int first_premise = -1;
+    int fewest = std::numeric_limits<int>::max();
     for (int newest = 0; newest < k; ++newest) {
-      std::vector<int> renaming(variables.size(), -1);
-      int bound = 0;
-      const PlanPattern first = Rename(premises[newest], &renaming, &bound);
-      const int round = k + static_cast<int>(variables.size()) <= kSmallRuleSize ? 0 : 1;
-      int& root = index->roots[round][first.type];
-      if (root < 0) root = new_node(JoinStep{}, first.arity);
-      int at = root;
-      std::vector<int> path{newest};
-      std::vector<bool> used(k, false);
-      used[newest] = true;
-      // Greedy join order: the premise that leaves the fewest of the
-      // conclusion's variables unbound next, then the one with the most
-      // bound variables, ties broken by the step itself (deterministic, and
-      // equal prefixes merge).  Once the conclusion is bound, the walk can
-      // stop wherever the path's footprint holds a derivation of it
-      // (TrieNode::subtree_conclusions), and measured at the paper's size
-      // that saves more than joining on bound variables first.
-      for (int step = 1; step < k; ++step) {
-        int best = -1;
-        int best_score = -1;
-        JoinStep best_step;
-        std::vector<int> best_renaming;
-        int best_bound = 0;
-        for (int q = 0; q < k; ++q) {
-          if (used[q]) continue;
-          int bound_count = 0;
-          for (int v : premises[q].vars) bound_count += renaming[v] >= 0;
-          int unbound_after = 0;  // conclusion variables still unbound
-          for (int v : conclusion.vars) {
-            if (renaming[v] >= 0) continue;
-            if (std::find(premises[q].vars.begin(), premises[q].vars.end(), v) ==
-                premises[q].vars.end())
-              ++unbound_after;
-          }
-          const int score = (kMaxArity + 1 - unbound_after) * (kMaxArity + 1) + bound_count;
-          std::vector<int> trial = renaming;
-          int trial_bound = bound;
-          JoinStep candidate;
-          candidate.bound_before = bound;
-          candidate.pattern = Rename(premises[q], &trial, &trial_bound);
-          candidate.older_only = q < newest;
-          if (score > best_score || (score == best_score && candidate < best_step)) {
-            best = q;
-            best_score = score;
-            best_step = candidate;
-            best_renaming = std::move(trial);
-            best_bound = trial_bound;
-          }
-        }
-        used[best] = true;
-        path.push_back(best);
-        renaming = std::move(best_renaming);
-        bound = best_bound;
-        auto it = children[at].find(best_step);
-        if (it == children[at].end()) {
-          const int child = new_node(best_step, bound);
-          children[at].emplace(best_step, child);
-          index->nodes[at].children.push_back(child);
-          at = child;
-        } else {
-          at = it->second;
-        }
+      const std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
+      AddPlan(static_cast<int>(r), premises, conclusion, order, variable_count,
+              /*all_nodes=*/false, &index->roots[round], index.get(), &children);
+      const int bound = VariablesBoundAtConclusion(premises, conclusion, order, variable_count);
+      if (bound < fewest) {
+        fewest = bound;
+        first_premise = newest;
       }
-      PlanConclusion c;
-      c.rule = static_cast<int>(r);
-      c.pattern = Rename(conclusion, &renaming, &bound);
-      Expects(bound == static_cast<int>(variables.size()), "conclusion variable in no premise");
-      c.premise_at.assign(k, -1);
-      for (int pos = 0; pos < k; ++pos) c.premise_at[path[pos]] = pos;
-      index->nodes[at].conclusions.push_back(std::move(c));
-      ++index->plans;
     }
+    std::vector<int> naive = JoinOrder(premises, conclusion, first_premise, variable_count);
+    if (round == 1)
+      AddPlan(static_cast<int>(r), premises, conclusion, naive, variable_count,
+              /*all_nodes=*/true, &index->roots[2], index.get(), &children);
   }
   // Subtree conclusions, children before parents (children have larger
   // numbers than their parents).

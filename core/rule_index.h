@@ -81,7 +81,9 @@ struct RuleIndex {
   // roots[round][type]: the trie node whose path starts with a newest premise
   // of that type (its variables 0 .. arity-1 in position order), among the
   // small rules (round 0) or the large ones (round 1); -1 if none.
-  std::array<std::vector<int>, 2> roots;
+  // roots[2][type]: the same for the plans of the large rules that match
+  // every premise among all nodes, one plan per rule.
+  std::array<std::vector<int>, 3> roots;
   int max_variables = 0;
   int max_premises = 0;
   int rules = 0;
