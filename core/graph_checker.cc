@@ -308,7 +308,7 @@ class Graph {
         if (!Join(0, id)) return false;
         continue;
       }
-      if (!batch_done_ && !getenv("MTMR_NO_BATCH")) {
+      if (!batch_done_) {
         // The first time round 0 is done: every waiting node joins round 1
         // at once, and the large rules' all-node plans join them.
         batch_done_ = true;
@@ -522,8 +522,15 @@ class Graph {
         groups = Residuals(next.subtree_conclusions, depth);
         if (groups < 0) continue;  // Covered whatever the candidate.
       }
+      // A step over many candidates that binds one variable of the
+      // conclusions below: what covers them, per entity that variable takes.
+      const int position = next.conclusion_position;
+      const bool by_entity =
+          position >= 0 && candidates->size() > 2 * static_cast<size_t>(entities_);
+      if (by_entity)
+        ResidualsByEntity(next.subtree_conclusions, pattern.vars[position], depth);
       const bool test_after_match =
-          !next.subtree_conclusions.empty() && !next.conclusions_bound_before;
+          !by_entity && !next.subtree_conclusions.empty() && !next.conclusions_bound_before;
       uint64_t* footprint = UnionAt(depth);
       const uint64_t* before = UnionAt(depth - 1);
       // Every node in the lists has joined the round (a smaller derivation
@@ -541,6 +548,15 @@ class Graph {
         if (id == excluded || dominated_[id]) continue;
         const uint64_t* own = FootprintOf(id);
         if (groups > 0 && CoveredWith(depth, groups, own)) continue;
+        if (by_entity) {
+          const EntityResiduals& table = by_entity_[depth];
+          const int e = keys_[id].refs[position];
+          const int entity_groups = table.groups[e];
+          if (entity_groups < 0) continue;  // Covered whatever the candidate.
+          if (entity_groups > 0 &&
+              CoveredWith(table.residuals.data() + table.offsets[e], entity_groups, own))
+            continue;
+        }
         if (!Match(pattern, step.bound_before, keys_[id])) continue;
         if (max_matches_ > 0 && ++matches_ > max_matches_) {
           limit_reached_ = true;
@@ -614,9 +630,15 @@ class Graph {
   // covers them all.
   int Residuals(const std::vector<PlanPattern>& conclusions, size_t depth) {
     if (residuals_.size() <= depth) residuals_.resize(depth + 1);
-    std::vector<uint64_t>& out = residuals_[depth];
-    out.clear();
-    const uint64_t* footprint = UnionAt(depth - 1);
+    residuals_[depth].clear();
+    return AppendResiduals(conclusions, UnionAt(depth - 1), &residuals_[depth]);
+  }
+
+  // The same for the conclusions under the current binding and `footprint`,
+  // appended to `out`.
+  int AppendResiduals(const std::vector<PlanPattern>& conclusions, const uint64_t* footprint,
+                      std::vector<uint64_t>* residuals) const {
+    std::vector<uint64_t>& out = *residuals;
     bool all_covered = true;
     for (const PlanPattern& pattern : conclusions) {
       const std::vector<int>* live = live_.Find(pattern, binding_);
@@ -639,10 +661,33 @@ class Graph {
     return all_covered ? -1 : static_cast<int>(conclusions.size());
   }
 
+  // For a step that binds one variable of the conclusions below it
+  // (TrieNode::conclusion_position), at walk depth `depth`: the Residuals of
+  // the conclusions for each entity that variable can take, into
+  // by_entity_[depth].
+  void ResidualsByEntity(const std::vector<PlanPattern>& conclusions, int variable,
+                         size_t depth) {
+    if (by_entity_.size() <= depth) by_entity_.resize(depth + 1);
+    EntityResiduals& table = by_entity_[depth];
+    table.groups.assign(entities_, -1);
+    table.offsets.resize(entities_);
+    table.residuals.clear();
+    const uint64_t* footprint = UnionAt(depth - 1);
+    for (int e = 0; e < entities_; ++e) {
+      if (used_[e]) continue;  // A bound variable has it: no candidate matches.
+      binding_[variable] = e;  // Unbound until the match binds it.
+      table.offsets[e] = table.residuals.size();
+      table.groups[e] = AppendResiduals(conclusions, footprint, &table.residuals);
+    }
+  }
+
   // Whether a candidate with footprint `own` covers every group of
   // residuals_[depth]: each group has a derivation whose residual lies in it.
   bool CoveredWith(size_t depth, int groups, const uint64_t* own) const {
-    const uint64_t* r = residuals_[depth].data();
+    return CoveredWith(residuals_[depth].data(), groups, own);
+  }
+
+  bool CoveredWith(const uint64_t* r, int groups, const uint64_t* own) const {
     for (int g = 0; g < groups; ++g) {
       const uint64_t count = *r++;
       bool covered = false;
@@ -805,6 +850,12 @@ class Graph {
   std::vector<int> path_;     // node ids matched so far, newest premise first
   std::vector<uint64_t> unions_;  // UnionAt(d): the footprints of path_[0..d]
   std::vector<std::vector<uint64_t>> residuals_;  // per walk depth (Residuals)
+  struct EntityResiduals {
+    std::vector<int> groups;        // per entity: as Residuals returns
+    std::vector<size_t> offsets;    // per entity: where its groups start
+    std::vector<uint64_t> residuals;
+  };
+  std::vector<EntityResiduals> by_entity_;  // per walk depth (ResidualsByEntity)
   bool stopped_ = false;
   bool limit_reached_ = false;
   bool batch_done_ = false;

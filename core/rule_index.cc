@@ -281,6 +281,15 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
       for (int i = 0; i < p.arity; ++i)
         if (p.vars[i] >= node.step.bound_before) bound_before = false;
     node.conclusions_bound_before = bound_before && !node.subtree_conclusions.empty();
+    if (!node.subtree_conclusions.empty() && !bound_before) {
+      std::set<int> bound_here;
+      for (const PlanPattern& p : all)
+        for (int i = 0; i < p.arity; ++i)
+          if (p.vars[i] >= node.step.bound_before) bound_here.insert(p.vars[i]);
+      if (bound_here.size() == 1)
+        for (int i = 0; i < node.step.pattern.arity; ++i)
+          if (node.step.pattern.vars[i] == *bound_here.begin()) node.conclusion_position = i;
+    }
   }
   return index;
 }

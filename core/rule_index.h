@@ -65,6 +65,11 @@ struct TrieNode {
   // the step, from its footprint alone whether the walk below would be
   // covered.
   bool conclusions_bound_before = false;
+  // When subtree_conclusions is not empty and the step binds exactly one of
+  // their variables: its position in step.pattern; else -1.  The parent can
+  // then tell, for each entity that variable may take, what a candidate's
+  // footprint must hold for the walk below it to be covered.
+  int conclusion_position = -1;
 };
 
 constexpr size_t kMaxSubtreeConclusions = 16;
