@@ -202,5 +202,48 @@ TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
   EXPECT_EQ(open, 2);
 }
 
+// The graph checker's index has dense tables by entity tuple and a set of
+// entities per node only while there are few entities.  With 120 robots more
+// (more than 64 entities: no entity sets; more than 100: the tuples of the
+// three-referent types are hashed), every open case and each of them with one
+// task removed gets the same verdict and the same graph as without them, and
+// the exact checker's verdict on the cases the builtin basis closes.
+TEST(GraphChecker, ManyEntitiesLeaveVerdictAndGraphUnchanged) {
+  Error error;
+  const std::set<std::string> still_open = {"seed-13-case-166191.yaml",
+                                            "seed-13-case-207270.yaml"};
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  int settings = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().filename().string();
+    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
+    ASSERT_TRUE(s.has_value()) << error;
+    for (size_t removed = 0; removed <= s->tasks.size(); ++removed) {
+      Scenario few = *s;
+      if (removed < s->tasks.size()) few.tasks.erase(few.tasks.begin() + removed);
+      Scenario many = few;
+      for (int i = 0; i < 120; ++i) {
+        Robot pad;
+        pad.id = "pad" + std::to_string(i);
+        many.robots.push_back(pad);
+      }
+      const CheckResult a = Check(few, graph);
+      const CheckResult b = Check(many, graph);
+      const std::string label = name + " without task " + std::to_string(removed);
+      EXPECT_EQ(a.verdict, b.verdict) << label;
+      EXPECT_EQ(a.graph_nodes, b.graph_nodes) << label;
+      EXPECT_EQ(a.graph_levels, b.graph_levels) << label;
+      if (!still_open.count(name)) {
+        EXPECT_EQ(b.verdict, Check(many, CheckOptions{}).verdict) << label;
+      }
+      ++settings;
+    }
+  }
+  EXPECT_GT(settings, 32 * 2);
+}
+
 }  // namespace
 }  // namespace mtmr
