@@ -287,6 +287,9 @@ class Graph {
     }
     binding_.assign(std::max(index_.max_variables, kMaxArity), -1);
     unions_.assign(static_cast<size_t>(index_.max_premises + 1) * words_, 0);
+    // Per walk depth; Walk holds pointers into them while it recurses.
+    residuals_.resize(index_.max_premises + 1);
+    by_entity_.resize(index_.max_premises + 1);
     used_.assign(uncontrolled.size(), 0);
   }
 
@@ -488,90 +491,117 @@ class Graph {
   bool Walk(int at) {
     const TrieNode& trie = index_.nodes[at];
     if (!trie.conclusions.empty() && !Conclude(trie)) return false;
+    const size_t depth = path_.size();
     for (int child : trie.children) {
       const TrieNode& next = index_.nodes[child];
       const JoinStep& step = next.step;
       const PlanPattern& pattern = step.pattern;
-      // The nodes whose referents at the bound positions are the bound
-      // entities, from the index of every combination of bound positions.
-      const std::vector<Candidate>* candidates = &round_->by_type[pattern.type];
-      int mask = 0;
-      uint64_t bound_entities = 0;  // the entities at the bound positions
+      Step here;
+      here.child = child;
+      here.depth = depth;
+      std::array<int, kMaxArity> entities{-1, -1, -1, -1};
       for (int i = 0; i < pattern.arity; ++i) {
         if (pattern.vars[i] >= step.bound_before) continue;
-        mask |= 1 << i;
-        bound_entities |= EntityBit(binding_[pattern.vars[i]]);
+        here.mask |= 1 << i;
+        entities[i] = binding_[pattern.vars[i]];
+        here.bound_entities |= EntityBit(entities[i]);
       }
-      if (const int position = OnlyPosition(mask); position >= 0) {
-        // One bound position: a dense index, no hashing.
-        candidates = &round_->by_position[PositionIndex(pattern.type, position,
-                                                        binding_[pattern.vars[position]])];
-      } else if (mask != 0) {
-        std::array<int, kMaxArity> entities{-1, -1, -1, -1};
-        for (int i = 0; i < pattern.arity; ++i)
-          if (mask >> i & 1) entities[i] = binding_[pattern.vars[i]];
-        candidates = round_->by_bound.Find(BoundKey(pattern.type, mask, entities));
-        if (!candidates) continue;
-      }
+      const std::vector<Candidate>* candidates = Lookup(pattern.type, here.mask, entities);
+      if (!candidates) continue;
       // When the conclusions below are bound already, a candidate's
       // footprint alone tells whether the walk below it would be covered;
       // when the step binds them, the test follows the match.
-      const size_t depth = path_.size();
-      int groups = 0;
       if (next.conclusions_bound_before) {
-        groups = Residuals(next.subtree_conclusions, depth);
-        if (groups < 0) continue;  // Covered whatever the candidate.
+        here.groups = Residuals(next.subtree_conclusions, depth);
+        if (here.groups < 0) continue;  // Covered whatever the candidate.
+        here.residuals = residuals_[depth].data();
       }
       // A step over many candidates that binds one variable of the
-      // conclusions below: what covers them, per entity that variable takes.
+      // conclusions below: what covers them, per entity that variable takes,
+      // and then only the candidates with an entity whose conclusions the
+      // path's footprint does not cover yet.
       const int position = next.conclusion_position;
-      const bool by_entity =
-          position >= 0 && candidates->size() > 2 * static_cast<size_t>(entities_);
-      if (by_entity)
+      if (position >= 0 && candidates->size() > 2 * static_cast<size_t>(entities_)) {
         ResidualsByEntity(next.subtree_conclusions, pattern.vars[position], depth);
-      const bool test_after_match =
-          !by_entity && !next.subtree_conclusions.empty() && !next.conclusions_bound_before;
-      uint64_t* footprint = UnionAt(depth);
-      const uint64_t* before = UnionAt(depth - 1);
-      // Every node in the lists has joined the round (a smaller derivation
-      // may have superseded it since).  A premise before the newest one in
-      // the rule's order must be an older node, so that each application is
-      // enumerated once.  Nothing is added to the lists during the walk (new
-      // derivations wait in the agenda).
-      const int excluded = step.older_only ? newest_ : -1;
-      for (const Candidate& candidate : *candidates) {
-        // A candidate's entities at the bound positions are the bound ones;
-        // one at a fresh position that a variable has already taken fails
-        // the match.
-        if ((candidate.entities & used_entities_) != bound_entities) continue;
-        const int id = candidate.id;
-        if (id == excluded || dominated_[id]) continue;
-        const uint64_t* own = FootprintOf(id);
-        if (groups > 0 && CoveredWith(depth, groups, own)) continue;
-        if (by_entity) {
-          const EntityResiduals& table = by_entity_[depth];
-          const int e = keys_[id].refs[position];
-          const int entity_groups = table.groups[e];
-          if (entity_groups < 0) continue;  // Covered whatever the candidate.
-          if (entity_groups > 0 &&
-              CoveredWith(table.residuals.data() + table.offsets[e], entity_groups, own))
-            continue;
+        const EntityResiduals& table = by_entity_[depth];
+        for (int e = 0; e < entities_; ++e) {
+          if (table.groups[e] < 0) continue;  // covered, or a bound variable has e
+          here.groups = table.groups[e];
+          here.residuals = table.residuals.data() + table.offsets[e];
+          entities[position] = e;
+          const std::vector<Candidate>* with_e =
+              Lookup(pattern.type, here.mask | 1 << position, entities);
+          if (with_e && !JoinEach(*with_e, here)) return false;
         }
-        if (!Match(pattern, step.bound_before, keys_[id])) continue;
-        if (max_matches_ > 0 && ++matches_ > max_matches_) {
-          limit_reached_ = true;
-          stopped_ = true;
-          return false;
-        }
-        for (int w = 0; w < words_; ++w) footprint[w] = before[w] | own[w];
-        if (test_after_match && Covered(next.subtree_conclusions, footprint)) continue;
-        path_.push_back(id);
-        Mark(pattern, step.bound_before, 1);
-        const bool go_on = Walk(child);
-        Mark(pattern, step.bound_before, -1);
-        path_.pop_back();
-        if (!go_on) return false;
+        continue;
       }
+      here.test_after_match = !next.subtree_conclusions.empty() && !next.conclusions_bound_before;
+      if (!JoinEach(*candidates, here)) return false;
+    }
+    return true;
+  }
+
+  // A join step of Walk: the trie node `child` at walk depth `depth`.
+  struct Step {
+    int child = -1;
+    size_t depth = 0;
+    int mask = 0;                 // the pattern's bound positions
+    uint64_t bound_entities = 0;  // the entities at them (EntityBit)
+    // When groups > 0: a candidate whose footprint covers these residuals
+    // (CoveredWith) is skipped; groups == 0: no such test.
+    int groups = 0;
+    const uint64_t* residuals = nullptr;
+    // Whether coverage is to be tested after the match (the step binds the
+    // conclusions below, and no residuals stand for the test).
+    bool test_after_match = false;
+  };
+
+  // The nodes of the round of `type` with `entities` at the positions in
+  // `mask`, from the index of every combination of positions; nullptr if none.
+  const std::vector<Candidate>* Lookup(int type, int mask,
+                                       const std::array<int, kMaxArity>& entities) const {
+    if (mask == 0) return &round_->by_type[type];
+    if (const int position = OnlyPosition(mask); position >= 0)
+      return &round_->by_position[PositionIndex(type, position, entities[position])];
+    return round_->by_bound.Find(BoundKey(type, mask, entities));
+  }
+
+  // Matches step `here` against each of `candidates` and walks on below it.
+  bool JoinEach(const std::vector<Candidate>& candidates, const Step& here) {
+    const TrieNode& next = index_.nodes[here.child];
+    const JoinStep& step = next.step;
+    const PlanPattern& pattern = step.pattern;
+    uint64_t* footprint = UnionAt(here.depth);
+    const uint64_t* before = UnionAt(here.depth - 1);
+    // Every node in the lists has joined the round (a smaller derivation
+    // may have superseded it since).  A premise before the newest one in
+    // the rule's order must be an older node, so that each application is
+    // enumerated once.  Nothing is added to the lists during the walk (new
+    // derivations wait in the agenda).
+    const int excluded = step.older_only ? newest_ : -1;
+    for (const Candidate& candidate : candidates) {
+      // A candidate's entities at the bound positions are the bound ones;
+      // one at a fresh position that a variable has already taken fails
+      // the match.
+      if ((candidate.entities & used_entities_) != here.bound_entities) continue;
+      const int id = candidate.id;
+      if (id == excluded || dominated_[id]) continue;
+      const uint64_t* own = FootprintOf(id);
+      if (here.groups > 0 && CoveredWith(here.residuals, here.groups, own)) continue;
+      if (!Match(pattern, step.bound_before, keys_[id])) continue;
+      if (max_matches_ > 0 && ++matches_ > max_matches_) {
+        limit_reached_ = true;
+        stopped_ = true;
+        return false;
+      }
+      for (int w = 0; w < words_; ++w) footprint[w] = before[w] | own[w];
+      if (here.test_after_match && Covered(next.subtree_conclusions, footprint)) continue;
+      path_.push_back(id);
+      Mark(pattern, step.bound_before, 1);
+      const bool go_on = Walk(here.child);
+      Mark(pattern, step.bound_before, -1);
+      path_.pop_back();
+      if (!go_on) return false;
     }
     return true;
   }
@@ -629,7 +659,6 @@ class Graph {
   // (every candidate must be walked); -1 when the path's footprint already
   // covers them all.
   int Residuals(const std::vector<PlanPattern>& conclusions, size_t depth) {
-    if (residuals_.size() <= depth) residuals_.resize(depth + 1);
     residuals_[depth].clear();
     return AppendResiduals(conclusions, UnionAt(depth - 1), &residuals_[depth]);
   }
@@ -667,7 +696,6 @@ class Graph {
   // by_entity_[depth].
   void ResidualsByEntity(const std::vector<PlanPattern>& conclusions, int variable,
                          size_t depth) {
-    if (by_entity_.size() <= depth) by_entity_.resize(depth + 1);
     EntityResiduals& table = by_entity_[depth];
     table.groups.assign(entities_, -1);
     table.offsets.resize(entities_);
@@ -681,12 +709,9 @@ class Graph {
     }
   }
 
-  // Whether a candidate with footprint `own` covers every group of
-  // residuals_[depth]: each group has a derivation whose residual lies in it.
-  bool CoveredWith(size_t depth, int groups, const uint64_t* own) const {
-    return CoveredWith(residuals_[depth].data(), groups, own);
-  }
-
+  // Whether a candidate with footprint `own` covers every group of the
+  // residuals `r` (Residuals): each group has a derivation whose residual
+  // lies in it.
   bool CoveredWith(const uint64_t* r, int groups, const uint64_t* own) const {
     for (int g = 0; g < groups; ++g) {
       const uint64_t count = *r++;
