@@ -500,9 +500,9 @@ class Graph {
       here.child = child;
       here.depth = depth;
       std::array<int, kMaxArity> entities{-1, -1, -1, -1};
+      here.mask = next.bound_mask;
       for (int i = 0; i < pattern.arity; ++i) {
-        if (pattern.vars[i] >= step.bound_before) continue;
-        here.mask |= 1 << i;
+        if (!(here.mask >> i & 1)) continue;
         entities[i] = binding_[pattern.vars[i]];
         here.bound_entities |= EntityBit(entities[i]);
       }

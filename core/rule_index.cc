@@ -178,6 +178,8 @@ void AddPlan(int rule, const std::vector<RawPattern>& premises, const RawPattern
     TrieNode node;
     node.step = step;
     node.bound_after = bound_after;
+    for (int i = 0; i < step.pattern.arity; ++i)
+      if (step.pattern.vars[i] < step.bound_before) node.bound_mask |= 1 << i;
     index->nodes.push_back(std::move(node));
     children->emplace_back();
     return static_cast<int>(index->nodes.size()) - 1;

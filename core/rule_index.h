@@ -52,6 +52,7 @@ struct PlanConclusion {
 
 struct TrieNode {
   JoinStep step;  // Unused at the roots.
+  int bound_mask = 0;  // the positions of step.pattern bound before the step
   int bound_after = 0;
   std::vector<int> children;
   std::vector<PlanConclusion> conclusions;
