@@ -163,7 +163,7 @@ void GraphCheckGrowth(benchmark::State& state, const Domain& domain) {
   state.counters["nodes"] = nodes;
 }
 void BM_GraphCheckGrowth(benchmark::State& state) { GraphCheckGrowth(state, BuiltinUavDomain()); }
-BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Arg(18)->Unit(benchmark::kMillisecond);
 void BM_GraphCheckGrowthSmallBasis(benchmark::State& state) {
   GraphCheckGrowth(state, SmallBasis());
 }

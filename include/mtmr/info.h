@@ -183,8 +183,8 @@ struct RuleBasisStatistics {
 // It has the property ReduceRules states for DeriveRules' list (every rule
 // within the limits follows from it), holds only the basis in memory, and is
 // sorted by premise count, then by its canonical form.  This is how the
-// shipped uav rule set is produced (`mtmr rules derive --max-premises 4
-// --max-variables 5 --max-size 8 --reduce`, docs/domains.md).
+// builtin uav rule set is produced (`mtmr rules derive --max-premises 4
+// --max-variables 6 --reduce`, docs/domains.md).
 //   DeriveRulesOptions options;
 //   options.max_premises = 3; options.max_variables = 6;
 //   std::vector<Rule> basis = DeriveRuleBasis(domain.types, options);  // 51 rules
