@@ -238,10 +238,11 @@ std::vector<int> Members(const Footprint& f) {
 // one more than its premises' highest (leaves: level 0), as in the paper.
 // New derivations wait in an agenda ordered by footprint size and join the
 // graph in that order, first with the small rules (round 0) until these
-// derive nothing more, then each with the large rules (round 1).  Within a
-// round a derivation that uses fewer leaves than another joins first, so
-// little join work is spent on a derivation that a smaller one later makes
-// redundant.  The set of nodes (instance and footprint) is the same as a
+// derive nothing more, then with the large rules (round 1): the first time,
+// all nodes at once, each large rule joined over them by one plan; after
+// that, each new node as the newest premise.  Within a round a derivation
+// that uses fewer leaves than another joins first, so little join work is
+// spent on a derivation that a smaller one later makes redundant.  The set of nodes (instance and footprint) is the same as a
 // level-by-level construction reaches, whatever the order of tasks,
 // constraints and rules (docs/checkers.md, "Why the method is complete").
 //
@@ -302,7 +303,9 @@ class Graph {
 
   // Joins the agenda's derivations to the graph until none waits: in round
   // 0 with the small rules, smallest footprint first; when round 0 has
-  // nothing left, the smallest waiting node joins round 1, the large rules.
+  // nothing left, round 1 joins the large rules: the first time every
+  // waiting node at once (RuleIndex::roots[2], one plan per rule, no newest
+  // premise), later the smallest waiting node as the newest premise.
   // Returns false if the duplicate test or a limit stopped it.
   bool Build() {
     for (;;) {

@@ -252,9 +252,9 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
         first_premise = newest;
       }
     }
-    std::vector<int> naive = JoinOrder(premises, conclusion, first_premise, variable_count);
     if (round == 1)
-      AddPlan(static_cast<int>(r), premises, conclusion, naive, variable_count,
+      AddPlan(static_cast<int>(r), premises, conclusion,
+              JoinOrder(premises, conclusion, first_premise, variable_count), variable_count,
               /*all_nodes=*/true, &index->roots[2], index.get(), &children);
   }
   // Subtree conclusions, children before parents (children have larger
