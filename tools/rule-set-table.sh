@@ -30,8 +30,8 @@ sets=(
   "4 premises, 5 variables|--max-premises 4 --max-variables 5 --reduce|"
   "4 premises over 5 or 3 over 6|--max-premises 4 --max-variables 6 --max-size 9 --reduce|"
   "4 premises, 6 variables (builtin)|--max-premises 4 --max-variables 6 --reduce|"
-  "3 premises over 5 or 4 over 4 (`uav-s8.yaml`)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|"
-  "`uav-s8.yaml`, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules"
+  '3 premises over 5 or 4 over 4 (`uav-s8.yaml`)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|'
+  '`uav-s8.yaml`, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules'
 )
 
 printf '| rule set | rules (basis) |'
