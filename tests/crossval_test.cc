@@ -5,11 +5,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/commands.h"
@@ -168,6 +170,28 @@ TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
   EXPECT_EQ(four_premise, 1);
 }
 
+// The settings of data/open-cases/, by file name, in name order.
+std::vector<std::pair<std::string, Scenario>> OpenCases() {
+  std::vector<std::pair<std::string, Scenario>> cases;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    Error error;
+    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
+    EXPECT_TRUE(s.has_value()) << error;
+    if (s) cases.emplace_back(entry.path().filename().string(), std::move(*s));
+  }
+  std::sort(cases.begin(), cases.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  return cases;
+}
+
+// Whether `name` is one of the two open cases the builtin basis does not
+// close (they span 7 variables).
+bool StillOpen(const std::string& name) {
+  return name == "seed-13-case-166191.yaml" || name == "seed-13-case-207270.yaml";
+}
+
 // data/open-cases/: dependencies the former builtin 58-rule basis
 // (data/domains/uav-s8.yaml) misses, found in long crossval runs.  The
 // builtin basis of every rule of at most 4 premises over at most 6 variables
@@ -175,28 +199,20 @@ TEST(GraphChecker, BoundedRuleSetsMissWhatTheShippedRulesCatch) {
 // checker does.  The two it misses span 7 variables; nothing is asserted of
 // its verdict there (a test that pinned it would pin a wrong answer).
 TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
-  Error error;
-  const std::set<std::string> still_open = {"seed-13-case-166191.yaml",
-                                            "seed-13-case-207270.yaml"};
   int closed = 0, open = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = entry.path().filename().string();
-    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
-    ASSERT_TRUE(s.has_value()) << error;
-    EXPECT_EQ(Check(*s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
-    if (still_open.count(name)) {
+  for (const auto& [name, s] : OpenCases()) {
+    EXPECT_EQ(Check(s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
+    if (StillOpen(name)) {
       ++open;
       continue;
     }
     ++closed;
     CheckOptions graph;
     graph.method = CheckMethod::kGraph;
-    const CheckResult result = Check(*s, graph);
+    const CheckResult result = Check(s, graph);
     EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
     ASSERT_TRUE(result.graph_witness.has_value()) << name;
-    EXPECT_TRUE(testing::GraphWitnessHolds(*s, *result.graph_witness)) << name;
+    EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
   }
   EXPECT_EQ(closed, 30);
   EXPECT_EQ(open, 2);
@@ -209,21 +225,13 @@ TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
 // task removed gets the same verdict and the same graph as without them, and
 // the exact checker's verdict on the cases the builtin basis closes.
 TEST(GraphChecker, ManyEntitiesLeaveVerdictAndGraphUnchanged) {
-  Error error;
-  const std::set<std::string> still_open = {"seed-13-case-166191.yaml",
-                                            "seed-13-case-207270.yaml"};
   CheckOptions graph;
   graph.method = CheckMethod::kGraph;
   int settings = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(MTMR_SOURCE_DIR "/data/open-cases")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = entry.path().filename().string();
-    std::optional<Scenario> s = LoadScenario(entry.path().string(), &error);
-    ASSERT_TRUE(s.has_value()) << error;
-    for (size_t removed = 0; removed <= s->tasks.size(); ++removed) {
-      Scenario few = *s;
-      if (removed < s->tasks.size()) few.tasks.erase(few.tasks.begin() + removed);
+  for (const auto& [name, s] : OpenCases()) {
+    for (size_t removed = 0; removed <= s.tasks.size(); ++removed) {
+      Scenario few = s;
+      if (removed < s.tasks.size()) few.tasks.erase(few.tasks.begin() + removed);
       Scenario many = few;
       for (int i = 0; i < 120; ++i) {
         Robot pad;
@@ -236,7 +244,7 @@ TEST(GraphChecker, ManyEntitiesLeaveVerdictAndGraphUnchanged) {
       EXPECT_EQ(a.verdict, b.verdict) << label;
       EXPECT_EQ(a.graph_nodes, b.graph_nodes) << label;
       EXPECT_EQ(a.graph_levels, b.graph_levels) << label;
-      if (!still_open.count(name)) {
+      if (!StillOpen(name)) {
         EXPECT_EQ(b.verdict, Check(many, CheckOptions{}).verdict) << label;
       }
       ++settings;
