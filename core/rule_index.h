@@ -3,7 +3,7 @@
 // join steps; the sequences are merged into one trie so that rules with the
 // same premises (up to variable renaming) share the work of finding them.
 // A 20,000-rule domain joins in about the time of its distinct premise sets,
-// not of its rules (docs/checkers.md, "Rule sets and speed").
+// not of its rules (docs/checkers.md, "Speed of the graph").
 #ifndef MTMR_CORE_RULE_INDEX_H_
 #define MTMR_CORE_RULE_INDEX_H_
 
