@@ -240,21 +240,21 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
     // One plan per premise as the newest (semi-naive); for a large rule,
     // also one plan over every node (RuleIndex::roots[2]), from the premise
     // whose order binds the conclusion with the fewest variables bound.
-    int first_premise = -1;
+    std::vector<int> all_node_order;
     int fewest = std::numeric_limits<int>::max();
     for (int newest = 0; newest < k; ++newest) {
-      const std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
+      std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
       AddPlan(static_cast<int>(r), premises, conclusion, order, variable_count,
               /*all_nodes=*/false, &index->roots[round], index.get(), &children);
+      if (round == 0) continue;
       const int bound = VariablesBoundAtConclusion(premises, conclusion, order, variable_count);
       if (bound < fewest) {
         fewest = bound;
-        first_premise = newest;
+        all_node_order = std::move(order);
       }
     }
     if (round == 1)
-      AddPlan(static_cast<int>(r), premises, conclusion,
-              JoinOrder(premises, conclusion, first_premise, variable_count), variable_count,
+      AddPlan(static_cast<int>(r), premises, conclusion, all_node_order, variable_count,
               /*all_nodes=*/true, &index->roots[2], index.get(), &children);
   }
   // Subtree conclusions, children before parents (children have larger
