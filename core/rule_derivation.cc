@@ -3,6 +3,7 @@
 // list (ReduceRules), and a basis computed while enumerating, which never
 // holds more than the basis (DeriveRuleBasis).
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -135,16 +136,25 @@ class RuleEnumerator {
     }
   }
 
+  // `pick` and `conclusion_ids` number the patterns as all() does.
   using Visit = std::function<void(const std::vector<Pattern>& premises,
-                                   const std::vector<Pattern>& conclusions)>;
+                                   const std::vector<Pattern>& conclusions,
+                                   const std::vector<int>& pick,
+                                   const std::vector<int>& conclusion_ids)>;
 
-  void Run(int premises,
-           const Visit& visit) {
+  // Every instance pattern over the n variables.
+  const std::vector<Pattern>& all() const { return all_; }
+
+  void Run(int premises, const Visit& visit) {
     premises_ = premises;
     visit_ = &visit;
     pick_.clear();
     echelon_.clear();
     occurrences_.assign(n_, 0);
+    orthogonal_.assign(premises + 1, Orthogonal{});
+    Orthogonal& all = orthogonal_[0];
+    all.count = n_;
+    for (int j = 0; j < n_; ++j) all.w[j][j] = 1;
     Extend(0, 0);
   }
 
@@ -154,6 +164,51 @@ class RuleEnumerator {
     IntRow combination;  // over the picked premises
     int pivot;
   };
+
+  // A basis of the integer vectors orthogonal to every picked row: a row is
+  // in the pick's span exactly when it is orthogonal to each of them.
+  struct Orthogonal {
+    int count = 0;
+    std::array<std::array<long, kMaxVariables>, kMaxVariables> w{};
+  };
+
+  long Dot(const IntRow& row, const std::array<long, kMaxVariables>& w) const {
+    long sum = 0;
+    for (int v = 0; v < n_; ++v) sum += row[v] * w[v];
+    return sum;
+  }
+
+  bool InSpan(const Orthogonal& o, const IntRow& row) const {
+    for (int j = 0; j < o.count; ++j)
+      if (Dot(row, o.w[j]) != 0) return false;
+    return true;
+  }
+
+  // The basis orthogonal to the pick and `row`; false when `row` is in the
+  // pick's span.  Fraction-free: w_j := d_p w_j - d_j w_p for the first basis
+  // vector w_p that `row` is not orthogonal to, with d_j = row . w_j.
+  bool Restrict(const Orthogonal& o, const IntRow& row, Orthogonal* out) const {
+    long d[kMaxVariables];
+    int p = -1;
+    for (int j = 0; j < o.count; ++j) {
+      d[j] = Dot(row, o.w[j]);
+      if (p < 0 && d[j] != 0) p = j;
+    }
+    if (p < 0) return false;
+    out->count = 0;
+    for (int j = 0; j < o.count; ++j) {
+      if (j == p) continue;
+      std::array<long, kMaxVariables>& w = out->w[out->count++];
+      long g = 0;
+      for (int v = 0; v < n_; ++v) {
+        w[v] = d[p] * o.w[j][v] - d[j] * o.w[p][v];
+        g = std::gcd(g, w[v]);
+      }
+      if (g > 1)
+        for (int v = 0; v < n_; ++v) w[v] /= g;
+    }
+    return true;
+  }
 
   void Extend(size_t from, int next_new) {
     const int size = static_cast<int>(pick_.size());
@@ -188,9 +243,11 @@ class RuleEnumerator {
       if (!in_order) continue;
       // Independent of the picked rows (a dependent pick has a premise the
       // others determine, so neither it nor any superset is minimal).
+      if (!Restrict(orthogonal_[size], rows_[i], &orthogonal_[size + 1])) continue;
       EchelonRow row{rows_[i], IntRow(premises_, 0), -1};
       row.combination[size] = 1;
-      if (!Reduce(&row.values, &row.combination)) continue;
+      const bool independent = Reduce(&row.values, &row.combination);
+      internal::Expects(independent, "RuleEnumerator: the two span tests disagree");
       for (int c = 0; c < n_; ++c)
         if (row.values[c] != 0) {
           row.pivot = c;
@@ -222,18 +279,22 @@ class RuleEnumerator {
   // premise.  Reducing s * c gives s * c = sum of mu_i * premise_i.
   void Conclude() {
     std::vector<Pattern> conclusions;
+    std::vector<int> conclusion_ids;
     for (size_t c = 0; c < all_.size(); ++c) {
       if (std::find(pick_.begin(), pick_.end(), static_cast<int>(c)) != pick_.end()) continue;
+      if (!InSpan(orthogonal_[premises_], rows_[c])) continue;
       IntRow values = rows_[c];
       IntRow combination(premises_, 0);
       if (Reduce(&values, &combination)) continue;
-      if (std::all_of(combination.begin(), combination.end(), [](long v) { return v != 0; }))
+      if (std::all_of(combination.begin(), combination.end(), [](long v) { return v != 0; })) {
         conclusions.push_back(all_[c]);
+        conclusion_ids.push_back(static_cast<int>(c));
+      }
     }
     if (conclusions.empty()) return;
     std::vector<Pattern> premises;
     for (int i : pick_) premises.push_back(all_[i]);
-    (*visit_)(premises, conclusions);
+    (*visit_)(premises, conclusions, pick_, conclusion_ids);
   }
 
   int n_;
@@ -246,6 +307,149 @@ class RuleEnumerator {
   const Visit* visit_ = nullptr;
   std::vector<int> pick_;
   std::vector<EchelonRow> echelon_;
+  std::vector<Orthogonal> orthogonal_;  // per pick size
+};
+
+// The closure C(S) of a premise set S over the instance patterns of n
+// variables under a growing rule list, for DeriveRuleBasis: the same set
+// InferenceClosure computes (distinct variables bind distinct entities), by
+// forward chaining over every grounding of the rules into the n variables.
+// Each ground rule watches one premise: a false one, or the one made true
+// last when all are true, so that undoing assertions in reverse order never
+// needs the watches moved back.  Consecutive premise sets of the enumeration
+// share a prefix, whose closure is kept: Contains() undoes the assertions
+// past the shared prefix and asserts the rest.
+class PatternClosure {
+ public:
+  PatternClosure(const std::vector<InfoType>& types, int n, const std::vector<Pattern>& all)
+      : n_(n) {
+    for (const InfoType& t : types) max_arity_ = std::max(max_arity_, t.arity());
+    int slots = static_cast<int>(types.size());
+    for (int i = 0; i < max_arity_; ++i) slots *= n;
+    id_of_.assign(slots, -1);
+    for (size_t i = 0; i < all.size(); ++i) id_of_[CodeOf(all[i], nullptr)] = static_cast<int>(i);
+    true_.assign(all.size(), 0);
+    watchers_.resize(all.size());
+  }
+
+  // Grounds the rules of `rules` not yet grounded (rules over more than n
+  // variables have no grounding).  Undoes every assertion first.
+  void Sync(const std::vector<CanonicalRule>& rules) {
+    if (synced_ == rules.size()) return;
+    UndoTo(0);
+    for (; synced_ < rules.size(); ++synced_) Ground(rules[synced_]);
+  }
+
+  // True when the pattern numbered `conclusion` is in the closure of the
+  // patterns numbered `pick` under the synced rules.
+  bool Contains(const std::vector<int>& pick, int conclusion) {
+    size_t shared = 0;
+    while (shared < asserted_.size() && shared < pick.size() && asserted_[shared] == pick[shared])
+      ++shared;
+    UndoTo(shared);
+    for (size_t i = shared; i < pick.size(); ++i) {
+      marks_.push_back(trail_.size());
+      asserted_.push_back(pick[i]);
+      Assert(pick[i]);
+    }
+    return true_[conclusion] != 0;
+  }
+
+ private:
+  // A pattern's slot in id_of_, its variables renamed by `image` if given.
+  int CodeOf(const Pattern& p, const std::vector<int>* image) const {
+    int code = p.type;
+    for (int i = 0; i < max_arity_; ++i) {
+      const int v = i < static_cast<int>(p.vars.size()) ? p.vars[i] : -1;
+      code = code * n_ + (v < 0 ? 0 : image ? (*image)[v] : v);
+    }
+    return code;
+  }
+
+  void Ground(const CanonicalRule& rule) {
+    int variables = 0;
+    for (const Pattern& p : rule.first)
+      for (int v : p.vars) variables = std::max(variables, v + 1);
+    if (variables > n_) return;
+    std::vector<int> image(variables, -1);
+    std::vector<char> used(n_, 0);
+    std::function<void(int)> assign = [&](int v) {
+      if (v == variables) {
+        const int first = static_cast<int>(premises_.size());
+        for (const Pattern& p : rule.first) premises_.push_back(IdOf(p, image));
+        ground_.push_back({first, static_cast<int>(rule.first.size()), IdOf(rule.second, image)});
+        watchers_[premises_[first]].push_back(static_cast<int>(ground_.size()) - 1);
+        return;
+      }
+      for (int e = 0; e < n_; ++e) {
+        if (used[e]) continue;
+        used[e] = 1;
+        image[v] = e;
+        assign(v + 1);
+        used[e] = 0;
+      }
+    };
+    assign(0);
+  }
+
+  int IdOf(const Pattern& p, const std::vector<int>& image) const {
+    const int id = id_of_[CodeOf(p, &image)];
+    internal::Expects(id >= 0, "PatternClosure: a grounding outside the patterns");
+    return id;
+  }
+
+  void Assert(int pattern) {
+    if (true_[pattern]) return;
+    true_[pattern] = 1;
+    trail_.push_back(pattern);
+    for (size_t next = trail_.size() - 1; next < trail_.size(); ++next) {
+      const int q = trail_[next];
+      std::vector<int>& watching = watchers_[q];
+      for (size_t i = 0; i < watching.size();) {
+        const GroundRule& g = ground_[watching[i]];
+        int other = -1;
+        for (int k = 0; k < g.count && other < 0; ++k)
+          if (!true_[premises_[g.first + k]]) other = premises_[g.first + k];
+        if (other >= 0) {
+          watchers_[other].push_back(watching[i]);
+          watching[i] = watching.back();
+          watching.pop_back();
+          continue;
+        }
+        if (!true_[g.conclusion]) {
+          true_[g.conclusion] = 1;
+          trail_.push_back(g.conclusion);
+        }
+        ++i;
+      }
+    }
+  }
+
+  void UndoTo(size_t depth) {
+    if (depth >= asserted_.size()) return;
+    for (size_t i = marks_[depth]; i < trail_.size(); ++i) true_[trail_[i]] = 0;
+    trail_.resize(marks_[depth]);
+    marks_.resize(depth);
+    asserted_.resize(depth);
+  }
+
+  struct GroundRule {
+    int first;  // into premises_
+    int count;
+    int conclusion;
+  };
+
+  int n_;
+  int max_arity_ = 0;
+  std::vector<int> id_of_;  // pattern number by Code()
+  size_t synced_ = 0;
+  std::vector<int> premises_;
+  std::vector<GroundRule> ground_;
+  std::vector<std::vector<int>> watchers_;  // ground rules by watched premise
+  std::vector<char> true_;
+  std::vector<int> trail_;     // true patterns, in the order made true
+  std::vector<size_t> marks_;  // trail_ size before each asserted premise
+  std::vector<int> asserted_;  // the premise prefix whose closure true_ holds
 };
 
 int MaxPremises(const DeriveRulesOptions& options, int n) {
@@ -264,7 +468,8 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
     RuleEnumerator enumerator(types, n);
     for (int k = 1; k <= MaxPremises(options, n); ++k)
       enumerator.Run(k, [&](const std::vector<Pattern>& premises,
-                            const std::vector<Pattern>& conclusions) {
+                            const std::vector<Pattern>& conclusions, const std::vector<int>&,
+                            const std::vector<int>&) {
         for (const Pattern& c : conclusions) found.insert(Canonical(premises, c));
       });
   }
@@ -284,30 +489,29 @@ std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
   internal::Expects(options.max_variables >= 1 && options.max_variables <= kMaxVariables,
                     "DeriveRuleBasis: max_variables out of range");
   RuleBasisStatistics stats;
-  Domain kept;
-  kept.types = types;
   std::vector<CanonicalRule> basis;
   std::vector<RuleEnumerator> enumerators;
-  for (int n = 1; n <= options.max_variables; ++n) enumerators.emplace_back(types, n);
+  std::vector<PatternClosure> closures;
+  for (int n = 1; n <= options.max_variables; ++n) {
+    enumerators.emplace_back(types, n);
+    closures.emplace_back(types, n, enumerators.back().all());
+  }
   // Fewer premises first, as ReduceRules keeps them: a rule is kept only
   // when the rules kept so far do not already derive it.
   for (int k = 1; k <= options.max_premises; ++k) {
     for (int n = 1; n <= options.max_variables; ++n) {
       if (k > MaxPremises(options, n)) continue;
-      RuleEnumerator& enumerator = enumerators[n - 1];
-      enumerator.Run(k, [&](const std::vector<Pattern>& premises,
-                            const std::vector<Pattern>& conclusions) {
+      PatternClosure& closure = closures[n - 1];
+      enumerators[n - 1].Run(k, [&](const std::vector<Pattern>& premises,
+                                    const std::vector<Pattern>& conclusions,
+                                    const std::vector<int>& pick,
+                                    const std::vector<int>& conclusion_ids) {
         ++stats.premise_sets;
         stats.candidates += conclusions.size();
-        std::vector<Instance> instances;
-        for (const Pattern& p : premises) instances.push_back(ToInstance(types, p));
-        std::vector<Instance> closure = InferenceClosure(kept, instances);
-        for (const Pattern& conclusion : conclusions) {
-          if (std::binary_search(closure.begin(), closure.end(), ToInstance(types, conclusion)))
-            continue;
-          basis.push_back(Canonical(premises, conclusion));
-          kept.rules.push_back(ToRule(types, basis.back()));
-          closure = InferenceClosure(kept, instances);
+        for (size_t c = 0; c < conclusions.size(); ++c) {
+          closure.Sync(basis);
+          if (closure.Contains(pick, conclusion_ids[c])) continue;
+          basis.push_back(Canonical(premises, conclusions[c]));
         }
       });
     }
