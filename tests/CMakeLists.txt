@@ -18,9 +18,7 @@ gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
-add_test(NAME derive_builtin_test
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/derive_builtin_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
-set_tests_properties(derive_builtin_test PROPERTIES TIMEOUT 1200 COST 10000)
+set_tests_properties(cli_test PROPERTIES COST 100)
 
 # Each module registers its tests in tests/<module>_tests.cmake.
 file(GLOB MTMR_MODULE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cmake)

@@ -57,7 +57,7 @@ expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/u
 expect_in out "267 rules" "rule count"
 # Each shipped domain file is the derivation's output below its three header
 # lines.  (The first line of each names the path it was given.)  The builtin
-# uav.yaml takes minutes to derive: derive_builtin_test.sh checks it.
+# uav.yaml and uav-v7.yaml take about 10 s each.
 check_derived() {
   local file=$1
   shift
@@ -70,6 +70,8 @@ check_derived() {
     failures=$((failures + 1))
   fi
 }
+check_derived uav.yaml --max-premises 4 --max-variables 6 --reduce
+check_derived uav-v7.yaml --max-premises 4 --max-variables 7 --reduce
 check_derived uav-s8.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
 check_derived uav-p3.yaml --max-premises 3 --max-variables 5 --reduce
 check_derived uav-p2.yaml --reduce

@@ -218,6 +218,32 @@ TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
   EXPECT_EQ(open, 2);
 }
 
+// The basis of every rule of at most 4 premises over at most 7 variables
+// (data/domains/uav-v7.yaml) closes one of the two open cases the builtin
+// basis leaves, seed-13-case-166191, and every case the builtin closes (it
+// derives every rule the builtin basis does), each with a witness that
+// verifies.  seed-13-case-207270 needs a rule of 5 premises over 7 variables;
+// nothing is asserted of the verdict there.
+TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
+  Error error;
+  const std::optional<Domain> v7 =
+      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-v7.yaml", &error);
+  ASSERT_TRUE(v7.has_value()) << error;
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  int closed = 0;
+  for (auto [name, s] : OpenCases()) {
+    if (name == "seed-13-case-207270.yaml") continue;
+    s.domain = *v7;
+    const CheckResult result = Check(s, graph);
+    EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
+    ASSERT_TRUE(result.graph_witness.has_value()) << name;
+    EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
+    closed += result.verdict == Verdict::kIncompatible;
+  }
+  EXPECT_EQ(closed, 31);
+}
+
 // The graph checker's index has dense tables by entity tuple and a set of
 // entities per node only while there are few entities.  With 120 robots more
 // (more than 64 entities: no entity sets; more than 100: the tuples of the
