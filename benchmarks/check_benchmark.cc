@@ -111,23 +111,31 @@ BENCHMARK(BM_ExactCheckRandom)->RangeMultiplier(10)->Range(10, 10000)->Unit(benc
 
 // The former builtin rule set, data/domains/uav-s8.yaml (58 rules of at most
 // 4 premises over 5 variables, 8 together), for comparison.
+Domain ShippedDomain(const std::string& file) {
+  Error error;
+  std::optional<Domain> d =
+      LoadDomain(std::string(MTMR_SOURCE_DIR) + "/data/domains/" + file, &error);
+  if (!d) {
+    std::fprintf(stderr, "%s\n", error.ToString().c_str());
+    std::abort();
+  }
+  return *d;
+}
+
 const Domain& SmallBasis() {
-  static const Domain domain = [] {
-    Error error;
-    std::optional<Domain> d =
-        LoadDomain(std::string(MTMR_SOURCE_DIR) + "/data/domains/uav-s8.yaml", &error);
-    if (!d) {
-      std::fprintf(stderr, "%s\n", error.ToString().c_str());
-      std::abort();
-    }
-    return *d;
-  }();
+  static const Domain domain = ShippedDomain("uav-s8.yaml");
+  return domain;
+}
+
+// The 297 rules of at most 4 premises over at most 7 variables.
+const Domain& SevenVariableBasis() {
+  static const Domain domain = ShippedDomain("uav-v7.yaml");
   return domain;
 }
 
 // The paper's experiment size: 7 robots, 25 tasks offered; the setting a
 // synergy assignment accepts is compatible, so the graph runs to its end.
-// With the builtin rules and with the small basis.
+// With the builtin rules, the small basis and the seven-variable basis.
 void GraphCheckPaperSize(benchmark::State& state, const Domain& domain) {
   SettingGenerator gen(7, 3, domain);
   const Scenario s = gen.Compatible(25);
@@ -146,6 +154,10 @@ void BM_GraphCheckPaperSizeSmallBasis(benchmark::State& state) {
   GraphCheckPaperSize(state, SmallBasis());
 }
 BENCHMARK(BM_GraphCheckPaperSizeSmallBasis)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckPaperSizeSevenVariableBasis(benchmark::State& state) {
+  GraphCheckPaperSize(state, SevenVariableBasis());
+}
+BENCHMARK(BM_GraphCheckPaperSizeSevenVariableBasis)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
 // of about one task per robot), with the builtin rules and with the small
