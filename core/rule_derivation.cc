@@ -92,25 +92,6 @@ Rule ToRule(const std::vector<InfoType>& types, const CanonicalRule& c) {
 
 using IntRow = std::vector<long>;
 
-// x := a * x - b * y, then divided by the gcd of its entries (with `extra`,
-// which carries the same operation on a second vector).
-void Combine(long a, const IntRow& y, const IntRow& y_extra, long b, IntRow* x,
-             IntRow* x_extra) {
-  long g = 0;
-  for (size_t i = 0; i < x->size(); ++i) {
-    (*x)[i] = a * (*x)[i] - b * y[i];
-    g = std::gcd(g, (*x)[i]);
-  }
-  for (size_t i = 0; i < x_extra->size(); ++i) {
-    (*x_extra)[i] = a * (*x_extra)[i] - b * y_extra[i];
-    g = std::gcd(g, (*x_extra)[i]);
-  }
-  if (g > 1) {
-    for (long& v : *x) v /= g;
-    for (long& v : *x_extra) v /= g;
-  }
-}
-
 // Every valid minimal rule over `n` variables with exactly `premises`
 // premises that uses all n variables, once or more per class of renaming
 // (always from a pick that introduces its variables in order, which the
@@ -149,7 +130,6 @@ class RuleEnumerator {
     premises_ = premises;
     visit_ = &visit;
     pick_.clear();
-    echelon_.clear();
     occurrences_.assign(n_, 0);
     orthogonal_.assign(premises + 1, Orthogonal{});
     Orthogonal& all = orthogonal_[0];
@@ -159,12 +139,6 @@ class RuleEnumerator {
   }
 
  private:
-  struct EchelonRow {
-    IntRow values;       // over the variables
-    IntRow combination;  // over the picked premises
-    int pivot;
-  };
-
   // A basis of the integer vectors orthogonal to every picked row: a row is
   // in the pick's span exactly when it is orthogonal to each of them.
   struct Orthogonal {
@@ -244,52 +218,46 @@ class RuleEnumerator {
       // Independent of the picked rows (a dependent pick has a premise the
       // others determine, so neither it nor any superset is minimal).
       if (!Restrict(orthogonal_[size], rows_[i], &orthogonal_[size + 1])) continue;
-      EchelonRow row{rows_[i], IntRow(premises_, 0), -1};
-      row.combination[size] = 1;
-      const bool independent = Reduce(&row.values, &row.combination);
-      internal::Expects(independent, "RuleEnumerator: the two span tests disagree");
-      for (int c = 0; c < n_; ++c)
-        if (row.values[c] != 0) {
-          row.pivot = c;
-          break;
-        }
       pick_.push_back(static_cast<int>(i));
-      echelon_.push_back(std::move(row));
       for (int v : all_[i].vars) ++occurrences_[v];
       Extend(i + 1, next);
       for (int v : all_[i].vars) --occurrences_[v];
-      echelon_.pop_back();
       pick_.pop_back();
     }
   }
 
-  // Eliminates the echelon's pivots from `values` (applying the same steps to
-  // `combination`); false when nothing is left (the row is in the span).
-  bool Reduce(IntRow* values, IntRow* combination) const {
-    for (const EchelonRow& e : echelon_) {
-      const long x = (*values)[e.pivot];
-      if (x == 0) continue;
-      const long p = e.values[e.pivot];
-      Combine(p, e.values, e.combination, x, values, combination);
-    }
-    return std::any_of(values->begin(), values->end(), [](long v) { return v != 0; });
-  }
-
   // Conclusions: rows in the span of the pick whose expression needs every
-  // premise.  Reducing s * c gives s * c = sum of mu_i * premise_i.
+  // premise.  With c = sum of mu_i * premise_i (unique, the premises being
+  // independent) and u_i orthogonal to every premise but the i-th,
+  // c . u_i = mu_i * (premise_i . u_i), so mu_i != 0 exactly when
+  // c . u_i != 0.
   void Conclude() {
+    std::array<std::array<long, kMaxVariables>, kMaxVariables> dual{};
+    Orthogonal others, next;
+    for (int i = 0; i < premises_; ++i) {
+      others = orthogonal_[0];
+      for (int j = 0; j < premises_; ++j) {
+        if (j == i) continue;
+        const bool independent = Restrict(others, rows_[pick_[j]], &next);
+        internal::Expects(independent, "RuleEnumerator: a dependent pick");
+        others = next;
+      }
+      int found = -1;
+      for (int w = 0; w < others.count && found < 0; ++w)
+        if (Dot(rows_[pick_[i]], others.w[w]) != 0) found = w;
+      internal::Expects(found >= 0, "RuleEnumerator: a dependent pick");
+      dual[i] = others.w[found];
+    }
     std::vector<Pattern> conclusions;
     std::vector<int> conclusion_ids;
     for (size_t c = 0; c < all_.size(); ++c) {
       if (std::find(pick_.begin(), pick_.end(), static_cast<int>(c)) != pick_.end()) continue;
       if (!InSpan(orthogonal_[premises_], rows_[c])) continue;
-      IntRow values = rows_[c];
-      IntRow combination(premises_, 0);
-      if (Reduce(&values, &combination)) continue;
-      if (std::all_of(combination.begin(), combination.end(), [](long v) { return v != 0; })) {
-        conclusions.push_back(all_[c]);
-        conclusion_ids.push_back(static_cast<int>(c));
-      }
+      bool needs_all = true;
+      for (int i = 0; i < premises_ && needs_all; ++i) needs_all = Dot(rows_[c], dual[i]) != 0;
+      if (!needs_all) continue;
+      conclusions.push_back(all_[c]);
+      conclusion_ids.push_back(static_cast<int>(c));
     }
     if (conclusions.empty()) return;
     std::vector<Pattern> premises;
@@ -306,7 +274,6 @@ class RuleEnumerator {
   int premises_ = 0;
   const Visit* visit_ = nullptr;
   std::vector<int> pick_;
-  std::vector<EchelonRow> echelon_;
   std::vector<Orthogonal> orthogonal_;  // per pick size
 };
 
