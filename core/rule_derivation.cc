@@ -281,11 +281,12 @@ class RuleEnumerator {
 // variables under a growing rule list, for DeriveRuleBasis: the same set
 // InferenceClosure computes (distinct variables bind distinct entities), by
 // forward chaining over every grounding of the rules into the n variables.
-// Each ground rule watches one premise: a false one, or the one made true
-// last when all are true, so that undoing assertions in reverse order never
-// needs the watches moved back.  Consecutive premise sets of the enumeration
-// share a prefix, whose closure is kept: Contains() undoes the assertions
-// past the shared prefix and asserts the rest.
+// Each ground rule watches one premise: a false one, a true one not yet
+// processed, or, when all are true, the one processed last.  Undoing
+// assertions in reverse order then never needs a watch moved back.
+// Consecutive premise sets of the enumeration share a prefix, whose closure
+// is kept: Contains() undoes the assertions past the shared prefix and
+// asserts the rest.
 class PatternClosure {
  public:
   PatternClosure(const std::vector<InfoType>& types, int n, const std::vector<Pattern>& all)
@@ -315,10 +316,16 @@ class PatternClosure {
       ++shared;
     UndoTo(shared);
     for (size_t i = shared; i < pick.size(); ++i) {
+      // The premises before the last are closed in full (later sets share
+      // them, and a ground rule that fired must not depend on a premise
+      // asserted after it); the last only until `conclusion` is reached,
+      // and a later query for the same set resumes there.
+      Propagate(-1);
       marks_.push_back(trail_.size());
       asserted_.push_back(pick[i]);
       Assert(pick[i]);
     }
+    Propagate(conclusion);
     return true_[conclusion] != 0;
   }
 
@@ -369,9 +376,13 @@ class PatternClosure {
     if (true_[pattern]) return;
     true_[pattern] = 1;
     trail_.push_back(pattern);
-    for (size_t next = trail_.size() - 1; next < trail_.size(); ++next) {
-      const int q = trail_[next];
-      std::vector<int>& watching = watchers_[q];
+  }
+
+  // Fires the ground rules the true patterns not yet processed complete,
+  // until none is left or pattern `target` (if >= 0) is true.
+  void Propagate(int target) {
+    while (processed_ < trail_.size() && !(target >= 0 && true_[target])) {
+      std::vector<int>& watching = watchers_[trail_[processed_++]];
       for (size_t i = 0; i < watching.size();) {
         const GroundRule& g = ground_[watching[i]];
         int other = -1;
@@ -383,10 +394,7 @@ class PatternClosure {
           watching.pop_back();
           continue;
         }
-        if (!true_[g.conclusion]) {
-          true_[g.conclusion] = 1;
-          trail_.push_back(g.conclusion);
-        }
+        Assert(g.conclusion);
         ++i;
       }
     }
@@ -396,6 +404,7 @@ class PatternClosure {
     if (depth >= asserted_.size()) return;
     for (size_t i = marks_[depth]; i < trail_.size(); ++i) true_[trail_[i]] = 0;
     trail_.resize(marks_[depth]);
+    processed_ = std::min(processed_, trail_.size());
     marks_.resize(depth);
     asserted_.resize(depth);
   }
@@ -415,6 +424,7 @@ class PatternClosure {
   std::vector<std::vector<int>> watchers_;  // ground rules by watched premise
   std::vector<char> true_;
   std::vector<int> trail_;     // true patterns, in the order made true
+  size_t processed_ = 0;       // trail_[0 .. processed_) have fired their rules
   std::vector<size_t> marks_;  // trail_ size before each asserted premise
   std::vector<int> asserted_;  // the premise prefix whose closure true_ holds
 };
