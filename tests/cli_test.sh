@@ -57,7 +57,7 @@ expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/u
 expect_in out "267 rules" "rule count"
 # Each shipped domain file is the derivation's output below its three header
 # lines.  (The first line of each names the path it was given.)  The builtin
-# uav.yaml and uav-v7.yaml take about 10 s each.
+# uav.yaml and uav-v7.yaml take 5 to 10 s each.
 check_derived() {
   local file=$1
   shift
