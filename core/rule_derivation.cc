@@ -146,9 +146,22 @@ class RuleEnumerator {
     std::array<std::array<long, kMaxVariables>, kMaxVariables> w{};
   };
 
+  // 64-bit arithmetic that stops the program rather than wrap (types whose
+  // integer rows make the orthogonal vectors too large).
+  static long Multiply(long a, long b) {
+    long out = 0;
+    internal::Expects(!__builtin_mul_overflow(a, b, &out), "RuleEnumerator: 64-bit overflow");
+    return out;
+  }
+  static long Subtract(long a, long b) {
+    long out = 0;
+    internal::Expects(!__builtin_sub_overflow(a, b, &out), "RuleEnumerator: 64-bit overflow");
+    return out;
+  }
+
   long Dot(const IntRow& row, const std::array<long, kMaxVariables>& w) const {
     long sum = 0;
-    for (int v = 0; v < n_; ++v) sum += row[v] * w[v];
+    for (int v = 0; v < n_; ++v) sum = Subtract(sum, Multiply(-row[v], w[v]));
     return sum;
   }
 
@@ -175,7 +188,7 @@ class RuleEnumerator {
       std::array<long, kMaxVariables>& w = out->w[out->count++];
       long g = 0;
       for (int v = 0; v < n_; ++v) {
-        w[v] = d[p] * o.w[j][v] - d[j] * o.w[p][v];
+        w[v] = Subtract(Multiply(d[p], o.w[j][v]), Multiply(d[j], o.w[p][v]));
         g = std::gcd(g, w[v]);
       }
       if (g > 1)
