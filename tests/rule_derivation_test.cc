@@ -76,5 +76,29 @@ TEST(DeriveRuleBasis, IsTheReductionOfTheCompleteListForTwoPremises) {
   EXPECT_EQ(texts(basis), texts(reduced));
 }
 
+// The basis DeriveRuleBasis keeps while it enumerates (its own closure, by
+// ground rules) holds the same rules as ReduceRules over the complete list
+// (the graph checker's closure), for three premises over four variables, and
+// for types other than the uav ones.
+TEST(DeriveRuleBasis, IsTheReductionOfTheCompleteListForThreePremises) {
+  auto texts = [](const std::vector<Rule>& rules) {
+    std::multiset<std::string> out;
+    for (const Rule& r : rules) out.insert(r.ToString());
+    return out;
+  };
+  const DeriveRulesOptions options{3, 4};
+  const auto& uav = BuiltinUavDomain().types;
+  EXPECT_EQ(texts(DeriveRuleBasis(uav, options)),
+            texts(ReduceRules(uav, DeriveRules(uav, options))));
+  std::vector<InfoType> other(2);
+  other[0].name = "A";
+  other[0].coefficients = {Fraction{2, 1}, Fraction{-3, 1}};
+  other[1].name = "B";
+  other[1].coefficients = {Fraction{1, 1}, Fraction{5, 7}, Fraction{-1, 1}};
+  const std::vector<Rule> basis = DeriveRuleBasis(other, options);
+  EXPECT_FALSE(basis.empty());
+  EXPECT_EQ(texts(basis), texts(ReduceRules(other, DeriveRules(other, options))));
+}
+
 }  // namespace
 }  // namespace mtmr
