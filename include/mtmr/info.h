@@ -181,8 +181,11 @@ struct RuleBasisStatistics {
 // enumerating: premise counts in increasing order, and a rule is kept only
 // when the rules kept so far do not derive its conclusion from its premises.
 // It has the property ReduceRules states for DeriveRules' list (every rule
-// within the limits follows from it), holds only the basis in memory, and is
-// sorted by premise count, then by its canonical form.  This is how the
+// within the limits follows from it), holds only the basis (and its
+// groundings into the variables, for the closure test) in memory, and is
+// sorted by premise count, then by its canonical form.  Stops the program if
+// its 64-bit integer arithmetic would overflow (types whose coefficients
+// need very large integer rows; never for the uav types).  This is how the
 // builtin uav rule set is produced (`mtmr rules derive --max-premises 4
 // --max-variables 6 --reduce`, docs/domains.md).
 //   DeriveRulesOptions options;
