@@ -109,8 +109,7 @@ void BM_ExactCheckRandom(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactCheckRandom)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 
-// The former builtin rule set, data/domains/uav-s8.yaml (58 rules of at most
-// 4 premises over 5 variables, 8 together), for comparison.
+// A domain file of data/domains/.
 Domain ShippedDomain(const std::string& file) {
   Error error;
   std::optional<Domain> d =
@@ -122,6 +121,8 @@ Domain ShippedDomain(const std::string& file) {
   return *d;
 }
 
+// The former builtin rule set, data/domains/uav-s8.yaml (58 rules of at most
+// 4 premises over 5 variables, 8 together), for comparison.
 const Domain& SmallBasis() {
   static const Domain domain = ShippedDomain("uav-s8.yaml");
   return domain;

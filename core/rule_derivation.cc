@@ -1,7 +1,7 @@
 // Deriving inference rules from the linear semantics of a domain's types:
 // every valid minimal rule within bounds (DeriveRules), a basis of a rule
-// list (ReduceRules), and a basis computed while enumerating, which never
-// holds more than the basis (DeriveRuleBasis).
+// list (ReduceRules), and a basis computed while enumerating, which holds
+// only the basis and its groundings (DeriveRuleBasis).
 #include <algorithm>
 #include <array>
 #include <functional>
@@ -430,7 +430,7 @@ class PatternClosure {
 
   int n_;
   int max_arity_ = 0;
-  std::vector<int> id_of_;  // pattern number by Code()
+  std::vector<int> id_of_;  // pattern number by CodeOf()
   size_t synced_ = 0;
   std::vector<int> premises_;
   std::vector<GroundRule> ground_;
