@@ -99,7 +99,14 @@ using IntRow = std::vector<long>;
 // conclusion, `visit(premises, conclusions)` gets the patterns.
 class RuleEnumerator {
  public:
-  RuleEnumerator(const std::vector<InfoType>& types, int n) : n_(n) {
+  // one_orientation: pick only the first of the orientations of a pattern
+  // whose rows are proportional (C3(X, Y, Z) and not C3(Y, X, Z), R(X, Y)
+  // and not R(Y, X)).  Such orientations have the same span, so a premise
+  // set and its reoriented copies have the same closure under any rule list
+  // that holds the one-premise rules between them; DeriveRuleBasis derives
+  // those first.
+  RuleEnumerator(const std::vector<InfoType>& types, int n, bool one_orientation = false)
+      : n_(n) {
     for (size_t t = 0; t < types.size(); ++t) {
       std::vector<std::vector<int>> tuples;
       std::vector<int> current;
@@ -115,6 +122,13 @@ class RuleEnumerator {
         row[p.vars[i]] += internal::ToMpq(types[p.type].coefficients[i]);
       rows_.push_back(internal::IntegerRow(row));
     }
+    first_orientation_.assign(all_.size(), 1);
+    if (!one_orientation) return;
+    for (size_t i = 0; i < all_.size(); ++i)
+      for (size_t j = 0; j < i && first_orientation_[i]; ++j)
+        if (all_[j].type == all_[i].type && SameVariables(all_[i], all_[j]) &&
+            Proportional(rows_[i], rows_[j]))
+          first_orientation_[i] = 0;
   }
 
   // `pick` and `conclusion_ids` number the patterns as all() does.
@@ -157,6 +171,21 @@ class RuleEnumerator {
     long out = 0;
     internal::Expects(!__builtin_sub_overflow(a, b, &out), "RuleEnumerator: 64-bit overflow");
     return out;
+  }
+
+  static bool SameVariables(const Pattern& a, const Pattern& b) {
+    std::vector<int> x = a.vars, y = b.vars;
+    std::sort(x.begin(), x.end());
+    std::sort(y.begin(), y.end());
+    return x == y;
+  }
+
+  // Whether a and b (nonzero) are multiples of each other.
+  static bool Proportional(const IntRow& a, const IntRow& b) {
+    for (size_t u = 0; u < a.size(); ++u)
+      for (size_t v = u + 1; v < a.size(); ++v)
+        if (a[u] * b[v] != a[v] * b[u]) return false;
+    return true;
   }
 
   long Dot(const IntRow& row, const std::array<long, kMaxVariables>& w) const {
@@ -215,6 +244,7 @@ class RuleEnumerator {
                            : unseen;
     if (needed > (premises_ - size) * max_arity_) return;
     for (size_t i = from; i < all_.size(); ++i) {
+      if (!first_orientation_[i]) continue;
       // Variables in order of first appearance, each new one the next number.
       int next = next_new;
       bool in_order = true;
@@ -284,6 +314,7 @@ class RuleEnumerator {
   std::vector<int> occurrences_;  // Per variable, in the pick.
   std::vector<Pattern> all_;
   std::vector<IntRow> rows_;
+  std::vector<char> first_orientation_;  // per pattern: may be picked
   int premises_ = 0;
   const Visit* visit_ = nullptr;
   std::vector<int> pick_;
@@ -483,7 +514,7 @@ std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
   std::vector<RuleEnumerator> enumerators;
   std::vector<PatternClosure> closures;
   for (int n = 1; n <= options.max_variables; ++n) {
-    enumerators.emplace_back(types, n);
+    enumerators.emplace_back(types, n, /*one_orientation=*/true);
     closures.emplace_back(types, n, enumerators.back().all());
   }
   // Fewer premises first, as ReduceRules keeps them: a rule is kept only

@@ -38,13 +38,11 @@ TEST(DeriveRules, ThreePremisesReachNoSeventhVariable) {
 TEST(DeriveRuleBasis, EveryRuleWithinTheBoundsFollowsFromTheBasis) {
   const auto& types = BuiltinUavDomain().types;
   const DeriveRulesOptions options{3, 5};
-  RuleBasisStatistics statistics;
-  const std::vector<Rule> basis = DeriveRuleBasis(types, options, &statistics);
+  const std::vector<Rule> basis = DeriveRuleBasis(types, options);
   Domain domain;
   domain.types = types;
   domain.rules = basis;
   const std::vector<Rule> all = DeriveRules(types, options);
-  EXPECT_GE(statistics.candidates, all.size());
   for (const Rule& rule : all) {
     const std::vector<Instance> closure = InferenceClosure(domain, rule.premises);
     EXPECT_TRUE(std::binary_search(closure.begin(), closure.end(), rule.conclusion)) << rule;
@@ -98,6 +96,35 @@ TEST(DeriveRuleBasis, IsTheReductionOfTheCompleteListForThreePremises) {
   const std::vector<Rule> basis = DeriveRuleBasis(other, options);
   EXPECT_FALSE(basis.empty());
   EXPECT_EQ(texts(basis), texts(ReduceRules(other, DeriveRules(other, options))));
+}
+
+// DeriveRuleBasis picks one orientation of each premise whose orientations
+// span the same row (C3(X, Y, Z), not C3(Y, X, Z)).  Every rule of the
+// complete list, which has every orientation, still follows from the basis:
+// for the uav types, and for types whose interchangeable positions are not
+// adjacent (P's first and last) or flip the row's sign (Q's).  (For the uav
+// types, EveryRuleWithinTheBoundsFollowsFromTheBasis checks the same.)
+TEST(DeriveRuleBasis, OneOrientationPerPremiseStillDerivesEveryRule) {
+  std::vector<InfoType> types(3);
+  types[0].name = "P";
+  types[0].coefficients = {Fraction{1, 1}, Fraction{2, 1}, Fraction{1, 1}};
+  types[1].name = "Q";
+  types[1].coefficients = {Fraction{1, 1}, Fraction{-1, 1}};
+  types[2].name = "S";
+  types[2].coefficients = {Fraction{1, 1}, Fraction{1, 1}, Fraction{1, 1}};
+  const DeriveRulesOptions options{3, 5};
+  RuleBasisStatistics statistics;
+  Domain domain;
+  domain.types = types;
+  domain.rules = DeriveRuleBasis(types, options, &statistics);
+  const std::vector<Rule> all = DeriveRules(types, options);
+  ASSERT_FALSE(all.empty());
+  // One orientation of each premise: fewer rules examined than listed.
+  EXPECT_LT(statistics.candidates, all.size());
+  for (const Rule& rule : all) {
+    const std::vector<Instance> closure = InferenceClosure(domain, rule.premises);
+    EXPECT_TRUE(std::binary_search(closure.begin(), closure.end(), rule.conclusion)) << rule;
+  }
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 # every valid, minimal inference with at most 4 premises over at most 5 variables,
 # at most 8 premises and variables together
 # under the linear semantics (docs/domains.md),
-# less each rule that the rules kept before it already derive (a basis: 1419105 rules examined).  58 rules.  Do not edit the rules by hand.
+# less each rule that the rules kept before it already derive (a basis: 105512 rules examined).  58 rules.  Do not edit the rules by hand.
 name: uav
 types:
   - {name: G, coefficients: [1], description: "global position of x"}

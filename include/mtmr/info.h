@@ -168,7 +168,10 @@ std::vector<Rule> DeriveRules(const std::vector<InfoType>& types,
 std::vector<Rule> ReduceRules(const std::vector<InfoType>& types,
                               const std::vector<Rule>& rules);
 
-// What DeriveRuleBasis examined.
+// What DeriveRuleBasis examined.  It picks one orientation of a premise
+// whose orientations have proportional rows (C3(X, Y, Z), not C3(Y, X, Z);
+// R(X, Y), not R(Y, X)): the others have the same closure once the
+// one-premise rules between them are kept, so they are not examined.
 struct RuleBasisStatistics {
   // Premise sets with at least one valid minimal conclusion (a class of
   // renaming can be met more than once).
