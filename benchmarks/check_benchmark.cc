@@ -134,6 +134,12 @@ const Domain& SevenVariableBasis() {
   return domain;
 }
 
+// The 1754 rules of at most 5 premises over at most 7 variables.
+const Domain& FivePremiseBasis() {
+  static const Domain domain = ShippedDomain("uav-p5v7.yaml");
+  return domain;
+}
+
 // The paper's experiment size: 7 robots, 25 tasks offered; the setting a
 // synergy assignment accepts is compatible, so the graph runs to its end.
 // With the builtin rules, the small basis and the seven-variable basis.
@@ -159,6 +165,10 @@ void BM_GraphCheckPaperSizeSevenVariableBasis(benchmark::State& state) {
   GraphCheckPaperSize(state, SevenVariableBasis());
 }
 BENCHMARK(BM_GraphCheckPaperSizeSevenVariableBasis)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckPaperSizeFivePremiseBasis(benchmark::State& state) {
+  GraphCheckPaperSize(state, FivePremiseBasis());
+}
+BENCHMARK(BM_GraphCheckPaperSizeFivePremiseBasis)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
 // of about one task per robot), with the builtin rules and with the small

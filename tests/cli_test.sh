@@ -55,18 +55,11 @@ expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
 
 expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
 expect_in out "267 rules" "rule count"
-# Each shipped domain file is the derivation's output below its three header
-# lines.  (The first line of each names the path it was given.)  The builtin
-# uav.yaml and uav-v7.yaml take 5 to 10 s each.
+# Each shipped domain file is the derivation's output (derived_domain_test.sh).
+# The builtin uav.yaml and uav-v7.yaml take about 1 s each; uav-p5v7.yaml,
+# about 8 minutes, is its own test (tests/CMakeLists.txt).
 check_derived() {
-  local file=$1
-  shift
-  expect_status 0 "rules derive $*" -- "$mtmr" rules derive --domain "$src/data/domains/$file" "$@"
-  tail -n +5 "$src/data/domains/$file" >"$tmp/shipped"
-  tail -n +2 "$tmp/out" >"$tmp/derived"
-  if ! cmp -s "$tmp/derived" "$tmp/shipped"; then
-    echo "FAIL: data/domains/$file is not what 'mtmr rules derive $*' prints"
-    diff "$tmp/derived" "$tmp/shipped" | head
+  if ! sh "$src/tests/derived_domain_test.sh" "$mtmr" "$src" "$@"; then
     failures=$((failures + 1))
   fi
 }

@@ -186,19 +186,20 @@ std::vector<std::pair<std::string, Scenario>> OpenCases() {
   return cases;
 }
 
-// Whether `name` is one of the two open cases the builtin basis does not
+// Whether `name` is one of the three open cases the builtin basis does not
 // close (they span 7 variables).
 bool StillOpen(const std::string& name) {
-  return name == "seed-13-case-166191.yaml" || name == "seed-13-case-207270.yaml";
+  return name == "seed-13-case-166191.yaml" || name == "seed-13-case-207270.yaml" ||
+         name == "seed-71-case-36357.yaml";
 }
 
 // data/open-cases/: dependencies the former builtin 58-rule basis
 // (data/domains/uav-s8.yaml) misses, found in long crossval runs.  The
 // builtin basis of every rule of at most 4 premises over at most 6 variables
-// catches all but two of them, with a witness that verifies, as the exact
-// checker does.  The two it misses span 7 variables; nothing is asserted of
+// catches all but three of them, with a witness that verifies, as the exact
+// checker does.  The three it misses span 7 variables; nothing is asserted of
 // its verdict there (a test that pinned it would pin a wrong answer).
-TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
+TEST(GraphChecker, BuiltinBasisClosesAllButThreeOpenCases) {
   int closed = 0, open = 0;
   for (const auto& [name, s] : OpenCases()) {
     EXPECT_EQ(Check(s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
@@ -214,16 +215,18 @@ TEST(GraphChecker, BuiltinBasisClosesAllButTwoOpenCases) {
     ASSERT_TRUE(result.graph_witness.has_value()) << name;
     EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
   }
-  EXPECT_EQ(closed, 30);
-  EXPECT_EQ(open, 2);
+  EXPECT_EQ(closed, 34);
+  EXPECT_EQ(open, 3);
 }
 
 // The basis of every rule of at most 4 premises over at most 7 variables
-// (data/domains/uav-v7.yaml) closes one of the two open cases the builtin
-// basis leaves, seed-13-case-166191, and every case the builtin closes (it
+// (data/domains/uav-v7.yaml) closes two of the three open cases the builtin
+// basis leaves, seed-13-case-166191 and seed-71-case-36357, and every case
+// the builtin closes (it
 // derives every rule the builtin basis does), each with a witness that
-// verifies.  seed-13-case-207270 needs a rule of 5 premises over 7 variables;
-// nothing is asserted of the verdict there.
+// verifies.  seed-13-case-207270 needs a rule of 5 premises over 7 variables
+// (FivePremiseBasisClosesEveryOpenCase); nothing is asserted of the verdict
+// there.
 TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
   Error error;
   const std::optional<Domain> v7 =
@@ -241,7 +244,34 @@ TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
     EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
     closed += result.verdict == Verdict::kIncompatible;
   }
-  EXPECT_EQ(closed, 31);
+  EXPECT_EQ(closed, 36);
+}
+
+// The basis of every rule of at most 5 premises over at most 7 variables
+// (data/domains/uav-p5v7.yaml) closes every open case, seed-13-case-207270
+// too (by G(X) + C3(Y, Z, W) + M(X, Y, V) + M(X, Z, U) + M(X, W, S) =>
+// C3(V, U, S)), each with a witness that verifies and with the exact
+// checker's verdict.
+TEST(GraphChecker, FivePremiseBasisClosesEveryOpenCase) {
+  Error error;
+  const std::optional<Domain> p5v7 =
+      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p5v7.yaml", &error);
+  ASSERT_TRUE(p5v7.has_value()) << error;
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  CheckOptions exact;
+  exact.method = CheckMethod::kExact;
+  int closed = 0;
+  for (auto [name, s] : OpenCases()) {
+    s.domain = *p5v7;
+    const CheckResult result = Check(s, graph);
+    EXPECT_EQ(result.verdict, Check(s, exact).verdict) << name;
+    EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
+    ASSERT_TRUE(result.graph_witness.has_value()) << name;
+    EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
+    closed += result.verdict == Verdict::kIncompatible;
+  }
+  EXPECT_EQ(closed, 37);
 }
 
 // The graph checker's index has dense tables by entity tuple and a set of

@@ -9,7 +9,7 @@
 #
 # ROWS: an extended regular expression; only the rule sets whose name matches
 # it are measured (e.g. '^4 premises').  Derives each rule set first (the
-# 4-premise bases take 0.4 to 8 s each).
+# 4-premise bases take up to 1 s each, the 5-premise ones 10 s and 8 minutes).
 # Needs build/apps/mtmr (bash tools/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,6 +31,8 @@ sets=(
   "4 premises over 5 or 3 over 6|--max-premises 4 --max-variables 6 --max-size 9 --reduce|"
   "4 premises, 6 variables (builtin)|--max-premises 4 --max-variables 6 --reduce|"
   '4 premises, 7 variables (`uav-v7.yaml`)|--max-premises 4 --max-variables 7 --reduce|'
+  "5 premises, 5 variables|--max-premises 5 --max-variables 5 --reduce|"
+  '5 premises, 7 variables (`uav-p5v7.yaml`)|--max-premises 5 --max-variables 7 --reduce|'
   '3 premises over 5 or 4 over 4 (`uav-s8.yaml`)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|'
   '`uav-s8.yaml`, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules'
 )

@@ -1,0 +1,18 @@
+# mtmr crossval --cases 200000 --seed 71 --robots 7:8 --tasks 8 --no-numeric --domain data/domains/uav-s8.yaml, case 55589: exact/graph = incompatible/compatible
+# Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 5 constraints over 6 robots and a target
+# (the exact witness, `mtmr check`). The builtin rule set (4 premises over 6 variables) closes it. Held out: found after that rule set was chosen.
+robots:
+  - {id: v1}
+  - {id: v2}
+  - {id: v3}
+  - {id: v4}
+  - {id: v5}
+  - {id: v6}
+  - {id: v7}
+targets:
+  - {id: t1}
+tasks:
+  - {id: k1, type: centroid, robots: [v4, v5, v2]}
+  - {id: k2, type: centroid, robots: [v4, v6]}
+  - {id: k3, constraints: ["M(v4, v2, v6)", "C3(v2, v7, t1)", "M(v5, v3, v7)"]}
+  - {id: k4, type: centroid, robots: [v3, v2, v6]}
