@@ -123,12 +123,15 @@ class RuleEnumerator {
       rows_.push_back(internal::IntegerRow(row));
     }
     first_orientation_.assign(all_.size(), 1);
-    if (!one_orientation) return;
-    for (size_t i = 0; i < all_.size(); ++i)
-      for (size_t j = 0; j < i && first_orientation_[i]; ++j)
+    orientation_of_.resize(all_.size());
+    for (size_t i = 0; i < all_.size(); ++i) {
+      orientation_of_[i] = static_cast<int>(i);
+      for (size_t j = 0; j < i && orientation_of_[i] == static_cast<int>(i); ++j)
         if (all_[j].type == all_[i].type && SameVariables(all_[i], all_[j]) &&
             Proportional(rows_[i], rows_[j]))
-          first_orientation_[i] = 0;
+          orientation_of_[i] = static_cast<int>(j);
+      first_orientation_[i] = !one_orientation || orientation_of_[i] == static_cast<int>(i);
+    }
   }
 
   // `pick` and `conclusion_ids` number the patterns as all() does.
@@ -139,6 +142,9 @@ class RuleEnumerator {
 
   // Every instance pattern over the n variables.
   const std::vector<Pattern>& all() const { return all_; }
+  // Per pattern: the first pattern of its type over the same variables
+  // whose row is proportional to it (itself when none comes before it).
+  const std::vector<int>& orientations() const { return orientation_of_; }
 
   void Run(int premises, const Visit& visit) {
     premises_ = premises;
@@ -314,6 +320,7 @@ class RuleEnumerator {
   std::vector<int> occurrences_;  // Per variable, in the pick.
   std::vector<Pattern> all_;
   std::vector<IntRow> rows_;
+  std::vector<int> orientation_of_;      // per pattern: see orientations()
   std::vector<char> first_orientation_;  // per pattern: may be picked
   int premises_ = 0;
   const Visit* visit_ = nullptr;
@@ -333,8 +340,18 @@ class RuleEnumerator {
 // asserts the rest.
 class PatternClosure {
  public:
-  PatternClosure(const std::vector<InfoType>& types, int n, const std::vector<Pattern>& all)
-      : n_(n) {
+  // class_of[i]: the pattern that stands for pattern i.  Patterns that stand
+  // for one pattern are true together, which holds once the rules make
+  // them equivalent (the one-premise rules between orientations,
+  // RuleEnumerator::orientations()); ground rules over them are merged.
+  // Identity (empty) for no merging.
+  PatternClosure(const std::vector<InfoType>& types, int n, const std::vector<Pattern>& all,
+                 std::vector<int> class_of = {})
+      : n_(n), class_of_(std::move(class_of)) {
+    if (class_of_.empty()) {
+      class_of_.resize(all.size());
+      std::iota(class_of_.begin(), class_of_.end(), 0);
+    }
     for (const InfoType& t : types) max_arity_ = std::max(max_arity_, t.arity());
     int slots = static_cast<int>(types.size());
     for (int i = 0; i < max_arity_; ++i) slots *= n;
@@ -356,7 +373,9 @@ class PatternClosure {
   // patterns numbered `pick` under the synced rules.
   bool Contains(const std::vector<int>& pick, int conclusion) {
     size_t shared = 0;
-    while (shared < asserted_.size() && shared < pick.size() && asserted_[shared] == pick[shared])
+    conclusion = class_of_[conclusion];
+    while (shared < asserted_.size() && shared < pick.size() &&
+           asserted_[shared] == class_of_[pick[shared]])
       ++shared;
     UndoTo(shared);
     for (size_t i = shared; i < pick.size(); ++i) {
@@ -366,8 +385,8 @@ class PatternClosure {
       // and a later query for the same set resumes there.
       Propagate(-1);
       marks_.push_back(trail_.size());
-      asserted_.push_back(pick[i]);
-      Assert(pick[i]);
+      asserted_.push_back(class_of_[pick[i]]);
+      Assert(class_of_[pick[i]]);
     }
     Propagate(conclusion);
     return true_[conclusion] != 0;
@@ -391,11 +410,23 @@ class PatternClosure {
     if (variables > n_) return;
     std::vector<int> image(variables, -1);
     std::vector<char> used(n_, 0);
+    // Groundings that merge into one ground rule (a symmetry of the rule up
+    // to orientation) are kept once.
+    std::set<std::vector<int>> seen;
+    std::vector<int> ground;
     std::function<void(int)> assign = [&](int v) {
       if (v == variables) {
+        ground.clear();
+        for (const Pattern& p : rule.first) ground.push_back(IdOf(p, image));
+        std::sort(ground.begin(), ground.end());
+        ground.erase(std::unique(ground.begin(), ground.end()), ground.end());
+        const int conclusion = IdOf(rule.second, image);
+        if (std::binary_search(ground.begin(), ground.end(), conclusion)) return;
+        ground.push_back(conclusion);
+        if (!seen.insert(ground).second) return;
         const int first = static_cast<int>(premises_.size());
-        for (const Pattern& p : rule.first) premises_.push_back(IdOf(p, image));
-        ground_.push_back({first, static_cast<int>(rule.first.size()), IdOf(rule.second, image)});
+        premises_.insert(premises_.end(), ground.begin(), ground.end() - 1);
+        ground_.push_back({first, static_cast<int>(ground.size()) - 1, conclusion});
         watchers_[premises_[first]].push_back(static_cast<int>(ground_.size()) - 1);
         return;
       }
@@ -413,7 +444,7 @@ class PatternClosure {
   int IdOf(const Pattern& p, const std::vector<int>& image) const {
     const int id = id_of_[CodeOf(p, &image)];
     internal::Expects(id >= 0, "PatternClosure: a grounding outside the patterns");
-    return id;
+    return class_of_[id];
   }
 
   void Assert(int pattern) {
@@ -461,6 +492,7 @@ class PatternClosure {
 
   int n_;
   int max_arity_ = 0;
+  std::vector<int> class_of_;  // per pattern number: the one it stands for
   std::vector<int> id_of_;  // pattern number by CodeOf()
   size_t synced_ = 0;
   std::vector<int> premises_;
@@ -520,6 +552,14 @@ std::vector<Rule> DeriveRuleBasis(const std::vector<InfoType>& types,
   // Fewer premises first, as ReduceRules keeps them: a rule is kept only
   // when the rules kept so far do not already derive it.
   for (int k = 1; k <= options.max_premises; ++k) {
+    if (k == 2) {
+      // The one-premise rules are in: every orientation of a pattern now
+      // derives the others, so the closures merge them.
+      closures.clear();
+      for (int n = 1; n <= options.max_variables; ++n)
+        closures.emplace_back(types, n, enumerators[n - 1].all(),
+                              enumerators[n - 1].orientations());
+    }
     for (int n = 1; n <= options.max_variables; ++n) {
       if (k > MaxPremises(options, n)) continue;
       PatternClosure& closure = closures[n - 1];
