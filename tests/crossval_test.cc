@@ -219,59 +219,52 @@ TEST(GraphChecker, BuiltinBasisClosesAllButThreeOpenCases) {
   EXPECT_EQ(open, 3);
 }
 
-// The basis of every rule of at most 4 premises over at most 7 variables
-// (data/domains/uav-v7.yaml) closes two of the three open cases the builtin
-// basis leaves, seed-13-case-166191 and seed-71-case-36357, and every case
-// the builtin closes (it
-// derives every rule the builtin basis does), each with a witness that
-// verifies.  seed-13-case-207270 needs a rule of 5 premises over 7 variables
-// (FivePremiseBasisClosesEveryOpenCase); nothing is asserted of the verdict
-// there.
-TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
+// With the shipped domain file `file`, the open cases the graph checker
+// closes, each with the exact checker's verdict and a witness that
+// verifies; nothing is asserted of the verdict on the cases in `skip`.
+int ClosedWithDomain(const std::string& file, const std::set<std::string>& skip) {
   Error error;
-  const std::optional<Domain> v7 =
-      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-v7.yaml", &error);
-  ASSERT_TRUE(v7.has_value()) << error;
-  CheckOptions graph;
-  graph.method = CheckMethod::kGraph;
-  int closed = 0;
-  for (auto [name, s] : OpenCases()) {
-    if (name == "seed-13-case-207270.yaml") continue;
-    s.domain = *v7;
-    const CheckResult result = Check(s, graph);
-    EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
-    ASSERT_TRUE(result.graph_witness.has_value()) << name;
-    EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
-    closed += result.verdict == Verdict::kIncompatible;
-  }
-  EXPECT_EQ(closed, 36);
-}
-
-// The basis of every rule of at most 5 premises over at most 7 variables
-// (data/domains/uav-p5v7.yaml) closes every open case, seed-13-case-207270
-// too (by G(X) + C3(Y, Z, W) + M(X, Y, V) + M(X, Z, U) + M(X, W, S) =>
-// C3(V, U, S)), each with a witness that verifies and with the exact
-// checker's verdict.
-TEST(GraphChecker, FivePremiseBasisClosesEveryOpenCase) {
-  Error error;
-  const std::optional<Domain> p5v7 =
-      LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p5v7.yaml", &error);
-  ASSERT_TRUE(p5v7.has_value()) << error;
+  const std::optional<Domain> domain =
+      LoadDomain(std::string(MTMR_SOURCE_DIR "/data/domains/") + file, &error);
+  EXPECT_TRUE(domain.has_value()) << error;
+  if (!domain) return 0;
   CheckOptions graph;
   graph.method = CheckMethod::kGraph;
   CheckOptions exact;
   exact.method = CheckMethod::kExact;
   int closed = 0;
   for (auto [name, s] : OpenCases()) {
-    s.domain = *p5v7;
+    if (skip.count(name)) continue;
+    s.domain = *domain;
     const CheckResult result = Check(s, graph);
     EXPECT_EQ(result.verdict, Check(s, exact).verdict) << name;
     EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
-    ASSERT_TRUE(result.graph_witness.has_value()) << name;
+    if (!result.graph_witness) {
+      ADD_FAILURE() << name << ": no graph witness";
+      continue;
+    }
     EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
     closed += result.verdict == Verdict::kIncompatible;
   }
-  EXPECT_EQ(closed, 37);
+  return closed;
+}
+
+// The basis of every rule of at most 4 premises over at most 7 variables
+// (data/domains/uav-v7.yaml) closes two of the three open cases the builtin
+// basis leaves, seed-13-case-166191 and seed-71-case-36357, and every case
+// the builtin closes (it derives every rule the builtin basis does).
+// seed-13-case-207270 needs a rule of 5 premises over 7 variables
+// (FivePremiseBasisClosesEveryOpenCase).
+TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
+  EXPECT_EQ(ClosedWithDomain("uav-v7.yaml", {"seed-13-case-207270.yaml"}), 36);
+}
+
+// The basis of every rule of at most 5 premises over at most 7 variables
+// (data/domains/uav-p5v7.yaml) closes every open case, seed-13-case-207270
+// too (by G(X) + C3(Y, Z, W) + M(X, Y, V) + M(X, Z, U) + M(X, W, S) =>
+// C3(V, U, S)).
+TEST(GraphChecker, FivePremiseBasisClosesEveryOpenCase) {
+  EXPECT_EQ(ClosedWithDomain("uav-p5v7.yaml", {}), 37);
 }
 
 // The graph checker's index has dense tables by entity tuple and a set of
