@@ -20,7 +20,7 @@ add_test(NAME cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES COST 100)
 
-# The five-premise basis takes about 8 minutes to derive (docs/domains.md):
+# The five-premise basis takes about 6 minutes to derive (docs/domains.md):
 # the costliest test, started first.
 add_test(NAME derived_five_premise_basis_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/derived_domain_test.sh $<TARGET_FILE:mtmr>

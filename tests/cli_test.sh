@@ -57,7 +57,7 @@ expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/u
 expect_in out "267 rules" "rule count"
 # Each shipped domain file is the derivation's output (derived_domain_test.sh).
 # The builtin uav.yaml and uav-v7.yaml take about 1 s each; uav-p5v7.yaml,
-# about 8 minutes, is its own test (tests/CMakeLists.txt).
+# about 6 minutes, is its own test (tests/CMakeLists.txt).
 check_derived() {
   if ! sh "$src/tests/derived_domain_test.sh" "$mtmr" "$src" "$@"; then
     failures=$((failures + 1))
