@@ -9,7 +9,7 @@
 #
 # ROWS: an extended regular expression; only the rule sets whose name matches
 # it are measured (e.g. '^4 premises').  Derives each rule set first (the
-# 4-premise bases take up to 1 s each, the 5-premise ones 10 s and 8 minutes).
+# 4-premise bases take up to 1 s each, the 5-premise ones 5 s and 6 minutes).
 # Needs build/apps/mtmr (bash tools/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
