@@ -142,7 +142,8 @@ const Domain& FivePremiseBasis() {
 
 // The paper's experiment size: 7 robots, 25 tasks offered; the setting a
 // synergy assignment accepts is compatible, so the graph runs to its end.
-// With the builtin rules, the small basis and the seven-variable basis.
+// With the builtin rules, the small basis, the seven-variable basis and the
+// five-premise basis.
 void GraphCheckPaperSize(benchmark::State& state, const Domain& domain) {
   SettingGenerator gen(7, 3, domain);
   const Scenario s = gen.Compatible(25);

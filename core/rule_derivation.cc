@@ -106,7 +106,7 @@ class RuleEnumerator {
   // that holds the one-premise rules between them; DeriveRuleBasis derives
   // those first.
   RuleEnumerator(const std::vector<InfoType>& types, int n, bool one_orientation = false)
-      : n_(n) {
+      : n_(n), one_orientation_(one_orientation) {
     for (size_t t = 0; t < types.size(); ++t) {
       std::vector<std::vector<int>> tuples;
       std::vector<int> current;
@@ -122,7 +122,6 @@ class RuleEnumerator {
         row[p.vars[i]] += internal::ToMpq(types[p.type].coefficients[i]);
       rows_.push_back(internal::IntegerRow(row));
     }
-    first_orientation_.assign(all_.size(), 1);
     orientation_of_.resize(all_.size());
     for (size_t i = 0; i < all_.size(); ++i) {
       orientation_of_[i] = static_cast<int>(i);
@@ -130,7 +129,6 @@ class RuleEnumerator {
         if (all_[j].type == all_[i].type && SameVariables(all_[i], all_[j]) &&
             Proportional(rows_[i], rows_[j]))
           orientation_of_[i] = static_cast<int>(j);
-      first_orientation_[i] = !one_orientation || orientation_of_[i] == static_cast<int>(i);
     }
   }
 
@@ -250,7 +248,7 @@ class RuleEnumerator {
                            : unseen;
     if (needed > (premises_ - size) * max_arity_) return;
     for (size_t i = from; i < all_.size(); ++i) {
-      if (!first_orientation_[i]) continue;
+      if (one_orientation_ && orientation_of_[i] != static_cast<int>(i)) continue;
       // Variables in order of first appearance, each new one the next number.
       int next = next_new;
       bool in_order = true;
@@ -320,8 +318,8 @@ class RuleEnumerator {
   std::vector<int> occurrences_;  // Per variable, in the pick.
   std::vector<Pattern> all_;
   std::vector<IntRow> rows_;
-  std::vector<int> orientation_of_;      // per pattern: see orientations()
-  std::vector<char> first_orientation_;  // per pattern: may be picked
+  bool one_orientation_;              // Pick only first orientations.
+  std::vector<int> orientation_of_;  // per pattern: see orientations()
   int premises_ = 0;
   const Visit* visit_ = nullptr;
   std::vector<int> pick_;

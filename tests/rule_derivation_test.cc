@@ -100,10 +100,10 @@ TEST(DeriveRuleBasis, IsTheReductionOfTheCompleteListForThreePremises) {
 
 // DeriveRuleBasis picks one orientation of each premise whose orientations
 // span the same row (C3(X, Y, Z), not C3(Y, X, Z)).  Every rule of the
-// complete list, which has every orientation, still follows from the basis:
-// for the uav types, and for types whose interchangeable positions are not
-// adjacent (P's first and last) or flip the row's sign (Q's).  (For the uav
-// types, EveryRuleWithinTheBoundsFollowsFromTheBasis checks the same.)
+// complete list, which has every orientation, still follows from the basis,
+// for types whose interchangeable positions are not adjacent (P's first and
+// last) or flip the row's sign (Q's).  (For the uav types,
+// EveryRuleWithinTheBoundsFollowsFromTheBasis checks the same.)
 TEST(DeriveRuleBasis, OneOrientationPerPremiseStillDerivesEveryRule) {
   std::vector<InfoType> types(3);
   types[0].name = "P";
