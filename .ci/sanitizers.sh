@@ -41,7 +41,7 @@ else
   # its command-line tests need it and are excluded too.)
   TARGETS=${SANITIZE_TARGETS:-"core_test property_test crossval_test realize_test fuzz_check_replay fuzz_realize_replay fuzz_lmcp_replay"}
   # (consumer_test installs every target, which this share does not build.)
-  EXCLUDE="_NOT_BUILT|cli_test|derived_five_premise_basis_test|bad_numeric_input_test|consumer_test|crossval_agreement"
+  EXCLUDE="_NOT_BUILT|cli_test|derived_builtin_basis_test|bad_numeric_input_test|consumer_test|crossval_agreement"
 fi
 if [ -n "${CTEST_EXCLUDE:-}" ]; then
   EXCLUDE="${EXCLUDE:+$EXCLUDE|}$CTEST_EXCLUDE"

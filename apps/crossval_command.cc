@@ -55,6 +55,7 @@ void AddCrossval(CLI::App& app, int* status) {
     bool no_numeric = false;
     std::string domain;
     std::string inference = "semantic";
+    std::string deep_rules = "single";
     std::string out;
   };
   auto a = std::make_shared<Arguments>();
@@ -79,6 +80,10 @@ void AddCrossval(CLI::App& app, int* status) {
   command->add_option("--inference", a->inference,
                       "graph checker's intersection test: semantic (default) or rules")
       ->check(CLI::IsMember({"semantic", "rules"}));
+  command->add_option("--deep-rules", a->deep_rules,
+                      "graph checker: the nodes the rules of more than 4 premises or 6 "
+                      "variables join: single (default, single-constraint nodes) or all")
+      ->check(CLI::IsMember({"single", "all"}));
   command->add_option("--out", a->out, "write agreement.csv, agreement.md, disagreements/ here");
   command->callback([a, status] {
     validation::CrossvalOptions options;
@@ -99,6 +104,8 @@ void AddCrossval(CLI::App& app, int* status) {
     options.judge.max_graph_nodes = a->max_graph_nodes;
     options.judge.inference = a->inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
                                                       : CheckOptions::InferenceTest::kSemantic;
+    options.judge.deep_rules = a->deep_rules == "all" ? CheckOptions::DeepRules::kAllNodes
+                                                      : CheckOptions::DeepRules::kSingleConstraint;
     if (!a->domain.empty()) {
       Error error;
       std::optional<Domain> domain = validation::LoadGraphDomain(a->domain, &error);
@@ -123,6 +130,8 @@ void AddCrossval(CLI::App& app, int* status) {
                       (a->domain.empty() ? std::string() : " --domain " + a->domain) +
                       (a->inference != "semantic" ? " --inference " + a->inference
                                                   : std::string()) +
+                      (a->deep_rules != "single" ? " --deep-rules " + a->deep_rules
+                                                 : std::string()) +
                       (a->out.empty() ? std::string() : " --out " + a->out);
     std::string error;
     const validation::CrossvalReport report = validation::RunCrossval(

@@ -19,7 +19,7 @@ namespace mtmr {
 namespace {
 
 int RunCheck(const std::string& file, const std::string& method_name,
-             const std::string& inference, bool json) {
+             const std::string& inference, const std::string& deep_rules, bool json) {
   Error error;
   std::optional<Scenario> scenario = LoadScenario(file, &error);
   if (!scenario) {
@@ -30,6 +30,8 @@ int RunCheck(const std::string& file, const std::string& method_name,
   options.method = *ParseCheckMethod(method_name);
   options.graph_inference_test = inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
                                                       : CheckOptions::InferenceTest::kSemantic;
+  options.graph_deep_rules = deep_rules == "all" ? CheckOptions::DeepRules::kAllNodes
+                                                 : CheckOptions::DeepRules::kSingleConstraint;
   const CheckResult result = Check(*scenario, options);
   if (json) {
     std::cout << result.ToJson(*scenario) << "\n";
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
   int status = 0;
 
   CLI::App* check = app.add_subcommand("check", "decide whether a scenario's tasks are compatible");
-  std::string check_file, method = "exact", inference = "semantic";
+  std::string check_file, method = "exact", inference = "semantic", deep_rules = "single";
   bool check_json = false;
   check->add_option("FILE", check_file, "scenario file (YAML)")->required();
   check->add_option("--method", method, "exact (default), graph, or both")
@@ -137,8 +139,14 @@ int main(int argc, char** argv) {
                     "linear semantics (semantic, default) or by its closure under the rules "
                     "(rules, the paper's reading)")
       ->check(CLI::IsMember({"semantic", "rules"}));
+  check->add_option("--deep-rules", deep_rules,
+                    "graph checker: the nodes the rules of more than 4 premises or 6 variables "
+                    "join: those of a single task constraint (single, default) or every node "
+                    "(all, as the paper applies every rule)")
+      ->check(CLI::IsMember({"single", "all"}));
   check->add_flag("--json", check_json, "print a JSON document");
-  check->callback([&] { status = mtmr::RunCheck(check_file, method, inference, check_json); });
+  check->callback(
+      [&] { status = mtmr::RunCheck(check_file, method, inference, deep_rules, check_json); });
 
   CLI::App* rules = app.add_subcommand("rules", "inspect or derive a domain's inference rules");
   rules->require_subcommand(1);

@@ -134,21 +134,26 @@ const Domain& SevenVariableBasis() {
   return domain;
 }
 
-// The 1754 rules of at most 5 premises over at most 7 variables.
-const Domain& FivePremiseBasis() {
-  static const Domain domain = ShippedDomain("uav-p5v7.yaml");
+// The 267 rules of at most 4 premises over at most 6 variables, the builtin
+// rule set until 2026-12-19.
+const Domain& FourPremiseSixVariableBasis() {
+  static const Domain domain = ShippedDomain("uav-p4v6.yaml");
   return domain;
 }
 
 // The paper's experiment size: 7 robots, 25 tasks offered; the setting a
 // synergy assignment accepts is compatible, so the graph runs to its end.
-// With the builtin rules, the small basis, the seven-variable basis and the
-// five-premise basis.
-void GraphCheckPaperSize(benchmark::State& state, const Domain& domain) {
+// With the builtin rules (5 premises over 7 variables, the deep ones over
+// single-constraint nodes, and over every node), the small basis, the
+// seven-variable basis and the 267-rule basis of 4 premises over 6.
+void GraphCheckPaperSize(benchmark::State& state, const Domain& domain,
+                         CheckOptions::DeepRules deep_rules =
+                             CheckOptions::DeepRules::kSingleConstraint) {
   SettingGenerator gen(7, 3, domain);
   const Scenario s = gen.Compatible(25);
   CheckOptions options;
   options.method = CheckMethod::kGraph;
+  options.graph_deep_rules = deep_rules;
   int nodes = 0;
   for (auto _ : state) nodes = Check(s, options).graph_nodes;
   state.counters["tasks"] = static_cast<double>(s.tasks.size());
@@ -166,10 +171,14 @@ void BM_GraphCheckPaperSizeSevenVariableBasis(benchmark::State& state) {
   GraphCheckPaperSize(state, SevenVariableBasis());
 }
 BENCHMARK(BM_GraphCheckPaperSizeSevenVariableBasis)->Unit(benchmark::kMillisecond);
-void BM_GraphCheckPaperSizeFivePremiseBasis(benchmark::State& state) {
-  GraphCheckPaperSize(state, FivePremiseBasis());
+void BM_GraphCheckPaperSizeDeepRulesOverEveryNode(benchmark::State& state) {
+  GraphCheckPaperSize(state, BuiltinUavDomain(), CheckOptions::DeepRules::kAllNodes);
 }
-BENCHMARK(BM_GraphCheckPaperSizeFivePremiseBasis)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphCheckPaperSizeDeepRulesOverEveryNode)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckPaperSizeFourPremiseSixVariableBasis(benchmark::State& state) {
+  GraphCheckPaperSize(state, FourPremiseSixVariableBasis());
+}
+BENCHMARK(BM_GraphCheckPaperSizeFourPremiseSixVariableBasis)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
 // of about one task per robot), with the builtin rules and with the small

@@ -15,7 +15,11 @@ namespace {
 
 constexpr int kMaxArity = 4;
 
-Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root) {
+// validate_rules: check each rule against the linear semantics (every file
+// but the builtin text, which BuiltinDomainIsTheShippedFile ties to the
+// shipped file that LoadDomain checks).
+Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root,
+                  bool validate_rules) {
   reader.ExpectMap(root, "domain file");
   reader.ExpectKeys(root, {"name", "types", "rules", "derive_rules"}, "domain");
   Domain domain;
@@ -66,8 +70,10 @@ Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root) {
       std::string problem;
       std::optional<Rule> rule = Rule::Parse(text, &problem);
       if (!rule) reader.Fail(r, problem);
-      problem = ValidateRule(domain.types, *rule);
-      if (!problem.empty()) reader.Fail(r, problem);
+      if (validate_rules) {
+        problem = ValidateRule(domain.types, *rule);
+        if (!problem.empty()) reader.Fail(r, problem);
+      }
       if (!seen_rules.insert(rule->ToString()).second)
         reader.Fail(r, "rule '" + rule->ToString() + "' is listed twice");
       domain.rules.push_back(*rule);
@@ -96,17 +102,22 @@ Domain ReadDomain(const internal::YamlReader& reader, const YAML::Node& root) {
   return domain;
 }
 
-}  // namespace
-
-std::optional<Domain> ParseDomain(const std::string& yaml_text,
-                                  const std::string& file_name, Error* error) {
+std::optional<Domain> ParseDomainText(const std::string& yaml_text, const std::string& file_name,
+                                      bool validate_rules, Error* error) {
   internal::YamlReader reader(file_name);
   try {
-    return ReadDomain(reader, reader.Parse(yaml_text));
+    return ReadDomain(reader, reader.Parse(yaml_text), validate_rules);
   } catch (const internal::InputError& e) {
     *error = e.error;
     return std::nullopt;
   }
+}
+
+}  // namespace
+
+std::optional<Domain> ParseDomain(const std::string& yaml_text,
+                                  const std::string& file_name, Error* error) {
+  return ParseDomainText(yaml_text, file_name, /*validate_rules=*/true, error);
 }
 
 std::optional<Domain> LoadDomain(const std::string& path, Error* error) {
@@ -121,7 +132,10 @@ std::optional<Domain> LoadDomain(const std::string& path, Error* error) {
 const Domain& BuiltinUavDomain() {
   static const Domain domain = [] {
     Error error;
-    std::optional<Domain> parsed = ParseDomain(kUavDomainYaml, "<builtin uav>", &error);
+    // 1,754 rules: validating each under the linear semantics would take
+    // about 0.1 s at every start.
+    std::optional<Domain> parsed =
+        ParseDomainText(kUavDomainYaml, "<builtin uav>", /*validate_rules=*/false, &error);
     // The builtin text is compiled from data/domains/uav.yaml, which the
     // tests load: failing here is a programming error.
     if (!parsed) std::fprintf(stderr, "%s\n", error.ToString().c_str());

@@ -240,11 +240,15 @@ std::vector<int> Members(const Footprint& f) {
 // graph in that order, first with the small rules (round 0) until these
 // derive nothing more, then with the large rules (round 1): the first time,
 // all nodes at once, each large rule joined over them by one plan; after
-// that, each new node as the newest premise.  Within a round a derivation
-// that uses fewer leaves than another joins first, so little join work is
-// spent on a derivation that a smaller one later makes redundant.  The set of nodes (instance and footprint) is the same as a
-// level-by-level construction reaches, whatever the order of tasks,
-// constraints and rules (docs/checkers.md, "Why the method is complete").
+// that, each new node as the newest premise.  With deep rules over
+// single-constraint nodes (CheckOptions::DeepRules), round 2 joins the nodes
+// whose footprint holds at most one leaf with the deep rules, in the same
+// way, before round 1.  Within a round a derivation that uses fewer leaves
+// than another joins first, so little join work is spent on a derivation
+// that a smaller one later makes redundant.  The set of nodes (instance and
+// footprint) is the same as a level-by-level construction with the same
+// rule scopes reaches, whatever the order of tasks, constraints and rules
+// (docs/checkers.md, "Why the method is complete").
 //
 // In checking mode (the main graph) each derivation is tested, when it is
 // made, against every other derivation of its instance; in closure mode (no
@@ -303,9 +307,10 @@ class Graph {
 
   // Joins the agenda's derivations to the graph until none waits: in round
   // 0 with the small rules, smallest footprint first; when round 0 has
-  // nothing left, round 1 joins the large rules: the first time every
-  // waiting node at once (RuleIndex::roots[2], one plan per rule, no newest
-  // premise), later the smallest waiting node as the newest premise.
+  // nothing left, round 2 joins the deep rules (single-constraint nodes
+  // only) and then round 1 the large rules: the first time every waiting
+  // node at once (RuleIndex::roots[4] and roots[2], one plan per rule, no
+  // newest premise), later the smallest waiting node as the newest premise.
   // Returns false if the duplicate test or a limit stopped it.
   bool Build() {
     for (;;) {
@@ -318,7 +323,19 @@ class Graph {
         // The first time round 0 is done: every waiting node joins round 1
         // at once, and the large rules' all-node plans join them.
         batch_done_ = true;
+        // The single-constraint nodes with the deep rules first, each rule
+        // once over all of them: fewer nodes, and a conflict found there
+        // ends the graph before the large batch.
         std::vector<int> batch;
+        while ((id = Pop(&rounds_[2])) >= 0) {
+          rounds_[2].joined[id] = 1;
+          Index(&rounds_[2], id);
+          batch.push_back(id);
+        }
+        round_ = &rounds_[2];
+        for (int member : batch)
+          if (!dominated_[member] && !WalkFrom(index_.roots[4], member)) return false;
+        batch.clear();
         while ((id = Pop(&rounds_[1])) >= 0) {
           rounds_[1].joined[id] = 1;
           Index(&rounds_[1], id);
@@ -327,6 +344,20 @@ class Graph {
         round_ = &rounds_[1];
         for (int member : batch)
           if (!dominated_[member] && !WalkFrom(index_.roots[2], member)) return false;
+        batch.clear();
+        while ((id = Pop(&rounds_[2])) >= 0) {
+          rounds_[2].joined[id] = 1;
+          Index(&rounds_[2], id);
+          batch.push_back(id);
+        }
+        round_ = &rounds_[2];
+        for (int member : batch)
+          if (!dominated_[member] && !WalkFrom(index_.roots[4], member)) return false;
+        continue;
+      }
+      id = Pop(&rounds_[2]);
+      if (id >= 0) {
+        if (!Join(2, id)) return false;
         continue;
       }
       id = Pop(&rounds_[1]);
@@ -360,7 +391,8 @@ class Graph {
     std::vector<int> ids;
     size_t head = 0;  // ids before it have left the agenda
   };
-  // Round 0 joins nodes with the small rules, round 1 with the large ones
+  // Round 0 joins nodes with the small rules, round 1 with the large ones,
+  // round 2 the single-constraint nodes with the deep rules
   // (RuleIndex::roots).
   struct Round {
     // agenda[k]: derivations with k leaves waiting to join the round, in
@@ -452,11 +484,15 @@ class Graph {
   // which it is the newest premise.  Joining round 0 is joining the graph.
   bool Join(int r, int id) {
     Round& round = rounds_[r];
-    if (r == 0) Push(&rounds_[1], id, Size(FootprintOf(id)));
+    if (r == 0) {
+      const size_t size = Size(FootprintOf(id));
+      Push(&rounds_[1], id, size);
+      if (size <= 1) Push(&rounds_[2], id, size);
+    }
     round.joined[id] = 1;
     Index(&round, id);
     round_ = &round;
-    return WalkFrom(index_.roots[r], id);
+    return WalkFrom(index_.roots[r == 2 ? 3 : r], id);
   }
 
   // Every application of the plans under `roots` whose first premise is
@@ -858,7 +894,7 @@ class Graph {
   int64_t max_matches_;
   int64_t matches_ = 0;
   int entities_ = 0;
-  std::array<Round, 2> rounds_;
+  std::array<Round, 3> rounds_;
   Round* round_ = nullptr;  // The round being joined.
   // Per instance, its derivations not superseded (in the graph or waiting).
   InstanceLists<int> live_;
@@ -893,7 +929,8 @@ class GraphChecker {
  public:
   GraphChecker(const Scenario& scenario, const CheckOptions& options)
       : scenario_(scenario), options_(options), robots_(scenario),
-        index_(IndexOf(scenario.domain)) {
+        index_(IndexOf(scenario.domain, options.graph_deep_rules ==
+                                            CheckOptions::DeepRules::kSingleConstraint)) {
     for (const Robot& r : scenario.robots) Entity(r.id, false);
     for (const Target& t : scenario.targets) Entity(t.id, true);
     g_type_ = scenario.domain.FindType("G");
@@ -948,7 +985,8 @@ class GraphChecker {
 
   // C(S) for instances over the scenario's entities (no environment).
   std::vector<Instance> Closure(const std::vector<Instance>& instances) {
-    Graph graph(*index_, arities_, uncontrolled_, true, static_cast<int>(instances.size()), nullptr,
+    Graph graph(ClosureIndex(), arities_, uncontrolled_, true, static_cast<int>(instances.size()),
+                nullptr,
                 std::numeric_limits<int>::max(), std::numeric_limits<int>::max());
     for (size_t i = 0; i < instances.size(); ++i)
       graph.AddLeaf(ToKey(instances[i]), static_cast<int>(i));
@@ -1008,6 +1046,13 @@ class GraphChecker {
     return Infers(common, key);
   }
 
+  // The index for closures C(S): the closure under the rules applies every
+  // rule to every node, deep ones included (CheckOptions::DeepRules).
+  const RuleIndex& ClosureIndex() {
+    if (!closure_index_) closure_index_ = IndexOf(scenario_.domain, false);
+    return *closure_index_;
+  }
+
   // Whether leaves `common` and the environment infer `key`, by the closure
   // C(S) under the domain's rules (cached per leaf set).
   bool Infers(const Footprint& common, const Key& key) {
@@ -1016,7 +1061,7 @@ class GraphChecker {
       return InfersSemantically(common, key);
     auto cached = closures_.find(common);
     if (cached == closures_.end()) {
-      Graph closure(*index_, arities_, uncontrolled_,
+      Graph closure(ClosureIndex(), arities_, uncontrolled_,
                     options_.graph_environment_nodes, static_cast<int>(leaves_.size()), nullptr,
                     options_.max_graph_nodes, options_.max_graph_levels);
       for (const Key& e : environment_) closure.AddLeaf(e, -1);
@@ -1088,6 +1133,7 @@ class GraphChecker {
   const CheckOptions& options_;
   RobotColumns robots_;
   std::shared_ptr<const RuleIndex> index_;
+  std::shared_ptr<const RuleIndex> closure_index_;  // every rule over every node
   Graph* graph_ = nullptr;  // The main graph, while Run builds it.
   int g_type_ = -1;
   std::vector<int> arities_;  // per type

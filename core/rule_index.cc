@@ -32,7 +32,7 @@ void RuleList::push_back(Rule rule) {
     state_ = std::move(copy);
   }
   std::lock_guard<std::mutex> lock(state_->mutex);
-  state_->index.reset();  // The rules changed: the index is stale.
+  state_->index = {};  // The rules changed: the index is stale.
   state_->rules.push_back(std::move(rule));
 }
 
@@ -218,7 +218,7 @@ void AddPlan(int rule, const std::vector<RawPattern>& premises, const RawPattern
   if (!all_nodes) ++index->plans;
 }
 
-std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
+std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain, bool single_constraint_deep) {
   auto index = std::make_shared<RuleIndex>();
   const int types = static_cast<int>(domain.types.size());
   for (std::vector<int>& roots : index->roots) roots.assign(types, -1);
@@ -236,6 +236,27 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
     const int variable_count = static_cast<int>(variables.size());
     index->max_variables = std::max(index->max_variables, variable_count);
     index->max_premises = std::max(index->max_premises, k);
+    // A deep rule over single-constraint nodes: one plan per newest premise
+    // (roots[3]) and one over all of them at once (roots[4]), as for a
+    // large rule below.
+    if (single_constraint_deep && (k > kShallowPremises || variable_count > kShallowVariables)) {
+      ++index->deep_rules;
+      std::vector<int> all_node_order;
+      int fewest = std::numeric_limits<int>::max();
+      for (int newest = 0; newest < k; ++newest) {
+        std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
+        AddPlan(static_cast<int>(r), premises, conclusion, order, variable_count,
+                /*all_nodes=*/false, &index->roots[3], index.get(), &children);
+        const int bound = VariablesBoundAtConclusion(premises, conclusion, order, variable_count);
+        if (bound < fewest) {
+          fewest = bound;
+          all_node_order = std::move(order);
+        }
+      }
+      AddPlan(static_cast<int>(r), premises, conclusion, all_node_order, variable_count,
+              /*all_nodes=*/true, &index->roots[4], index.get(), &children);
+      continue;
+    }
     const int round = k + variable_count <= kSmallRuleSize ? 0 : 1;
     // One plan per premise as the newest (semi-naive); for a large rule,
     // also one plan over every node (RuleIndex::roots[2]), from the premise
@@ -298,14 +319,16 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain) {
 
 }  // namespace
 
-std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain) {
+std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain, bool single_constraint_deep_rules) {
   RuleListState& state = *domain.rules.state();
   std::lock_guard<std::mutex> lock(state.mutex);
-  if (!state.index || !(state.indexed_types == domain.types)) {
-    state.index = BuildIndex(domain);
+  if (!(state.indexed_types == domain.types)) {
+    state.index = {};
     state.indexed_types = domain.types;
   }
-  return state.index;
+  std::shared_ptr<const RuleIndex>& index = state.index[single_constraint_deep_rules];
+  if (!index) index = BuildIndex(domain, single_constraint_deep_rules);
+  return index;
 }
 
 }  // namespace internal

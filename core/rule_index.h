@@ -82,6 +82,11 @@ constexpr size_t kMaxSubtreeConclusions = 16;
 // decided at about their cost (docs/checkers.md, "Speed of the graph").
 constexpr int kSmallRuleSize = 8;
 
+// Deep rules: more than kShallowPremises premises or more than
+// kShallowVariables variables (CheckOptions::DeepRules).
+constexpr int kShallowPremises = 4;
+constexpr int kShallowVariables = 6;
+
 struct RuleIndex {
   std::vector<TrieNode> nodes;
   // roots[round][type]: the trie node whose path starts with a newest premise
@@ -89,23 +94,30 @@ struct RuleIndex {
   // small rules (round 0) or the large ones (round 1); -1 if none.
   // roots[2][type]: the same for the plans of the large rules that match
   // every premise among all nodes, one plan per rule.
-  std::array<std::vector<int>, 3> roots;
+  // With deep rules over single-constraint nodes (CheckOptions::DeepRules),
+  // the deep rules are in neither round 0 nor round 1 but in roots[3] (by
+  // newest premise) and roots[4] (one plan per rule over all such nodes).
+  std::array<std::vector<int>, 5> roots;
   int max_variables = 0;
   int max_premises = 0;
   int rules = 0;
+  int deep_rules = 0;  // rules in roots[3] and roots[4]
   int plans = 0;  // (rule, newest premise) pairs
 };
 
-// The index of `domain`'s rules, built once per rule list and type list and
-// shared by every scenario that copies the domain.  Thread-safe.
-std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain);
+// The index of `domain`'s rules, built once per rule list, type list and
+// `single_constraint_deep_rules` and shared by every scenario that copies
+// the domain.  single_constraint_deep_rules: the deep rules go to roots[3]
+// and roots[4] (CheckOptions::DeepRules::kSingleConstraint).  Thread-safe.
+std::shared_ptr<const RuleIndex> IndexOf(const Domain& domain, bool single_constraint_deep_rules);
 
 // Shared storage behind RuleList.
 struct RuleListState {
   std::vector<Rule> rules;
   std::mutex mutex;                         // Guards the two fields below.
   std::vector<InfoType> indexed_types;      // The types `index` was built for.
-  std::shared_ptr<const RuleIndex> index;
+  // By single_constraint_deep_rules (IndexOf); null until asked for.
+  std::array<std::shared_ptr<const RuleIndex>, 2> index;
 };
 
 }  // namespace internal

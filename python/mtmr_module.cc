@@ -118,7 +118,8 @@ std::vector<std::string> ConstraintTexts(const Task& task) {
 
 CheckOptions MakeCheckOptions(const std::string& method, int max_graph_levels,
                               int max_graph_nodes, bool graph_environment_nodes,
-                              const std::string& graph_inference_test) {
+                              const std::string& graph_inference_test,
+                              const std::string& graph_deep_rules) {
   CheckOptions options;
   const std::optional<CheckMethod> parsed = ParseCheckMethod(method);
   if (!parsed) ThrowValue("method must be 'exact', 'graph' or 'both', not '" + method + "'");
@@ -134,6 +135,14 @@ CheckOptions MakeCheckOptions(const std::string& method, int max_graph_levels,
     ThrowValue("graph_inference_test must be 'semantic' or 'rule_closure', not '" +
                graph_inference_test + "'");
   }
+  if (graph_deep_rules == "single_constraint") {
+    options.graph_deep_rules = CheckOptions::DeepRules::kSingleConstraint;
+  } else if (graph_deep_rules == "all_nodes") {
+    options.graph_deep_rules = CheckOptions::DeepRules::kAllNodes;
+  } else {
+    ThrowValue("graph_deep_rules must be 'single_constraint' or 'all_nodes', not '" +
+               graph_deep_rules + "'");
+  }
   std::string problem;
   if (!options.IsValid(&problem)) ThrowValue(problem);
   return options;
@@ -142,9 +151,10 @@ CheckOptions MakeCheckOptions(const std::string& method, int max_graph_levels,
 // (the JSON document of `mtmr check --json`, the brief report)
 py::tuple RunCheck(const Scenario& scenario, const std::string& method, int max_graph_levels,
                    int max_graph_nodes, bool graph_environment_nodes,
-                   const std::string& graph_inference_test) {
-  const CheckOptions options = MakeCheckOptions(method, max_graph_levels, max_graph_nodes,
-                                                graph_environment_nodes, graph_inference_test);
+                   const std::string& graph_inference_test, const std::string& graph_deep_rules) {
+  const CheckOptions options =
+      MakeCheckOptions(method, max_graph_levels, max_graph_nodes, graph_environment_nodes,
+                       graph_inference_test, graph_deep_rules);
   std::string json, brief;
   {
     py::gil_scoped_release release;
@@ -679,7 +689,7 @@ PYBIND11_MODULE(_mtmr, m) {
 
   m.def("_check", &RunCheck, py::arg("scenario"), py::arg("method"), py::arg("max_graph_levels"),
         py::arg("max_graph_nodes"), py::arg("graph_environment_nodes"),
-        py::arg("graph_inference_test"));
+        py::arg("graph_inference_test"), py::arg("graph_deep_rules"));
   m.def("_check_option_defaults", [] {
     const CheckOptions o;
     py::dict d;
@@ -689,6 +699,9 @@ PYBIND11_MODULE(_mtmr, m) {
     d["graph_environment_nodes"] = o.graph_environment_nodes;
     d["graph_inference_test"] =
         o.graph_inference_test == CheckOptions::InferenceTest::kSemantic ? "semantic" : "rule_closure";
+    d["graph_deep_rules"] = o.graph_deep_rules == CheckOptions::DeepRules::kSingleConstraint
+                                ? "single_constraint"
+                                : "all_nodes";
     return d;
   });
   m.def("_time_check", &TimeCheck, py::arg("scenario"), py::arg("repetitions"));

@@ -20,12 +20,12 @@ add_test(NAME cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES COST 100)
 
-# The five-premise basis takes about 6 minutes to derive (docs/domains.md):
-# the costliest test, started first.
-add_test(NAME derived_five_premise_basis_test
+# The builtin basis (5 premises over 7 variables) takes about 6 minutes to
+# derive (docs/domains.md): the costliest test, started first.
+add_test(NAME derived_builtin_basis_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/derived_domain_test.sh $<TARGET_FILE:mtmr>
-    ${PROJECT_SOURCE_DIR} uav-p5v7.yaml --max-premises 5 --max-variables 7 --reduce)
-set_tests_properties(derived_five_premise_basis_test PROPERTIES COST 1000 TIMEOUT 1800)
+    ${PROJECT_SOURCE_DIR} uav.yaml --max-premises 5 --max-variables 7 --reduce)
+set_tests_properties(derived_builtin_basis_test PROPERTIES COST 1000 TIMEOUT 1800)
 
 # Each module registers its tests in tests/<module>_tests.cmake.
 file(GLOB MTMR_MODULE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cmake)

@@ -50,20 +50,21 @@ expect_in err "none.yaml: cannot read" "file named"
 : >"$tmp/empty.yaml"
 expect_status 2 "empty file" -- "$mtmr" check "$tmp/empty.yaml"
 expect_status 2 "unknown method" -- "$mtmr" check "$src/data/scenarios/fig1.yaml" --method guess
+expect_status 2 "unknown deep-rule scope" -- "$mtmr" check "$src/data/scenarios/fig1.yaml" --method graph --deep-rules some
 expect_status 2 "no subcommand" -- "$mtmr"
 expect_status 2 "unknown subcommand" -- "$mtmr" frobnicate
 
 expect_status 0 "rules list" -- "$mtmr" rules list --domain "$src/data/domains/uav.yaml"
-expect_in out "267 rules" "rule count"
+expect_in out "1754 rules" "rule count"
 # Each shipped domain file is the derivation's output (derived_domain_test.sh).
-# The builtin uav.yaml and uav-v7.yaml take about 1 s each; uav-p5v7.yaml,
+# uav-p4v6.yaml and uav-v7.yaml take about 1 s each; the builtin uav.yaml,
 # about 6 minutes, is its own test (tests/CMakeLists.txt).
 check_derived() {
   if ! sh "$src/tests/derived_domain_test.sh" "$mtmr" "$src" "$@"; then
     failures=$((failures + 1))
   fi
 }
-check_derived uav.yaml --max-premises 4 --max-variables 6 --reduce
+check_derived uav-p4v6.yaml --max-premises 4 --max-variables 6 --reduce
 check_derived uav-v7.yaml --max-premises 4 --max-variables 7 --reduce
 check_derived uav-s8.yaml --max-premises 4 --max-variables 5 --max-size 8 --reduce
 check_derived uav-p3.yaml --max-premises 3 --max-variables 5 --reduce

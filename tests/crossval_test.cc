@@ -186,58 +186,29 @@ std::vector<std::pair<std::string, Scenario>> OpenCases() {
   return cases;
 }
 
-// Whether `name` is one of the three open cases the builtin basis does not
-// close (they span 7 variables).
-bool StillOpen(const std::string& name) {
-  return name == "seed-13-case-166191.yaml" || name == "seed-13-case-207270.yaml" ||
-         name == "seed-71-case-36357.yaml";
+// The open cases the 267-rule basis of 4 premises over 6 variables
+// (data/domains/uav-p4v6.yaml, the builtin rules until 2026-12-19) does not
+// close: they span 7 variables.
+const std::set<std::string>& OpenForFourPremisesOverSix() {
+  static const std::set<std::string> open{
+      "seed-13-case-166191.yaml", "seed-13-case-207270.yaml", "seed-71-case-36357.yaml"};
+  return open;
 }
 
-// data/open-cases/: dependencies the former builtin 58-rule basis
-// (data/domains/uav-s8.yaml) misses, found in long crossval runs.  The
-// builtin basis of every rule of at most 4 premises over at most 6 variables
-// catches all but three of them, with a witness that verifies, as the exact
-// checker does.  The three it misses span 7 variables; nothing is asserted of
-// its verdict there (a test that pinned it would pin a wrong answer).
-TEST(GraphChecker, BuiltinBasisClosesAllButThreeOpenCases) {
-  int closed = 0, open = 0;
-  for (const auto& [name, s] : OpenCases()) {
-    EXPECT_EQ(Check(s, CheckOptions{}).verdict, Verdict::kIncompatible) << name;
-    if (StillOpen(name)) {
-      ++open;
-      continue;
-    }
-    ++closed;
-    CheckOptions graph;
-    graph.method = CheckMethod::kGraph;
-    const CheckResult result = Check(s, graph);
-    EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
-    ASSERT_TRUE(result.graph_witness.has_value()) << name;
-    EXPECT_TRUE(testing::GraphWitnessHolds(s, *result.graph_witness)) << name;
-  }
-  EXPECT_EQ(closed, 34);
-  EXPECT_EQ(open, 3);
-}
-
-// With the shipped domain file `file`, the open cases the graph checker
-// closes, each with the exact checker's verdict and a witness that
-// verifies; nothing is asserted of the verdict on the cases in `skip`.
-int ClosedWithDomain(const std::string& file, const std::set<std::string>& skip) {
-  Error error;
-  const std::optional<Domain> domain =
-      LoadDomain(std::string(MTMR_SOURCE_DIR "/data/domains/") + file, &error);
-  EXPECT_TRUE(domain.has_value()) << error;
-  if (!domain) return 0;
-  CheckOptions graph;
-  graph.method = CheckMethod::kGraph;
+// With `domain`, the open cases the graph checker (with `graph`'s options)
+// closes, each with the exact checker's verdict and a witness that verifies;
+// nothing is asserted of the verdict on the cases in `skip` (a test that
+// pinned it would pin a wrong answer).
+int ClosedWith(const Domain& domain, const CheckOptions& graph,
+               const std::set<std::string>& skip) {
   CheckOptions exact;
   exact.method = CheckMethod::kExact;
   int closed = 0;
   for (auto [name, s] : OpenCases()) {
     if (skip.count(name)) continue;
-    s.domain = *domain;
+    s.domain = domain;
     const CheckResult result = Check(s, graph);
-    EXPECT_EQ(result.verdict, Check(s, exact).verdict) << name;
+    EXPECT_EQ(Check(s, exact).verdict, Verdict::kIncompatible) << name;
     EXPECT_EQ(result.verdict, Verdict::kIncompatible) << name;
     if (!result.graph_witness) {
       ADD_FAILURE() << name << ": no graph witness";
@@ -249,22 +220,93 @@ int ClosedWithDomain(const std::string& file, const std::set<std::string>& skip)
   return closed;
 }
 
+// The same with the shipped domain file `file` and the default options.
+int ClosedWithDomain(const std::string& file, const std::set<std::string>& skip) {
+  Error error;
+  const std::optional<Domain> domain =
+      LoadDomain(std::string(MTMR_SOURCE_DIR "/data/domains/") + file, &error);
+  EXPECT_TRUE(domain.has_value()) << error;
+  if (!domain) return 0;
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  return ClosedWith(*domain, graph, skip);
+}
+
+// data/open-cases/: dependencies the former builtin 58-rule basis
+// (data/domains/uav-s8.yaml) misses, found in long crossval runs.  The
+// builtin basis of every rule of at most 5 premises over at most 7 variables
+// catches every one of them, with a witness that verifies, as the exact
+// checker does: with its deep rules over single-constraint nodes (the
+// default) and over every node.  seed-13-case-207270 falls to G(X) +
+// C3(Y, Z, W) + M(X, Y, V) + M(X, Z, U) + M(X, W, S) => C3(V, U, S).
+TEST(GraphChecker, BuiltinBasisClosesEveryOpenCase) {
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  EXPECT_EQ(ClosedWith(BuiltinUavDomain(), graph, {}), 37);
+  graph.graph_deep_rules = CheckOptions::DeepRules::kAllNodes;
+  EXPECT_EQ(ClosedWith(BuiltinUavDomain(), graph, {}), 37);
+}
+
+// The basis of every rule of at most 4 premises over at most 6 variables
+// catches all but three of the open cases; the three span 7 variables.
+TEST(GraphChecker, FourPremiseSixVariableBasisClosesAllButThreeOpenCases) {
+  EXPECT_EQ(ClosedWithDomain("uav-p4v6.yaml", OpenForFourPremisesOverSix()), 34);
+}
+
 // The basis of every rule of at most 4 premises over at most 7 variables
-// (data/domains/uav-v7.yaml) closes two of the three open cases the builtin
-// basis leaves, seed-13-case-166191 and seed-71-case-36357, and every case
-// the builtin closes (it derives every rule the builtin basis does).
-// seed-13-case-207270 needs a rule of 5 premises over 7 variables
-// (FivePremiseBasisClosesEveryOpenCase).
+// (data/domains/uav-v7.yaml) closes two of those three, seed-13-case-166191
+// and seed-71-case-36357, and every case the 267-rule basis closes (it
+// derives every rule that basis does).  seed-13-case-207270 needs a rule of
+// 5 premises over 7 variables (BuiltinBasisClosesEveryOpenCase).
 TEST(GraphChecker, SevenVariableBasisClosesAllButOneOpenCase) {
   EXPECT_EQ(ClosedWithDomain("uav-v7.yaml", {"seed-13-case-207270.yaml"}), 36);
 }
 
-// The basis of every rule of at most 5 premises over at most 7 variables
-// (data/domains/uav-p5v7.yaml) closes every open case, seed-13-case-207270
-// too (by G(X) + C3(Y, Z, W) + M(X, Y, V) + M(X, Z, U) + M(X, W, S) =>
-// C3(V, U, S)).
-TEST(GraphChecker, FivePremiseBasisClosesEveryOpenCase) {
-  EXPECT_EQ(ClosedWithDomain("uav-p5v7.yaml", {}), 37);
+// The leaves of a derivation tree that are task constraints.
+int TaskLeaves(const Derivation& d) {
+  if (d.rule < 0) return d.environment ? 0 : 1;
+  int leaves = 0;
+  for (const Derivation& p : d.premises) leaves += TaskLeaves(p);
+  return leaves;
+}
+
+// Whether every application of a deep rule (more than 4 premises or more
+// than 6 variables) in `d` has premises of at most one task constraint each;
+// counts the deep applications into *deep.
+bool DeepRulesOverSingleConstraints(const Domain& domain, const Derivation& d, int* deep) {
+  if (d.rule < 0) return true;
+  const Rule& rule = domain.rules[d.rule];
+  std::set<std::string> variables;
+  for (const Instance& p : rule.premises) variables.insert(p.referents.begin(), p.referents.end());
+  bool ok = true;
+  if (rule.premises.size() > 4 || variables.size() > 6) {
+    ++*deep;
+    for (const Derivation& p : d.premises) ok = ok && TaskLeaves(p) <= 1;
+  }
+  for (const Derivation& p : d.premises) ok = ok && DeepRulesOverSingleConstraints(domain, p, deep);
+  return ok;
+}
+
+// By default the deep rules join only single-constraint nodes: in every
+// open case's witness, each premise of a deep rule's application rests on at
+// most one task constraint; and seed-13-case-207270's witness uses a deep
+// rule.
+TEST(GraphChecker, DeepRulesJoinOnlySingleConstraintNodesByDefault) {
+  CheckOptions graph;
+  graph.method = CheckMethod::kGraph;
+  int deep_total = 0;
+  for (const auto& [name, s] : OpenCases()) {
+    const CheckResult result = Check(s, graph);
+    ASSERT_TRUE(result.graph_witness.has_value()) << name;
+    int deep = 0;
+    EXPECT_TRUE(DeepRulesOverSingleConstraints(s.domain, result.graph_witness->first, &deep))
+        << name << "\n" << *result.graph_witness;
+    EXPECT_TRUE(DeepRulesOverSingleConstraints(s.domain, result.graph_witness->second, &deep))
+        << name << "\n" << *result.graph_witness;
+    if (name == "seed-13-case-207270.yaml") EXPECT_GT(deep, 0) << *result.graph_witness;
+    deep_total += deep;
+  }
+  EXPECT_GT(deep_total, 0);
 }
 
 // The graph checker's index has dense tables by entity tuple and a set of
@@ -272,7 +314,7 @@ TEST(GraphChecker, FivePremiseBasisClosesEveryOpenCase) {
 // (more than 64 entities: no entity sets; more than 100: the tuples of the
 // three-referent types are hashed), every open case and each of them with one
 // task removed gets the same verdict and the same graph as without them, and
-// the exact checker's verdict on the cases the builtin basis closes.
+// the exact checker's verdict.
 TEST(GraphChecker, ManyEntitiesLeaveVerdictAndGraphUnchanged) {
   CheckOptions graph;
   graph.method = CheckMethod::kGraph;
@@ -293,9 +335,7 @@ TEST(GraphChecker, ManyEntitiesLeaveVerdictAndGraphUnchanged) {
       EXPECT_EQ(a.verdict, b.verdict) << label;
       EXPECT_EQ(a.graph_nodes, b.graph_nodes) << label;
       EXPECT_EQ(a.graph_levels, b.graph_levels) << label;
-      if (!StillOpen(name)) {
-        EXPECT_EQ(b.verdict, Check(many, CheckOptions{}).verdict) << label;
-      }
+      EXPECT_EQ(b.verdict, Check(many, CheckOptions{}).verdict) << label;
       ++settings;
     }
   }

@@ -25,8 +25,8 @@ TEST(Domain, ShippedUavFileDeclaresThePapersTypes) {
 TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
   // Reproducibility: `mtmr rules derive --reduce` regenerates the rule list
   // of data/domains/uav-p2.yaml.  (tests/cli_test.sh checks the same for
-  // data/domains/uav.yaml, `--max-premises 4 --max-variables 5 --max-size 8
-  // --reduce`, and uav-p3.yaml.)
+  // the other shipped files but the builtin data/domains/uav.yaml, which is
+  // derived_builtin_basis_test.)
   Error error;
   std::optional<Domain> two = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p2.yaml", &error);
   ASSERT_TRUE(two) << error;
@@ -36,22 +36,33 @@ TEST(Domain, ShippedTwoPremiseRulesAreExactlyTheDerivedBasis) {
   EXPECT_EQ(two->rules.size(), 30u);
 }
 
-TEST(Domain, BuiltinRuleBasisHasRulesOfUpToFourPremisesOverSixVariables) {
+// The builtin basis: every valid minimal rule of at most 5 premises over at
+// most 7 variables, reduced.  Its 267 shallow rules (at most 4 premises over
+// at most 6 variables) are the whole 267-rule basis of that bound
+// (data/domains/uav-p4v6.yaml), and 1,487 are deep (CheckOptions::DeepRules).
+TEST(Domain, BuiltinRuleBasisHasRulesOfUpToFivePremisesOverSevenVariables) {
   const Domain& uav = BuiltinUavDomain();
-  EXPECT_EQ(uav.rules.size(), 267u);
-  std::vector<size_t> by_premises(5, 0);
-  size_t six_variables = 0;
+  EXPECT_EQ(uav.rules.size(), 1754u);
+  std::vector<size_t> by_premises(6, 0);
+  std::vector<size_t> by_variables(8, 0);
+  std::vector<Rule> shallow;
   for (const Rule& r : uav.rules) {
-    ASSERT_LE(r.premises.size(), 4u) << r;
+    ASSERT_LE(r.premises.size(), 5u) << r;
     ++by_premises[r.premises.size()];
     std::set<std::string> variables;
     for (const Instance& p : r.premises) variables.insert(p.referents.begin(), p.referents.end());
-    EXPECT_LE(variables.size(), 6u) << r;
-    six_variables += variables.size() == 6;
+    ASSERT_LE(variables.size(), 7u) << r;
+    ++by_variables[variables.size()];
+    if (r.premises.size() <= 4 && variables.size() <= 6) shallow.push_back(r);
   }
-  EXPECT_EQ(by_premises, (std::vector<size_t>{0, 5, 25, 21, 216}));
-  EXPECT_EQ(six_variables, 126u);
+  EXPECT_EQ(by_premises, (std::vector<size_t>{0, 5, 25, 21, 246, 1457}));
+  EXPECT_EQ(by_variables, (std::vector<size_t>{0, 0, 7, 17, 21, 179, 675, 855}));
+  Error error;
+  std::optional<Domain> p4v6 = LoadDomain(MTMR_SOURCE_DIR "/data/domains/uav-p4v6.yaml", &error);
+  ASSERT_TRUE(p4v6) << error;
+  EXPECT_EQ(shallow, p4v6->rules.rules());
   // A basis: no rule follows from the ones before it.
+  EXPECT_EQ(ReduceRules(p4v6->types, p4v6->rules.rules()), p4v6->rules.rules());
   EXPECT_EQ(ReduceRules(uav.types, uav.rules.rules()), uav.rules.rules());
 }
 

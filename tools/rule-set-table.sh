@@ -29,10 +29,11 @@ sets=(
   "4 premises, 4 variables|--max-premises 4 --max-variables 4 --reduce|"
   "4 premises, 5 variables|--max-premises 4 --max-variables 5 --reduce|"
   "4 premises over 5 or 3 over 6|--max-premises 4 --max-variables 6 --max-size 9 --reduce|"
-  "4 premises, 6 variables (builtin)|--max-premises 4 --max-variables 6 --reduce|"
+  '4 premises, 6 variables (`uav-p4v6.yaml`)|--max-premises 4 --max-variables 6 --reduce|'
   '4 premises, 7 variables (`uav-v7.yaml`)|--max-premises 4 --max-variables 7 --reduce|'
   "5 premises, 5 variables|--max-premises 5 --max-variables 5 --reduce|"
-  '5 premises, 7 variables (`uav-p5v7.yaml`)|--max-premises 5 --max-variables 7 --reduce|'
+  '5 premises, 7 variables (builtin)|--max-premises 5 --max-variables 7 --reduce|'
+  '5 premises, 7 variables (builtin), deep rules over every node|--max-premises 5 --max-variables 7 --reduce|--deep-rules all'
   '3 premises over 5 or 4 over 4 (`uav-s8.yaml`)|--max-premises 4 --max-variables 5 --max-size 8 --reduce|'
   '`uav-s8.yaml`, rule-closure test|--max-premises 4 --max-variables 5 --max-size 8 --reduce|--inference rules'
 )

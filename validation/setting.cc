@@ -334,6 +334,7 @@ Judgement JudgeSetting(const Scenario& scenario, const Scenario& numeric,
   graph.max_graph_nodes = options.max_graph_nodes;
   graph.max_graph_levels = options.max_graph_levels;
   graph.graph_inference_test = options.inference;
+  graph.graph_deep_rules = options.deep_rules;
   CheckResult g;
   if (options.graph_domain) {
     Scenario with_rules = scenario;

@@ -136,6 +136,8 @@ struct JudgeOptions {
   bool run_numeric = true;
   // The graph checker's test of a footprint intersection.  Default kSemantic.
   CheckOptions::InferenceTest inference = CheckOptions::InferenceTest::kSemantic;
+  // The nodes the graph checker's deep rules join.  Default kSingleConstraint.
+  CheckOptions::DeepRules deep_rules = CheckOptions::DeepRules::kSingleConstraint;
   // The graph checker's rules: the scenario's domain (the builtin uav domain)
   // when unset, else this domain (same types).  A copy shares its rules.
   std::optional<Domain> graph_domain;

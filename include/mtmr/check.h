@@ -71,6 +71,29 @@ struct CheckOptions {
   // rule-closure test reports false incompatibilities (docs/checkers.md).
   InferenceTest graph_inference_test = InferenceTest::kSemantic;
 
+  // Which nodes the graph checker joins with the domain's deep rules: those
+  // of more than 4 premises or more than 6 variables (the bound of the
+  // 267-rule basis, data/domains/uav-p4v6.yaml).  Shallow rules join every
+  // node, as in the paper.
+  enum class DeepRules {
+    // Only nodes whose footprint holds at most one task constraint (a task
+    // constraint, an environment fact, and what follows from one constraint
+    // and the environment, such as its other orientations).  A minimal
+    // dependency of k constraints is caught at level 1 by the rule "k - 1
+    // of them => the other" over these nodes (docs/checkers.md, "Why the
+    // method is complete"), so deep rules are needed there, not at every
+    // level.  Sound, and the same verdict whatever the order of tasks,
+    // constraints and rules.
+    kSingleConstraint,
+    // Every node: the paper's construction with every rule at every level.
+    // Slower (about 10 times at the paper's experiment size with the
+    // builtin rules), and it caught no dependency the default missed in
+    // any setting we know (docs/checkers.md).
+    kAllNodes,
+  };
+  // Default kSingleConstraint.
+  DeepRules graph_deep_rules = DeepRules::kSingleConstraint;
+
   bool IsValid(std::string* error) const;
 };
 

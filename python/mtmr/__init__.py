@@ -187,16 +187,20 @@ def check(scenario: Scenario, method: str = _CHECK_DEFAULTS["method"], *,
           max_graph_levels: int = _CHECK_DEFAULTS["max_graph_levels"],
           max_graph_nodes: int = _CHECK_DEFAULTS["max_graph_nodes"],
           graph_environment_nodes: bool = _CHECK_DEFAULTS["graph_environment_nodes"],
-          graph_inference_test: str = _CHECK_DEFAULTS["graph_inference_test"]) -> CheckResult:
+          graph_inference_test: str = _CHECK_DEFAULTS["graph_inference_test"],
+          graph_deep_rules: str = _CHECK_DEFAULTS["graph_deep_rules"]) -> CheckResult:
     """Symbolic compatibility of the scenario's tasks (mtmr::Check).
 
     method: "exact" (default: exact rank, polynomial), "graph" (the paper's
     multi-level graph) or "both" (any disagreement is in .disagreement).  The
     keyword options are mtmr::CheckOptions' fields with its defaults;
-    graph_inference_test is "semantic" or "rule_closure".  Releases the GIL.
+    graph_inference_test is "semantic" or "rule_closure"; graph_deep_rules,
+    the nodes the rules of more than 4 premises or 6 variables join, is
+    "single_constraint" or "all_nodes".  Releases the GIL.
     """
     document, report = _mtmr._check(scenario, method, max_graph_levels, max_graph_nodes,
-                                     graph_environment_nodes, graph_inference_test)
+                                     graph_environment_nodes, graph_inference_test,
+                                     graph_deep_rules)
     return CheckResult(_json.loads(document), report)
 
 

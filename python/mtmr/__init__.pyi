@@ -80,7 +80,8 @@ class CheckResult:
 
 def check(scenario: Scenario, method: str = "exact", *, max_graph_levels: int = 64,
           max_graph_nodes: int = 2000000, graph_environment_nodes: bool = True,
-          graph_inference_test: str = "semantic") -> CheckResult: ...
+          graph_inference_test: str = "semantic",
+          graph_deep_rules: str = "single_constraint") -> CheckResult: ...
 
 class IncrementalChecker:
     def __init__(self, scenario: Scenario) -> None: ...

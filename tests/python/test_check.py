@@ -8,7 +8,7 @@ import hypothesis.strategies as st
 import pytest
 
 import mtmr
-from conftest import PLAIN_SCENARIOS, case_dict, cli_json, run_cli, symbolic_cases
+from conftest import PLAIN_SCENARIOS, SOURCE_DIR, case_dict, cli_json, run_cli, symbolic_cases
 
 CASES = symbolic_cases()
 
@@ -72,6 +72,8 @@ def test_check_options_are_validated():
         mtmr.check(s, method="graph", max_graph_nodes=0)
     with pytest.raises(ValueError):
         mtmr.check(s, graph_inference_test="closure")
+    with pytest.raises(ValueError):
+        mtmr.check(s, graph_deep_rules="all")
     limited = mtmr.check(s, method="graph", max_graph_nodes=1)
     assert limited.verdict == "limit reached" and not limited.compatible
     assert mtmr.check(s, method="graph", graph_inference_test="rule_closure").verdict in (
@@ -148,3 +150,17 @@ def test_check_releases_the_gil():
     # if the call held the GIL throughout.
     inside = [t for t in ticks if start + 0.001 < t < end - 0.001]
     assert len(inside) > 100, (len(inside), end - start)
+
+
+OPEN_CASES = sorted((SOURCE_DIR / "data" / "open-cases").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("deep", [("single_constraint", "single"), ("all_nodes", "all")],
+                         ids=lambda d: d[0])
+@pytest.mark.parametrize("path", OPEN_CASES[::6], ids=lambda p: p.name)
+def test_deep_rule_scopes_give_the_cli_document_on_open_cases(path, deep):
+    python_name, cli_name = deep
+    got = mtmr.check(mtmr.load_scenario(path), method="graph", graph_deep_rules=python_name)
+    assert got.to_dict() == cli_json("check", path, "--method", "graph", "--deep-rules",
+                                     cli_name, "--json")
+    assert got.verdict == "incompatible"
