@@ -538,6 +538,12 @@ validation::CrossvalOptions MakeCrossvalOptions(const py::dict& d) {
     ThrowValue("inference must be 'semantic' or 'rules'");
   o.judge.inference = inference == "rules" ? CheckOptions::InferenceTest::kRuleClosure
                                            : CheckOptions::InferenceTest::kSemantic;
+  const std::string deep_rules =
+      d.contains("deep_rules") ? d["deep_rules"].cast<std::string>() : std::string("single");
+  if (deep_rules != "single" && deep_rules != "all")
+    ThrowValue("deep_rules must be 'single' or 'all'");
+  o.judge.deep_rules = deep_rules == "all" ? CheckOptions::DeepRules::kAllNodes
+                                           : CheckOptions::DeepRules::kSingleConstraint;
   const std::string domain_yaml =
       d.contains("domain_yaml") ? d["domain_yaml"].cast<std::string>() : std::string();
   if (!domain_yaml.empty()) {

@@ -32,10 +32,12 @@ __all__ = ["crossval_options", "run_cases", "run", "main"]
 
 def crossval_options(cases, seed=1, min_robots=1, max_robots=6, max_targets=3, max_tasks=6,
                      numeric_every=1, run_numeric=True, max_graph_nodes=200000, command="",
-                     inference="semantic", domain_yaml="", domain_name=""):
+                     inference="semantic", domain_yaml="", domain_name="", deep_rules="single"):
     """The options of a run as a plain dict (what travels to the workers).
 
     inference: the graph checker's intersection test, "semantic" or "rules".
+    deep_rules: the nodes the graph checker's rules of more than 4 premises or
+    6 variables join, "single" (single-constraint nodes) or "all".
     domain_yaml: the text of a domain file whose rules the graph checker uses
     ("" for the builtin uav domain); the text travels, so workers on other
     machines need no copy of the file.  domain_name names it in errors.
@@ -45,7 +47,7 @@ def crossval_options(cases, seed=1, min_robots=1, max_robots=6, max_targets=3, m
             "max_tasks": int(max_tasks), "numeric_every": int(numeric_every),
             "run_numeric": bool(run_numeric), "max_graph_nodes": int(max_graph_nodes),
             "command": command, "inference": str(inference), "domain_yaml": str(domain_yaml),
-            "domain_name": str(domain_name)}
+            "domain_name": str(domain_name), "deep_rules": str(deep_rules)}
 
 
 def run_cases(options, begin, end):
@@ -120,6 +122,9 @@ def _parser():
                         "(default: the builtin uav domain)")
     p.add_argument("--inference", default="semantic", choices=["semantic", "rules"],
                    help="graph checker's intersection test (default semantic)")
+    p.add_argument("--deep-rules", default="single", choices=["single", "all"],
+                   help="nodes the graph checker's rules of more than 4 premises or 6 variables "
+                        "join: single-constraint nodes (single, default) or all")
     p.add_argument("--out", default="", help="write agreement.csv, agreement.md, disagreements/ here")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running dask scheduler, tcp://HOST:PORT")
@@ -144,6 +149,8 @@ def _command(args):
         c += f" --domain {args.domain}"
     if args.inference != "semantic":
         c += f" --inference {args.inference}"
+    if args.deep_rules != "single":
+        c += f" --deep-rules {args.deep_rules}"
     if args.out:
         c += f" --out {args.out}"
     return c
@@ -173,7 +180,7 @@ def main(argv=None):
     options = crossval_options(args.cases, args.seed, min_robots, max_robots, args.targets,
                                args.tasks, args.numeric_every, not args.no_numeric,
                                args.graph_max_nodes, _command(args), args.inference,
-                               domain_yaml, args.domain)
+                               domain_yaml, args.domain, args.deep_rules)
     try:
         _mtmr._crossval_check_options(options)
     except ValueError as e:

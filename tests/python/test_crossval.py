@@ -19,8 +19,9 @@ TWO_PREMISE = os.path.join(os.path.dirname(__file__), "..", "..", "data", "domai
 
 @pytest.mark.parametrize("extra", [[], ["--graph-max-nodes", "40", "--numeric-every", "3"],
                                    ["--no-numeric", "--inference", "rules",
-                                    "--domain", TWO_PREMISE]],
-                         ids=["defaults", "limits", "two-premise-rules"])
+                                    "--domain", TWO_PREMISE],
+                                   ["--no-numeric", "--deep-rules", "all"]],
+                         ids=["defaults", "limits", "two-premise-rules", "deep-rules-over-every-node"])
 def test_two_dask_workers_write_the_cli_agreement_csv(tmp_path, extra):
     args = ["--cases", 300, "--seed", 11, "--robots", "1:5", *extra]
     cli_status, _, cli_err = run_cli("crossval", *args, "--out", tmp_path / "cli")
