@@ -236,47 +236,38 @@ std::shared_ptr<const RuleIndex> BuildIndex(const Domain& domain, bool single_co
     const int variable_count = static_cast<int>(variables.size());
     index->max_variables = std::max(index->max_variables, variable_count);
     index->max_premises = std::max(index->max_premises, k);
-    // A deep rule over single-constraint nodes: one plan per newest premise
-    // (roots[3]) and one over all of them at once (roots[4]), as for a
-    // large rule below.
+    // The roots of the rule's plans by newest premise (semi-naive), and of
+    // its plan over every node at once (nullptr: none): a small rule is in
+    // round 0 only; a large one in round 1, with a plan over every node
+    // (RuleIndex::roots[2]) from the premise whose order binds the
+    // conclusion with the fewest variables bound; a deep rule over
+    // single-constraint nodes the same way in roots[3] and roots[4].
+    std::vector<int>* by_newest = &index->roots[0];
+    std::vector<int>* over_all = nullptr;
     if (single_constraint_deep && (k > kShallowPremises || variable_count > kShallowVariables)) {
       ++index->deep_rules;
-      std::vector<int> all_node_order;
-      int fewest = std::numeric_limits<int>::max();
-      for (int newest = 0; newest < k; ++newest) {
-        std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
-        AddPlan(static_cast<int>(r), premises, conclusion, order, variable_count,
-                /*all_nodes=*/false, &index->roots[3], index.get(), &children);
-        const int bound = VariablesBoundAtConclusion(premises, conclusion, order, variable_count);
-        if (bound < fewest) {
-          fewest = bound;
-          all_node_order = std::move(order);
-        }
-      }
-      AddPlan(static_cast<int>(r), premises, conclusion, all_node_order, variable_count,
-              /*all_nodes=*/true, &index->roots[4], index.get(), &children);
-      continue;
+      by_newest = &index->roots[3];
+      over_all = &index->roots[4];
+    } else if (k + variable_count > kSmallRuleSize) {
+      by_newest = &index->roots[1];
+      over_all = &index->roots[2];
     }
-    const int round = k + variable_count <= kSmallRuleSize ? 0 : 1;
-    // One plan per premise as the newest (semi-naive); for a large rule,
-    // also one plan over every node (RuleIndex::roots[2]), from the premise
-    // whose order binds the conclusion with the fewest variables bound.
     std::vector<int> all_node_order;
     int fewest = std::numeric_limits<int>::max();
     for (int newest = 0; newest < k; ++newest) {
       std::vector<int> order = JoinOrder(premises, conclusion, newest, variable_count);
       AddPlan(static_cast<int>(r), premises, conclusion, order, variable_count,
-              /*all_nodes=*/false, &index->roots[round], index.get(), &children);
-      if (round == 0) continue;
+              /*all_nodes=*/false, by_newest, index.get(), &children);
+      if (!over_all) continue;
       const int bound = VariablesBoundAtConclusion(premises, conclusion, order, variable_count);
       if (bound < fewest) {
         fewest = bound;
         all_node_order = std::move(order);
       }
     }
-    if (round == 1)
+    if (over_all)
       AddPlan(static_cast<int>(r), premises, conclusion, all_node_order, variable_count,
-              /*all_nodes=*/true, &index->roots[2], index.get(), &children);
+              /*all_nodes=*/true, over_all, index.get(), &children);
   }
   // Subtree conclusions, children before parents (children have larger
   // numbers than their parents).

@@ -1,6 +1,6 @@
 # mtmr crossval --seed 11, case 691145: exact/graph/numeric = incompatible/compatible/-
 # Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 5 constraints
-# (the exact witness, `mtmr check`). The builtin rule set (4 premises over 6 variables) closes it.
+# (the exact witness, `mtmr check`). The 267-rule basis (4 premises over 6 variables, builtin until 2026-12-18) and the builtin rules close it.
 robots:
   - {id: v1}
   - {id: v2}

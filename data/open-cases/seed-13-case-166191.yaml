@@ -1,7 +1,7 @@
 # mtmr crossval --seed 13, case 166191: exact/graph/numeric = incompatible/compatible/-
 # Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 5 constraints
-# (the exact witness, `mtmr check`). Open: the builtin rule set does not close it either; it spans 7 variables (6 robots and a target).
-# data/domains/uav-v7.yaml (4 premises over 7 variables) closes it. No test asserts the wrong verdict.
+# (the exact witness, `mtmr check`). The 267-rule basis (data/domains/uav-p4v6.yaml) does not close it; it spans 7 variables (6 robots and a target).
+# data/domains/uav-v7.yaml (4 premises over 7 variables) and the builtin rules (5 over 7, since 2026-12-19) close it.
 robots:
   - {id: v1}
   - {id: v2}

@@ -1,7 +1,7 @@
 # mtmr crossval --seed 13, case 207270: exact/graph/numeric = incompatible/compatible/-
 # Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 6 constraints
-# (the exact witness, `mtmr check`). Open: the builtin rule set does not close it either; it spans 7 variables (7 robots). No test asserts the wrong verdict.
-# data/domains/uav-p5v7.yaml (5 premises over 7 variables) closes it (GraphChecker.FivePremiseBasisClosesEveryOpenCase).
+# (the exact witness, `mtmr check`). The 267-rule basis (data/domains/uav-p4v6.yaml) does not close it; it spans 7 variables (7 robots).
+# The builtin rules (5 premises over 7 variables, since 2026-12-19) close it (GraphChecker.BuiltinBasisClosesEveryOpenCase).
 robots:
   - {id: v1}
   - {id: v2}

@@ -1,6 +1,6 @@
 # mtmr crossval --cases 200000 --seed 71 --robots 7:8 --tasks 8 --no-numeric --domain data/domains/uav-s8.yaml, case 168089: exact/graph = incompatible/compatible
 # Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 8 constraints over 8 robots
-# (the exact witness, `mtmr check`). The builtin rule set (4 premises over 6 variables) closes it. Held out: found after that rule set was chosen.
+# (the exact witness, `mtmr check`). The 267-rule basis (4 premises over 6 variables, builtin until 2026-12-18) and the builtin rules close it. Held out: found after that rule set was chosen.
 robots:
   - {id: v1}
   - {id: v2}

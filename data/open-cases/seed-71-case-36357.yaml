@@ -1,7 +1,7 @@
 # mtmr crossval --cases 200000 --seed 71 --robots 7:8 --tasks 8 --no-numeric --domain data/domains/uav-s8.yaml, case 36357: exact/graph = incompatible/compatible
 # Found as a miss of the former builtin 58-rule basis (data/domains/uav-s8.yaml): a dependency of 5 constraints over 7 robots
-# (the exact witness, `mtmr check`). Held out (found 2026-12-18, evening). Open: the builtin rule set does not close it either; it spans 7 variables.
-# data/domains/uav-v7.yaml (4 premises over 7 variables) and uav-p5v7.yaml close it. No test asserts the wrong verdict.
+# (the exact witness, `mtmr check`). Held out (found 2026-12-18, evening). The 267-rule basis (data/domains/uav-p4v6.yaml) does not close it; it spans 7 variables.
+# data/domains/uav-v7.yaml (4 premises over 7 variables) and the builtin rules (5 over 7, since 2026-12-19) close it.
 robots:
   - {id: v1}
   - {id: v2}

@@ -115,10 +115,11 @@ struct Domain {
   int FindType(const std::string& name) const;
 };
 
-// The paper's UAV domain (G, R, C2, C3, M) with its rule basis (58 rules, the
-// basis of every valid minimal rule with at most 3 premises over at most 5
-// variables or 4 premises over 4): the same content as data/domains/uav.yaml,
-// compiled in.
+// The paper's UAV domain (G, R, C2, C3, M) with its rule basis (1,754 rules,
+// the basis of every valid minimal rule with at most 5 premises over at most
+// 7 variables): the same content as data/domains/uav.yaml, compiled in.
+// Parsed on first use (its rules are not re-validated under the semantics,
+// since tests tie the text to the file); thread-safe; never fails.
 const Domain& BuiltinUavDomain();
 
 // Loads a domain file (format: docs/domains.md).  Every rule is checked against
@@ -189,8 +190,8 @@ struct RuleBasisStatistics {
 // sorted by premise count, then by its canonical form.  Stops the program if
 // its 64-bit integer arithmetic would overflow (types whose coefficients
 // need very large integer rows; never for the uav types).  This is how the
-// builtin uav rule set is produced (`mtmr rules derive --max-premises 4
-// --max-variables 6 --reduce`, docs/domains.md).
+// builtin uav rule set is produced (`mtmr rules derive --max-premises 5
+// --max-variables 7 --reduce`, about 6 minutes, docs/domains.md).
 //   DeriveRulesOptions options;
 //   options.max_premises = 3; options.max_variables = 6;
 //   std::vector<Rule> basis = DeriveRuleBasis(domain.types, options);  // 51 rules
