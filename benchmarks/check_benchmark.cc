@@ -181,8 +181,8 @@ void BM_GraphCheckPaperSizeFourPremiseSixVariableBasis(benchmark::State& state) 
 BENCHMARK(BM_GraphCheckPaperSizeFourPremiseSixVariableBasis)->Unit(benchmark::kMillisecond);
 
 // Growth of the graph checker with the number of robots (compatible settings
-// of about one task per robot), with the builtin rules and with the small
-// basis.
+// of about one task per robot), with the builtin rules, with their 267
+// shallow rules alone and with the small basis.
 void GraphCheckGrowth(benchmark::State& state, const Domain& domain) {
   const int n = static_cast<int>(state.range(0));
   SettingGenerator gen(n, 4, domain);
@@ -197,6 +197,13 @@ void GraphCheckGrowth(benchmark::State& state, const Domain& domain) {
 }
 void BM_GraphCheckGrowth(benchmark::State& state) { GraphCheckGrowth(state, BuiltinUavDomain()); }
 BENCHMARK(BM_GraphCheckGrowth)->DenseRange(4, 14, 2)->Arg(18)->Unit(benchmark::kMillisecond);
+void BM_GraphCheckGrowthFourPremiseSixVariableBasis(benchmark::State& state) {
+  GraphCheckGrowth(state, FourPremiseSixVariableBasis());
+}
+BENCHMARK(BM_GraphCheckGrowthFourPremiseSixVariableBasis)
+    ->DenseRange(4, 14, 2)
+    ->Arg(18)
+    ->Unit(benchmark::kMillisecond);
 void BM_GraphCheckGrowthSmallBasis(benchmark::State& state) {
   GraphCheckGrowth(state, SmallBasis());
 }

@@ -320,12 +320,13 @@ class Graph {
         continue;
       }
       if (!batch_done_) {
-        // The first time round 0 is done: every waiting node joins round 1
-        // at once, and the large rules' all-node plans join them.
+        // The first time round 0 is done: every waiting single-constraint
+        // node joins round 2 at once, and the deep rules' all-node plans
+        // join them; then every waiting node joins round 1 at once, and the
+        // large rules' all-node plans join them.  The deep rules first:
+        // fewer nodes, and a conflict found there ends the graph before the
+        // large batch.
         batch_done_ = true;
-        // The single-constraint nodes with the deep rules first, each rule
-        // once over all of them: fewer nodes, and a conflict found there
-        // ends the graph before the large batch.
         std::vector<int> batch;
         while ((id = Pop(&rounds_[2])) >= 0) {
           rounds_[2].joined[id] = 1;
@@ -344,15 +345,6 @@ class Graph {
         round_ = &rounds_[1];
         for (int member : batch)
           if (!dominated_[member] && !WalkFrom(index_.roots[2], member)) return false;
-        batch.clear();
-        while ((id = Pop(&rounds_[2])) >= 0) {
-          rounds_[2].joined[id] = 1;
-          Index(&rounds_[2], id);
-          batch.push_back(id);
-        }
-        round_ = &rounds_[2];
-        for (int member : batch)
-          if (!dominated_[member] && !WalkFrom(index_.roots[4], member)) return false;
         continue;
       }
       id = Pop(&rounds_[2]);
@@ -487,7 +479,7 @@ class Graph {
     if (r == 0) {
       const size_t size = Size(FootprintOf(id));
       Push(&rounds_[1], id, size);
-      if (size <= 1) Push(&rounds_[2], id, size);
+      if (size <= 1 && index_.deep_rules > 0) Push(&rounds_[2], id, size);
     }
     round.joined[id] = 1;
     Index(&round, id);
