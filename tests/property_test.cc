@@ -353,10 +353,17 @@ RC_GTEST_PROP(Property, GraphVerdictIgnoresOrderOfTasksConstraintsAndRules,
     std::shuffle(rules.begin(), rules.end(), engine);
     b.domain = *domain;
     b.domain.rules = RuleList(std::move(rules));
-    const Verdict va = Graph(a).verdict, vb = Graph(b).verdict;
+    const CheckResult ra = Graph(a), rb = Graph(b);
+    const Verdict va = ra.verdict, vb = rb.verdict;
     RC_TAG(domain == &two_premise ? "two-premise rules" : "shipped rules");
     if (va != Verdict::kLimitReached && vb != Verdict::kLimitReached) {
       RC_ASSERT(va == vb);
+    }
+    // Run to its fixed point, the graph holds the same minimal (instance,
+    // footprint) pairs in any order, so as many nodes.  (Not always as many
+    // levels: a pair keeps the level of the derivation that made it first.)
+    if (va == Verdict::kCompatible && vb == Verdict::kCompatible) {
+      RC_ASSERT(ra.graph_nodes == rb.graph_nodes);
     }
   }
 }
