@@ -327,24 +327,8 @@ class Graph {
         // fewer nodes, and a conflict found there ends the graph before the
         // large batch.
         batch_done_ = true;
-        std::vector<int> batch;
-        while ((id = Pop(&rounds_[2])) >= 0) {
-          rounds_[2].joined[id] = 1;
-          Index(&rounds_[2], id);
-          batch.push_back(id);
-        }
-        round_ = &rounds_[2];
-        for (int member : batch)
-          if (!dominated_[member] && !WalkFrom(index_.roots[4], member)) return false;
-        batch.clear();
-        while ((id = Pop(&rounds_[1])) >= 0) {
-          rounds_[1].joined[id] = 1;
-          Index(&rounds_[1], id);
-          batch.push_back(id);
-        }
-        round_ = &rounds_[1];
-        for (int member : batch)
-          if (!dominated_[member] && !WalkFrom(index_.roots[2], member)) return false;
+        if (!JoinBatch(&rounds_[2], index_.roots[4])) return false;
+        if (!JoinBatch(&rounds_[1], index_.roots[2])) return false;
         continue;
       }
       id = Pop(&rounds_[2]);
@@ -485,6 +469,23 @@ class Graph {
     Index(&round, id);
     round_ = &round;
     return WalkFrom(index_.roots[r == 2 ? 3 : r], id);
+  }
+
+  // Every node waiting for `round` joins it at once, then each of them is
+  // the first premise of the all-node plans under `roots`: one application
+  // of each rule per set of premises, none missed.  Returns false if the
+  // duplicate test or a limit stopped it.
+  bool JoinBatch(Round* round, const std::vector<int>& roots) {
+    std::vector<int> batch;
+    for (int id; (id = Pop(round)) >= 0;) {
+      round->joined[id] = 1;
+      Index(round, id);
+      batch.push_back(id);
+    }
+    round_ = round;
+    for (int member : batch)
+      if (!dominated_[member] && !WalkFrom(roots, member)) return false;
+    return true;
   }
 
   // Every application of the plans under `roots` whose first premise is
