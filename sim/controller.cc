@@ -5,12 +5,10 @@
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <tuple>
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include "geometry/geometry.h"
 #include "mtmr/assignment.h"
@@ -23,14 +21,6 @@ namespace sim {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-std::string Fixed(double v, int digits = 1) {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
 
 double SegmentSegmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   auto cross = [](Vec2 u, Vec2 v) { return u.x * v.y - u.y * v.x; };
@@ -271,7 +261,7 @@ struct Controller::Impl {
   };
 
   explicit Impl(const SimulationConfig& c)
-      : config(c), map(Polygons(c.obstacles)), orbits(c) {
+      : orbits(c), config(c), map(Polygons(c.obstacles)) {
     for (const VehicleSpec& v : config.vehicles) {
       (v.controlled ? robots : targets).push_back(v.id);
     }

@@ -36,8 +36,12 @@ TEST_P(BothMethods, OneRobotMonitoringTwoTargetsIsIncompatible) {
   const CheckResult r = Check(s, With(GetParam()));
   EXPECT_EQ(r.verdict, Verdict::kIncompatible);
   EXPECT_EQ(r.conflicting_tasks, (std::vector<std::string>{"task1", "task2"}));
-  if (r.exact_witness) EXPECT_TRUE(testing::ExactWitnessHolds(s, *r.exact_witness));
-  if (r.graph_witness) EXPECT_TRUE(testing::GraphWitnessHolds(s, *r.graph_witness));
+  if (r.exact_witness) {
+    EXPECT_TRUE(testing::ExactWitnessHolds(s, *r.exact_witness));
+  }
+  if (r.graph_witness) {
+    EXPECT_TRUE(testing::GraphWitnessHolds(s, *r.graph_witness));
+  }
 }
 
 TEST_P(BothMethods, TwoRobotsMayMonitorOneTarget) {

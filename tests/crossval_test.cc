@@ -303,7 +303,9 @@ TEST(GraphChecker, DeepRulesJoinOnlySingleConstraintNodesByDefault) {
         << name << "\n" << *result.graph_witness;
     EXPECT_TRUE(DeepRulesOverSingleConstraints(s.domain, result.graph_witness->second, &deep))
         << name << "\n" << *result.graph_witness;
-    if (name == "seed-13-case-207270.yaml") EXPECT_GT(deep, 0) << *result.graph_witness;
+    if (name == "seed-13-case-207270.yaml") {
+      EXPECT_GT(deep, 0) << *result.graph_witness;
+    }
     deep_total += deep;
   }
   EXPECT_GT(deep_total, 0);
