@@ -2,34 +2,35 @@
 # Fuzzes the scenario loader + checkers (fuzz_check), the numeric stage
 # (fuzz_realize) and the OpenAMASE bridge's socket input, the LMCP frame
 # reader and decoder (fuzz_lmcp), with libFuzzer under ASan+UBSan, each for a
-# bounded time.  fuzz_lmcp's seeds are fuzz/corpus/lmcp (frames our encoder
-# wrote) and, when ../shared/lmcp is there, the recorded OpenAMASE traffic cut
-# into 4000-byte pieces (in $BUILD/seeds/lmcp; the capture is not copied into
-# the repository).
-# Fails on any finding; the crashing input is left in build-fuzz/artifacts/
+# bounded time, the three side by side.  The targets come from the sanitizer
+# build (.ci/sanitizers.sh configures build-asan with MTMR_FUZZ=ON); this
+# script builds them there if they are not built yet.  fuzz_lmcp's seeds are
+# fuzz/corpus/lmcp (frames our encoder wrote) and, when ../shared/lmcp is
+# there, the recorded OpenAMASE traffic cut into 4000-byte pieces (in
+# $BUILD/seeds/lmcp; the capture is not copied into the repository).
+# Fails on any finding; the crashing input is left in build-asan/artifacts/
 # (add it to fuzz/corpus/<target>/ as a regression input, docs/robustness.md).
 #
-#   .ci/fuzz.sh                      # 60 s per target
-#   FUZZ_SECONDS=3600 .ci/fuzz.sh    # the long version
+#   .ci/fuzz.sh                      # 30 s per target (CI's share)
+#   FUZZ_SECONDS=600 .ci/fuzz.sh     # the long runs' length (MTMR_LONG=1)
+#   FUZZ_SECONDS=3600 .ci/fuzz.sh    # longer
 #
-# Works from a fresh clone, idempotent (reuses build-fuzz and its corpus).
+# Works from a fresh clone, idempotent (reuses the build and its corpus).
 set -eu
 cd "$(dirname "$0")/.."
-BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
-SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
+BUILD=${FUZZ_BUILD_DIR:-build-asan}
+SECONDS_PER_TARGET=${FUZZ_SECONDS:-30}
 JOBS=${JOBS:-2}
-CXX_COMPILER=${FUZZ_CXX:-clang++-14}
 
 run() {
   echo "+ $*"
   "$@"
 }
 
-run cmake -S . -B "$BUILD" -G Ninja \
-  -DCMAKE_CXX_COMPILER="$CXX_COMPILER" \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
-  -DMTMR_FUZZ=ON -DMTMR_BUILD_TESTS=OFF -DMTMR_BUILD_BENCHMARKS=OFF
+if [ ! -f "$BUILD/build.ninja" ]; then
+  ASAN_BUILD_DIR="$BUILD" SANITIZE_TARGETS="fuzz_check fuzz_realize fuzz_lmcp" \
+    SANITIZE_BUILD_ONLY=1 sh .ci/sanitizers.sh
+fi
 run ninja -C "$BUILD" -j"$JOBS" fuzz_check fuzz_realize fuzz_lmcp
 
 # Seeds from the recorded OpenAMASE traffic (reference data, read in place).
@@ -47,27 +48,39 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 echo "+ UBSAN_OPTIONS=$UBSAN_OPTIONS ASAN_OPTIONS=$ASAN_OPTIONS"
 status=0
-for target in check realize lmcp; do
+targets="check realize lmcp"
+for target in $targets; do
   work="$BUILD/corpus/$target"
   artifacts="$BUILD/artifacts/$target"
   # Findings of an earlier run were reported then; start clean.
-  run rm -rf "$artifacts"
-  run mkdir -p "$work" "$artifacts"
+  rm -rf "$artifacts"
+  mkdir -p "$work" "$artifacts"
   seeds="fuzz/corpus/$target"
   [ -d "$BUILD/seeds/$target" ] && seeds="$seeds $BUILD/seeds/$target"
-  echo "== fuzzing $target for $SECONDS_PER_TARGET s (seeds: $seeds, new inputs: $work)"
-  # The fuzzer's own status is lost in the pipe; a finding leaves an artifact.
-  run "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" \
+  echo "== fuzzing $target for $SECONDS_PER_TARGET s (seeds: $seeds, new inputs: $work," \
+    "log: $BUILD/fuzz-$target.log)"
+  # shellcheck disable=SC2086
+  "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" \
     -rss_limit_mb=2048 -timeout=20 -max_len=8192 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$work" $seeds \
-    2>&1 | tee "$BUILD/fuzz-$target.log" || true
+    -artifact_prefix="$artifacts/" "$work" $seeds >"$BUILD/fuzz-$target.log" 2>&1 &
+done
+# The fuzzer's own status says little (a finding leaves an artifact).
+wait || true
+for target in $targets; do
+  artifacts="$BUILD/artifacts/$target"
   if [ -n "$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
       -o -name 'oom-*' -o -name 'slow-unit-*' \) -print)" ]; then
     echo "!! $target: finding(s) in $artifacts:"
     ls -l "$artifacts"
+    tail -n 60 "$BUILD/fuzz-$target.log"
     status=1
   fi
-  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$BUILD/fuzz-$target.log" || true
+  if ! grep -q "Done [0-9]* runs" "$BUILD/fuzz-$target.log"; then
+    echo "!! $target: the fuzzer did not finish its run:"
+    tail -n 60 "$BUILD/fuzz-$target.log"
+    status=1
+  fi
+  echo "$target: $(grep -E "Done [0-9]+ runs" "$BUILD/fuzz-$target.log" || true)"
 done
 if [ "$status" -ne 0 ]; then
   echo "fuzz.sh: FINDINGS (see above); add each input to fuzz/corpus/<target>/ and fix or report"

@@ -3,6 +3,9 @@ add_executable(realize_benchmark ${CMAKE_CURRENT_LIST_DIR}/realize_benchmark.cc)
 target_link_libraries(realize_benchmark PRIVATE mtmr_realize benchmark::benchmark_main)
 
 # The planted-feasible run (docs/realize.md, "Planted-feasible scenarios").
-add_executable(realize_planted ${CMAKE_CURRENT_LIST_DIR}/realize_planted.cc)
-target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(realize_planted PRIVATE mtmr_realize)
+# (Defined by tests/realize_tests.cmake when the tests are built.)
+if(NOT TARGET realize_planted)
+  add_executable(realize_planted ${CMAKE_CURRENT_LIST_DIR}/realize_planted.cc)
+  target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(realize_planted PRIVATE mtmr_realize)
+endif()

@@ -12,7 +12,7 @@ if(TARGET mtmr_amase)
     MTMR_LMCP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/lmcp"
     MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MTMR_BINARY="$<TARGET_FILE:mtmr>")
-  gtest_discover_tests(amase_bridge_test DISCOVERY_TIMEOUT 60)
+  mtmr_gtest(amase_bridge_test)
 endif()
 
 # The AMASE scenario export (amase/export.h), read back with the LMCP XML reader.
@@ -21,5 +21,5 @@ if(TARGET mtmr_amase)
   target_link_libraries(amase_export_test PRIVATE mtmr_amase GTest::gtest_main)
   target_compile_definitions(amase_export_test PRIVATE
     MTMR_LMCP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/lmcp")
-  gtest_discover_tests(amase_export_test DISCOVERY_TIMEOUT 60)
+  mtmr_gtest(amase_export_test)
 endif()

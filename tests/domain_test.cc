@@ -63,6 +63,13 @@ TEST(Domain, BuiltinRuleBasisHasRulesOfUpToFivePremisesOverSevenVariables) {
   EXPECT_EQ(shallow, p4v6->rules.rules());
   // A basis: no rule follows from the ones before it.
   EXPECT_EQ(ReduceRules(p4v6->types, p4v6->rules.rules()), p4v6->rules.rules());
+}
+
+// The same for all 1,754 rules: about a minute in a release build, so it is
+// in the long runs (label `long`, tests/core_tests.cmake), with
+// derived_builtin_basis_test, which re-derives the whole file.
+TEST(DomainLong, BuiltinRuleBasisIsReduced) {
+  const Domain& uav = BuiltinUavDomain();
   EXPECT_EQ(ReduceRules(uav.types, uav.rules.rules()), uav.rules.rules());
 }
 

@@ -2,5 +2,5 @@
 if(TARGET mtmr_experiments)
   add_executable(experiments_test ${CMAKE_CURRENT_LIST_DIR}/experiments_test.cc)
   target_link_libraries(experiments_test PRIVATE mtmr_experiments GTest::gtest_main)
-  gtest_discover_tests(experiments_test DISCOVERY_TIMEOUT 60)
+  mtmr_gtest(experiments_test)
 endif()

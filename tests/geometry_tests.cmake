@@ -1,3 +1,3 @@
 add_executable(geometry_test geometry_test.cc)
 target_link_libraries(geometry_test PRIVATE mtmr_geometry GTest::gtest_main)
-gtest_discover_tests(geometry_test)
+mtmr_gtest(geometry_test)

@@ -190,7 +190,18 @@ TEST(LmcpSchema, TypedDefaultsAreTheDeclaredDefaults) {
 TEST(LmcpSchema, MatchesCmasiXml) {
   MTMR_REQUIRE_SHARED(xml, "CMASI.xml");
   // Drop comments, then walk Struct and Field elements in document order.
-  const std::string text = std::regex_replace(*xml, std::regex("<!--[\\s\\S]*?-->"), "");
+  // (Not with std::regex: libstdc++'s matcher recurses once per character
+  // of a lazy match, and CMASI.xml's long comments overflow the stack of an
+  // unoptimised sanitizer build.)
+  std::string text;
+  for (size_t at = 0; at < xml->size();) {
+    const size_t open = xml->find("<!--", at);
+    text.append(*xml, at, open == std::string::npos ? std::string::npos : open - at);
+    if (open == std::string::npos) break;
+    const size_t close = xml->find("-->", open + 4);
+    ASSERT_NE(close, std::string::npos) << "unterminated comment at byte " << open;
+    at = close + 3;
+  }
   const std::regex tag(R"(<(Struct|Field|/StructList)\b([^>]*)>)");
   const std::regex name_attribute(R"(\bName\s*=\s*"([^"]*)\")");
   const std::regex type_attribute(R"(\bType\s*=\s*"([^"]*)\")");

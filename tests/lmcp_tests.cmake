@@ -7,5 +7,5 @@ if(TARGET mtmr_lmcp)
   target_link_libraries(lmcp_test PRIVATE mtmr_lmcp Threads::Threads GTest::gtest_main)
   target_compile_definitions(lmcp_test PRIVATE
     MTMR_LMCP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/lmcp")
-  gtest_discover_tests(lmcp_test DISCOVERY_TIMEOUT 60)
+  mtmr_gtest(lmcp_test)
 endif()

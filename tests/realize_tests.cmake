@@ -1,17 +1,26 @@
 # The numeric stage, its SVG picture and the `mtmr realize` command (issue 3).
-add_executable(realize_test
-  ${CMAKE_CURRENT_LIST_DIR}/realize_test.cc
-  ${PROJECT_SOURCE_DIR}/apps/realize_command.cc
-  ${PROJECT_SOURCE_DIR}/apps/commands.cc)
+# (The command's objects are apps/'s: mtmr_cli_realize, mtmr_cli_commands.)
+add_executable(realize_test ${CMAKE_CURRENT_LIST_DIR}/realize_test.cc)
 target_include_directories(realize_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(realize_test PRIVATE
+target_link_libraries(realize_test PRIVATE mtmr_cli_realize mtmr_cli_commands
   mtmr_realize mtmr_render CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(realize_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(realize_test DISCOVERY_TIMEOUT 60)
+mtmr_gtest(realize_test)
 
 # Planted-feasible scenarios and the infeasibility certificates (issue 12).
 add_executable(realize_planted_test ${CMAKE_CURRENT_LIST_DIR}/realize_planted_test.cc)
 target_include_directories(realize_planted_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(realize_planted_test PRIVATE mtmr_realize mtmr_geometry Ceres::ceres
   GTest::gtest_main)
-gtest_discover_tests(realize_planted_test DISCOVERY_TIMEOUT 60)
+mtmr_gtest(realize_planted_test)
+
+# The documented planted run (docs/realize.md): 2,000 scenarios up to 30
+# robots; fails on any proof of infeasibility.  A long run (label long).
+if(NOT TARGET realize_planted)
+  add_executable(realize_planted ${PROJECT_SOURCE_DIR}/benchmarks/realize_planted.cc)
+  target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(realize_planted PRIVATE mtmr_realize)
+endif()
+add_test(NAME realize_planted_2000
+  COMMAND realize_planted --count 2000 --seed ${MTMR_PROPERTY_SEED})
+set_tests_properties(realize_planted_2000 PROPERTIES TIMEOUT 3600 LABELS long COST 300)

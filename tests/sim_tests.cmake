@@ -3,7 +3,7 @@ if(TARGET mtmr_sim)
   add_executable(sim_test sim_test.cc)
   target_link_libraries(sim_test PRIVATE mtmr_sim GTest::gtest_main)
   target_compile_definitions(sim_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(sim_test DISCOVERY_TIMEOUT 60)
+  mtmr_gtest(sim_test)
 endif()
 
 # `mtmr simulate --out DIR` writes DIR/summary.json (issue 14).
