@@ -13,9 +13,11 @@
 #   SANITIZE_ALL=1 .ci/sanitizers.sh   # every target and the whole suite but
 #                                      # the long runs (MTMR_LONG=1 bash tools/test.sh)
 #   JOBS=4 .ci/sanitizers.sh           # more cores
-#   SANITIZE_OPT=-O1 .ci/sanitizers.sh # optimise (default -O0: under UBSan,
-#                                      # -O1 makes the CGAL translation units
-#                                      # compile 2.5 times slower)
+#   SANITIZE_OPT=-O1 .ci/sanitizers.sh # optimise everything (default -O0:
+#                                      # under UBSan, -O1 makes the CGAL
+#                                      # translation units compile 2.5 times
+#                                      # slower; the symbolic core, cheap to
+#                                      # compile, is -O1: SANITIZE_CORE_OPT)
 #   CTEST_ARGS="-R Property" .ci/sanitizers.sh
 #   CTEST_EXCLUDE="realize_test" .ci/sanitizers.sh   # also skip these (regex)
 #   SANITIZE_BUILD_ONLY=1 .ci/sanitizers.sh           # configure and build only
@@ -44,7 +46,8 @@ run cmake -S . -B "$BUILD" -G Ninja \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
   -DMTMR_FUZZ=ON -DMTMR_BUILD_BENCHMARKS=OFF -DMTMR_BUILD_TESTS=ON \
   -DMTMR_PROPERTY_CASES=300 "-DMTMR_PROPERTY_SEED=${MTMR_SEED:-1}" \
-  -DMTMR_BUILD_PYTHON=OFF -DMTMR_TEST_DISCOVERY=OFF >"$BUILD.configure.log" 2>&1 || {
+  -DMTMR_BUILD_PYTHON=OFF -DMTMR_TEST_DISCOVERY=OFF \
+  "-DMTMR_CORE_COMPILE_OPTIONS=${SANITIZE_CORE_OPT:--O1}" >"$BUILD.configure.log" 2>&1 || {
   cat "$BUILD.configure.log"
   exit 1
 }

@@ -12,3 +12,8 @@ target_include_directories(mtmr_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
 target_link_libraries(mtmr_core
   PUBLIC PkgConfig::GMPXX
   PRIVATE mtmr_geometry yaml-cpp nlohmann_json::nlohmann_json)
+# Extra compile options for this library alone.  The sanitizer build
+# (.ci/sanitizers.sh) is unoptimised, for its compile time, but optimises the
+# symbolic core with -O1: unoptimised, its fuzzer ran 4 inputs a second.
+set(MTMR_CORE_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of mtmr_core")
+target_compile_options(mtmr_core PRIVATE ${MTMR_CORE_COMPILE_OPTIONS})
