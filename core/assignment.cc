@@ -42,6 +42,22 @@ std::vector<std::vector<int>> Combinations(int n, int k) {
   return all;
 }
 
+// The coalitions of size `offer.coalition_size` that may take `offer`: every
+// one, but a relay's robot is never one of the ends it relays between
+// (M(a, b, a) names a twice; a scenario file with that task is rejected).
+std::vector<std::vector<int>> EligibleCoalitions(const TaskOffer& offer, const Team& team) {
+  std::vector<std::vector<int>> all = Combinations(team.size(), offer.coalition_size);
+  if (offer.kind != OfferKind::kRelay) return all;
+  std::vector<std::vector<int>> eligible;
+  for (const std::vector<int>& c : all) {
+    bool end = false;
+    for (int r : c)
+      for (const std::string& id : offer.between) end = end || team.robots[r].id == id;
+    if (!end) eligible.push_back(c);
+  }
+  return eligible;
+}
+
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -108,6 +124,8 @@ bool TaskOffer::IsValid(std::string* error) const {
   if (!robots.empty()) {
     if (static_cast<int>(robots.size()) != coalition_size)
       return fail("robots must name coalition_size robots");
+    if (kind == OfferKind::kRelay && (robots[0] == between[0] || robots[0] == between[1]))
+      return fail("a relay offer's robot cannot be one of the ends it relays between");
     if (std::set<std::string>(robots.begin(), robots.end()).size() != robots.size())
       return fail("robots names a robot twice");
   }
@@ -355,6 +373,8 @@ Task MakeTask(const TaskOffer& offer, const Team& team, const std::vector<int>& 
       task.between = offer.between;
       task.range = offer.range;
       task.line_of_sight = offer.line_of_sight;
+      Expects(robots[0] != offer.between[0] && robots[0] != offer.between[1],
+              "MakeTask: a relay's robot is one of its ends");
       Constraint m;
       m.instance = Instance{"M", {offer.between[0], offer.between[1], robots[0]}};
       task.constraints = {m};
@@ -413,7 +433,7 @@ struct Assigner::Impl {
       std::sort(pinned.begin(), pinned.end());
       return {pinned};
     }
-    std::vector<std::vector<int>> all = Combinations(team.size(), offer.coalition_size);
+    std::vector<std::vector<int>> all = EligibleCoalitions(offer, team);
     if (options.preference == CoalitionPreference::kLowestIndex) return all;
     auto key = [&](const std::vector<int>& c) {
       int busy = 0, total = 0, largest = 0;
@@ -627,7 +647,7 @@ class OptimalSearch {
       if (inserted) {
         Group group;
         if (offer.robots.empty()) {
-          group.candidates = Combinations(team.size(), offer.coalition_size);
+          group.candidates = EligibleCoalitions(offer, team);
         } else {
           std::vector<int> pinned;
           for (const std::string& id : offer.robots)

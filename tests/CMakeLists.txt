@@ -11,10 +11,12 @@ set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck, crossval and planted-run seed
 #         checks over the 1,754 builtin rules): in CI's release suite, but
 #         not under the sanitizers (.ci/sanitizers.sh runs -LE 'long|big').
 #
-# mtmr_gtest(TARGET [BIG gtest-filter] [PROPERTIES ...]) registers a
+# mtmr_gtest(TARGET [BIG gtest-filter] [PROPERTIES ...] [BIG_PROPERTIES ...])
+# registers a
 # GoogleTest executable's tests: a suite whose name ends in `Long`
 # (TEST(DomainLong, ...)) is labelled long, the tests that BIG matches
-# (patterns joined by ':') big, the rest is neither.  With
+# (patterns joined by ':') big, with BIG_PROPERTIES after PROPERTIES, the
+# rest is neither.  With
 # MTMR_TEST_DISCOVERY=ON (the default) each test is its own CTest test;
 # OFF registers one CTest test per executable and label
 # (TARGET, TARGET.big, TARGET.long), each one process: the sanitizer build
@@ -22,7 +24,7 @@ set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck, crossval and planted-run seed
 # unoptimised) costs seconds and discovery runs each binary at build time.
 option(MTMR_TEST_DISCOVERY "One CTest test per GoogleTest test (OFF: one per executable and label)" ON)
 function(mtmr_gtest target)
-  cmake_parse_arguments(arg "" "BIG" "PROPERTIES" ${ARGN})
+  cmake_parse_arguments(arg "" "BIG" "PROPERTIES;BIG_PROPERTIES" ${ARGN})
   if(arg_BIG)
     set(normal_filter "-*Long.*:${arg_BIG}")
     set(big_filter "${arg_BIG}-*Long.*")
@@ -34,7 +36,7 @@ function(mtmr_gtest target)
       PROPERTIES ${arg_PROPERTIES})
     if(arg_BIG)
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 TEST_FILTER "${big_filter}"
-        PROPERTIES ${arg_PROPERTIES} LABELS big)
+        PROPERTIES ${arg_PROPERTIES} ${arg_BIG_PROPERTIES} LABELS big)
     endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 TEST_FILTER "*Long.*"
       PROPERTIES ${arg_PROPERTIES} LABELS long)
@@ -44,7 +46,8 @@ function(mtmr_gtest target)
     set_tests_properties(${target} PROPERTIES ${arg_PROPERTIES} TIMEOUT 1800)
     if(arg_BIG)
       add_test(NAME ${target}.big COMMAND ${target} "--gtest_filter=${big_filter}")
-      set_tests_properties(${target}.big PROPERTIES ${arg_PROPERTIES} TIMEOUT 3600 LABELS big)
+      set_tests_properties(${target}.big PROPERTIES ${arg_PROPERTIES} ${arg_BIG_PROPERTIES}
+        TIMEOUT 3600 LABELS big)
     endif()
     add_test(NAME ${target}.long COMMAND ${target} "--gtest_filter=*Long.*")
     set_tests_properties(${target}.long PROPERTIES ${arg_PROPERTIES} TIMEOUT 3600 LABELS long)

@@ -81,9 +81,16 @@ int BruteForceOptimum(const Team& team, const std::vector<TaskOffer>& offers) {
     for (const std::string& id : offers[k].robots)
       for (int r = 0; r < n; ++r)
         if (team.robots[r].id == id) pinned |= 1 << r;
+    // A relay's robot is never one of its ends (M(a, b, a) is not a task).
+    int ends = 0;
+    if (offers[k].kind == OfferKind::kRelay)
+      for (const std::string& id : offers[k].between)
+        for (int r = 0; r < n; ++r)
+          if (team.robots[r].id == id) ends |= 1 << r;
     for (int mask = 0; mask < (1 << n); ++mask) {
       if (__builtin_popcount(mask) != size) continue;
       if (pinned != 0 && mask != pinned) continue;
+      if (mask & ends) continue;
       OfferDecision d;
       d.offer = static_cast<int>(k);
       d.accepted = true;
@@ -374,6 +381,31 @@ TEST(Assigner, RelayOffersBuildMAndAreValidated) {
   both.at_entity = "base";
   EXPECT_FALSE(both.IsValid(&error));
   EXPECT_NE(error.find("exclude"), std::string::npos) << error;
+}
+
+// M(v1, v2, v1) names v1 twice: no rule gives a relay offer to one of its
+// ends, even when that is the only robot left (found by an independent
+// brute-force judge, issue 26).
+TEST(Assigner, RelayCoalitionNeverIncludesAnEnd) {
+  for (AssignmentRule rule :
+       {AssignmentRule::kBaseline, AssignmentRule::kSynergy, AssignmentRule::kOptimal}) {
+    SCOPED_TRACE(AssignmentRuleName(rule));
+    const std::vector<TaskOffer> between_the_two = {RelayOffer("r", "v1", "v2")};
+    const AssignmentResult two =
+        Assign(MakeTeam({"v1", "v2"}), between_the_two, Rule(rule), nullptr);
+    ASSERT_EQ(two.decisions.size(), 1u);
+    EXPECT_FALSE(two.decisions[0].accepted) << two;
+    const AssignmentResult three =
+        Assign(MakeTeam({"v1", "v2", "v3"}), between_the_two, Rule(rule), nullptr);
+    ASSERT_EQ(three.decisions.size(), 1u);
+    EXPECT_TRUE(three.decisions[0].accepted) << three;
+    EXPECT_EQ(three.decisions[0].coalition, std::vector<int>{2}) << three;
+  }
+  std::string error;
+  TaskOffer pinned_to_an_end = RelayOffer("r", "v1", "v2");
+  pinned_to_an_end.robots = {"v2"};
+  EXPECT_FALSE(pinned_to_an_end.IsValid(&error));
+  EXPECT_NE(error.find("cannot be one of the ends"), std::string::npos) << error;
 }
 
 TEST(Assigner, ExtraTestMustAlsoAccept) {

@@ -11,9 +11,19 @@ if(TARGET mtmr_validation)
   target_compile_definitions(property_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(property_test PRIVATE
     mtmr_validation rapidcheck rapidcheck_gtest GTest::gtest_main)
+  # GraphVerdictIgnoresOrderOfTasksConstraintsAndRules checks each setting
+  # several times with the 1,754 builtin rules and the two-premise rules: at
+  # 3,000 cases it was CI's slowest test (67 s), so CI gives it
+  # MTMR_PROPERTY_BIG_CASES; the long run gives it MTMR_PROPERTY_LONG_CASES.
+  set(MTMR_PROPERTY_BIG_CASES 1000 CACHE STRING
+      "RapidCheck cases of the properties labelled big under CTest")
+  if(MTMR_PROPERTY_BIG_CASES GREATER MTMR_PROPERTY_CASES)
+    set(MTMR_PROPERTY_BIG_CASES ${MTMR_PROPERTY_CASES})
+  endif()
   mtmr_gtest(property_test BIG "Property.GraphVerdictIgnoresOrderOfTasksConstraintsAndRules"
     PROPERTIES ENVIRONMENT "RC_PARAMS=seed=${MTMR_PROPERTY_SEED} max_success=${MTMR_PROPERTY_CASES} max_size=100"
-               TIMEOUT 300)
+               TIMEOUT 300
+    BIG_PROPERTIES ENVIRONMENT "RC_PARAMS=seed=${MTMR_PROPERTY_SEED} max_success=${MTMR_PROPERTY_BIG_CASES} max_size=100")
 
   # (The command's objects are apps/'s: mtmr_cli_crossval, mtmr_cli_commands.)
   add_executable(crossval_test ${CMAKE_CURRENT_LIST_DIR}/crossval_test.cc)

@@ -40,6 +40,18 @@ def test_relay_offers_and_offers_that_name_their_robots():
         mtmr.assign(["v1"], [dict(mtmr.monitoring_offer("m", "t"), robots=["v9"])])
 
 
+@pytest.mark.parametrize("rule", ["baseline", "synergy", "optimal"])
+def test_a_relay_is_never_given_to_one_of_its_ends(rule):
+    # M(v1, v2, v1) names v1 twice: with only the two ends, the offer is declined.
+    relay = mtmr.relay_offer("r", "v1", "v2")
+    alone = mtmr.assign(["v1", "v2"], [relay], rule=rule)
+    assert [d["accepted"] for d in alone.decisions] == [False]
+    third = mtmr.assign(["v1", "v2", "v3"], [relay], rule=rule)
+    assert third.decisions[0]["coalition"] == ["v3"]
+    with pytest.raises(ValueError, match="cannot be one of the ends"):
+        mtmr.assign(["v1", "v2"], [dict(relay, robots=["v2"])], rule=rule)
+
+
 def test_a_custom_test_decides_with_the_candidate_setting():
     seen = []
 
