@@ -11,7 +11,8 @@
 #                                      # codecs, geometry, realize, checkers
 #                                      # on small inputs) and the fuzz targets
 #   SANITIZE_ALL=1 .ci/sanitizers.sh   # every target and the whole suite but
-#                                      # the long runs (MTMR_LONG=1 bash tools/test.sh)
+#                                      # the long runs, big tests included
+#                                      # (MTMR_LONG=1 bash tools/test.sh)
 #   JOBS=4 .ci/sanitizers.sh           # more cores
 #   SANITIZE_OPT=-O1 .ci/sanitizers.sh # optimise everything (default -O0:
 #                                      # under UBSan, -O1 makes the CGAL
@@ -57,6 +58,9 @@ run cmake -S . -B "$BUILD" -G Ninja \
 # and label (tests/CMakeLists.txt).
 EXCLUDE_LABEL="long|big"
 if [ "${SANITIZE_ALL:-0}" = 1 ]; then
+  # Everything but the long runs: the big tests too (about 15 CPU-minutes
+  # more under the sanitizers).
+  EXCLUDE_LABEL="long"
   TARGETS=""
   # consumer_test links the installed (sanitized) libraries into a plain build.
   EXCLUDE="consumer_test"
