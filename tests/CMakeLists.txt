@@ -12,13 +12,11 @@ set(MTMR_PROPERTY_SEED 1 CACHE STRING "RapidCheck, crossval and planted-run seed
 #         not under the sanitizers (.ci/sanitizers.sh runs -LE 'long|big').
 #
 # mtmr_gtest(TARGET [BIG gtest-filter] [PROPERTIES ...] [BIG_PROPERTIES ...])
-# registers a
-# GoogleTest executable's tests: a suite whose name ends in `Long`
-# (TEST(DomainLong, ...)) is labelled long, the tests that BIG matches
-# (patterns joined by ':') big, with BIG_PROPERTIES after PROPERTIES, the
-# rest is neither.  With
-# MTMR_TEST_DISCOVERY=ON (the default) each test is its own CTest test;
-# OFF registers one CTest test per executable and label
+# registers a GoogleTest executable's tests: a suite whose name ends in
+# `Long` (TEST(DomainLong, ...)) is labelled long, the tests that BIG matches
+# (patterns joined by ':') big, with BIG_PROPERTIES after PROPERTIES, and the
+# rest is neither.  With MTMR_TEST_DISCOVERY=ON (the default) each test is
+# its own CTest test; OFF registers one CTest test per executable and label
 # (TARGET, TARGET.big, TARGET.long), each one process: the sanitizer build
 # uses it, where a process start (the builtin domain's 1,754 rules loaded
 # unoptimised) costs seconds and discovery runs each binary at build time.
