@@ -1,7 +1,8 @@
 # mtmr_sim: the convoy simulation (issue 6, docs/simulation.md): the file
 # format, the kinematic world, the controller (tasks, assignment, realize,
 # goals), the log and the pictures.
-add_library(mtmr_sim STATIC config.cc world.cc controller.cc orbit.cc simulation.cc outputs.cc)
+add_library(mtmr_sim STATIC config.cc world.cc controller.cc orbit.cc simulation.cc outputs.cc
+  velocity.cc)
 target_include_directories(mtmr_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_sim
   PUBLIC mtmr_realize mtmr_core

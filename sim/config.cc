@@ -292,7 +292,8 @@ class ConfigParser {
       const std::string type = reader_.String(reader_.Require(t, "type", what), "type of " + what);
       if (type == "centroid") {
         spec.type = TaskType::kCentroid;
-        reader_.ExpectKeys(t, {"id", "type", "size", "robots", "at", "tolerance", "start", "end"},
+        reader_.ExpectKeys(t, {"id", "type", "size", "robots", "at", "tolerance", "start", "end",
+                               "priority"},
                            what);
         const YAML::Node at = reader_.Require(t, "at", what);
         if (at.IsSequence()) {
@@ -306,7 +307,7 @@ class ConfigParser {
       } else if (type == "relay") {
         spec.type = TaskType::kRelay;
         reader_.ExpectKeys(t, {"id", "type", "robot", "between", "range", "line_of_sight", "start",
-                               "end"},
+                               "end", "priority"},
                            what);
         const YAML::Node between = reader_.Require(t, "between", what);
         if (!between.IsSequence() || between.size() != 2)
@@ -351,12 +352,14 @@ class ConfigParser {
         if (*spec.end_time <= spec.start_time)
           reader_.Fail(t["end"], what + ": end must be after start");
       }
+      if (t["priority"].IsDefined())
+        spec.priority = reader_.Integer(t["priority"], "priority of " + what);
       config->tasks.push_back(spec);
     }
   }
 
   void ReadMonitoring(const YAML::Node& node, SimulationConfig* config) {
-    reader_.ExpectKeys(node, {"targets", "detection_range", "range", "line_of_sight"},
+    reader_.ExpectKeys(node, {"targets", "detection_range", "range", "line_of_sight", "priority"},
                        "monitoring");
     const YAML::Node targets = reader_.Require(node, "targets", "monitoring");
     if (!targets.IsSequence()) reader_.Fail(targets, "targets of monitoring must be a list");
@@ -377,6 +380,8 @@ class ConfigParser {
       config->monitoring.range = reader_.Positive(node["range"], "range of monitoring");
     if (node["line_of_sight"].IsDefined())
       config->monitoring.line_of_sight = reader_.Bool(node["line_of_sight"], "line_of_sight");
+    if (node["priority"].IsDefined())
+      config->monitoring.priority = reader_.Integer(node["priority"], "priority of monitoring");
   }
 
   Reader reader_;

@@ -232,8 +232,13 @@ bool operator==(const TaskStatus& a, const TaskStatus& b) {
          a.since == b.since;
 }
 
+bool operator==(const DeclinedTask& a, const DeclinedTask& b) {
+  return a.task == b.task && a.reason == b.reason;
+}
+
 bool operator==(const TickRecord& a, const TickRecord& b) {
   return a.tick == b.tick && a.time == b.time && a.tasks == b.tasks && a.events == b.events &&
+         a.declined == b.declined &&
          a.compatible == b.compatible && a.realize_status == b.realize_status &&
          a.violated == b.violated && a.reason == b.reason && a.goals_kept == b.goals_kept && a.goals_kept_by == b.goals_kept_by &&
          a.goals == b.goals && a.commands == b.commands && a.observed == b.observed && a.holds == b.holds &&

@@ -86,11 +86,11 @@ bool operator==(const TaskSpec& a, const TaskSpec& b) {
          a.robots == b.robots && a.at_entity == b.at_entity && a.at_point == b.at_point &&
          a.tolerance == b.tolerance && a.between == b.between && a.range == b.range &&
          a.line_of_sight == b.line_of_sight && a.start_time == b.start_time &&
-         a.end_time == b.end_time;
+         a.end_time == b.end_time && a.priority == b.priority;
 }
 bool operator==(const MonitoringSpec& a, const MonitoringSpec& b) {
   return a.targets == b.targets && a.detection_range == b.detection_range &&
-         a.range == b.range && a.line_of_sight == b.line_of_sight;
+         a.range == b.range && a.line_of_sight == b.line_of_sight && a.priority == b.priority;
 }
 bool operator==(const EntityState& a, const EntityState& b) {
   return a.id == b.id && a.position == b.position && a.heading == b.heading &&

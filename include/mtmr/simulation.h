@@ -156,6 +156,12 @@ struct TaskSpec {
   bool line_of_sight = true;       // Relay.
   double start_time = 0.0;
   std::optional<double> end_time;
+  // Precedence (docs/simulation.md, "Priorities"): a task of higher
+  // priority keeps its coalition when a new task of lower priority would
+  // make it stop holding; a new task of higher priority than a standing one
+  // may displace it.  Default 1 (standing tasks); monitoring tasks have
+  // MonitoringSpec::priority.
+  int priority = 1;
   Location location;
 };
 bool operator==(const TaskSpec& a, const TaskSpec& b);
@@ -168,6 +174,9 @@ struct MonitoringSpec {
   double detection_range = 500.0;
   double range = 200.0;
   bool line_of_sight = true;
+  // The priority of every monitoring task (see TaskSpec::priority).
+  // Default 0: below the standing tasks.
+  int priority = 0;
 };
 bool operator==(const MonitoringSpec& a, const MonitoringSpec& b);
 
@@ -369,12 +378,21 @@ struct TaskStatus {
 };
 bool operator==(const TaskStatus& a, const TaskStatus& b);
 
+// A task the controller did not accept on this tick, and why (the log's
+// "declined" and summary.json's).  It is offered again later.
+struct DeclinedTask {
+  std::string task;
+  std::string reason;
+};
+bool operator==(const DeclinedTask& a, const DeclinedTask& b);
+
 // Everything the controller decided in one tick: the log line.
 struct TickRecord {
   int tick = 0;
   double time = 0.0;
   std::vector<TaskStatus> tasks;     // in creation order
   std::vector<std::string> events;   // "detected v5", "assigned monitor-v5 to v2", ...
+  std::vector<DeclinedTask> declined;  // the offers declined on this tick
   bool compatible = true;            // symbolic verdict of the assigned setting
   std::string realize_status;        // RealizeStatusName, "none" without tasks
   std::vector<std::string> violated; // the plan's violated constraints
