@@ -89,7 +89,7 @@ class ConfigParser {
     reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
-                              "orbit_speed", "orbit_gain"},
+                              "orbit_speed", "orbit_gain", "adaptive_circling"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -129,6 +129,8 @@ class ConfigParser {
     }
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
+    if (node["adaptive_circling"].IsDefined())
+      options->adaptive_circling = reader_.Bool(node["adaptive_circling"], "adaptive_circling");
   }
 
   VehicleModel ReadModel(const YAML::Node& node, VehicleModel model) {

@@ -26,6 +26,28 @@ Vec2 Capped(Vec2 v, double length) {
   return n > length && n > 0.0 ? (length / n) * v : v;
 }
 
+// The heading command that turns an AMASE aircraft at `state` onto
+// `heading`: the turn rate is `feedforward` (rad/s, the path's own) plus a
+// correction of the heading error, within what max_bank allows; AMASE banks
+// max_bank (1 - exp(-8 |error|)), so the command is the error that gives
+// the bank of that rate, plus half the turn the hold will make.
+double HeadingForRate(const EntityState& state, const VehicleModel& model, double feedforward,
+                      double heading, double hold) {
+  constexpr double kG = VehicleModel::kAmaseGravity;
+  constexpr double kHeadingGain = 1.0;  // 1/s
+  const double speed = std::max(state.speed, model.min_speed);
+  const double max_rate = kG * std::tan(model.max_bank) / speed;
+  const double rate = std::clamp(feedforward + kHeadingGain * WrapAngle(heading - state.heading),
+                                 -max_rate, max_rate);
+  const double bank = std::atan(std::abs(rate) * speed / kG);
+  const double fraction = bank / model.max_bank;
+  const double offset = fraction >= 0.97 ? 1.0
+                                         : -std::log(1.0 - fraction) /
+                                               VehicleModel::kAmaseHeadingGain;
+  return WrapAngle(state.heading +
+                   (rate >= 0.0 ? 1.0 : -1.0) * (offset + 0.5 * std::abs(rate) * hold));
+}
+
 }  // namespace
 
 Vec2 OrbitReference::Position(double t) const {
@@ -48,7 +70,6 @@ Vec2 OrbitReference::Acceleration(double t) const {
 FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
                          const OrbitReference& reference, double t, double hold, double gain,
                          double max_correction) {
-  constexpr double kG = VehicleModel::kAmaseGravity;
   // Aim at the middle of the interval the command is held for.
   const double tau = 0.5 * hold;
   const Vec2 ahead = state.position + Vec2{tau * state.speed * std::cos(state.heading),
@@ -76,20 +97,7 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   // The turn rate: the reference's own plus a correction of the heading
   // error, within what max_bank allows.
   const double feedforward = Dot(v, v) > 1.0 ? (1.0 - far) * Cross(v, a) / Dot(v, v) : 0.0;
-  constexpr double kHeadingGain = 1.0;  // 1/s
-  const double speed = std::max(state.speed, model.min_speed);
-  const double max_rate = kG * std::tan(model.max_bank) / speed;
-  const double rate = std::clamp(feedforward + kHeadingGain * WrapAngle(heading - state.heading),
-                                 -max_rate, max_rate);
-  // AMASE banks max_bank (1 - exp(-8 |error|)): the error that gives the
-  // bank of this turn rate, plus half the turn the hold will make.
-  const double bank = std::atan(std::abs(rate) * speed / kG);
-  const double fraction = bank / model.max_bank;
-  const double offset = fraction >= 0.97 ? 1.0
-                                         : -std::log(1.0 - fraction) /
-                                               VehicleModel::kAmaseHeadingGain;
-  command.heading =
-      WrapAngle(state.heading + (rate >= 0.0 ? 1.0 : -1.0) * (offset + 0.5 * std::abs(rate) * hold));
+  command.heading = HeadingForRate(state, model, feedforward, heading, hold);
   return command;
 }
 
@@ -138,30 +146,49 @@ OrbitPlanner::OrbitPlanner(const SimulationConfig& config)
       corners_.push_back(c);
 }
 
-// The phase of a coalition's robot 0: that of a robot already locked to
-// it, else the one that best fits where the robots are now (the mean of
-// their angles about their centres less their slots 2 pi k / n).
-double OrbitPlanner::Base(const std::string& key,
-                          const std::map<std::string, std::pair<std::string, int>>& lock, int n,
-                          const WorldState& observed, const std::map<std::string, Vec2>& centres,
-                          double now_phase) const {
-  for (const auto& [id, orbit] : orbits_) {
-    const auto l = lock.find(id);
-    if (orbit.locked_to == key && l != lock.end() && l->second.first == key)
-      return orbit.theta - 2.0 * kPi * l->second.second / n;
+double CirclingSpeed(double centre_speed, const VehicleModel& model, double preferred,
+                     double margin) {
+  // Flying below min_speed upwind only runs the aircraft a little ahead of
+  // its reference, which comes round to it; above max_speed downwind it
+  // falls behind for good.  So the fast branch may undershoot by kSlack.
+  constexpr double kSlack = 5.0;  // m/s
+  const double w = centre_speed;
+  const double lo = model.min_speed + margin, hi = model.max_speed - margin;
+  const double fast = std::min(preferred, hi - w);
+  if (fast - w >= lo - kSlack) return fast;
+  const double slow = std::min({preferred, w - lo, hi - w});
+  if (slow > 0.0) return slow;
+  return std::max(fast, 0.0);
+}
+
+std::vector<double> CancellingSlots(std::vector<double> r) {
+  const size_t n = r.size();
+  std::vector<double> slots(n, 0.0);
+  if (n <= 1) return slots;
+  if (n == 3) {
+    const size_t longest = static_cast<size_t>(std::max_element(r.begin(), r.end()) - r.begin());
+    const double others = r[0] + r[1] + r[2] - r[longest];
+    r[longest] = std::min(r[longest], others);
+    // v0 + v1 + v2 = 0 with |v0| = a along angle 0: |v0 + v1| = c fixes v1's
+    // angle, counter-clockwise.
+    const double a = r[0], b = r[1], c = r[2];
+    if (a > 0.0 && b > 0.0) {
+      const double cosine = std::clamp((c * c - a * a - b * b) / (2.0 * a * b), -1.0, 1.0);
+      slots[1] = std::acos(cosine);
+      const Vec2 sum{a + b * std::cos(slots[1]), b * std::sin(slots[1])};
+      slots[2] = Norm(sum) > 0.0 ? std::atan2(-sum.y, -sum.x) : slots[1] + kPi;
+      if (slots[2] < 0.0) slots[2] += 2.0 * kPi;
+    } else {
+      slots = {0.0, 2.0 * kPi / 3.0, 4.0 * kPi / 3.0};
+    }
+    return slots;
   }
-  Vec2 sum{0.0, 0.0};
-  for (const auto& [id, l] : lock) {
-    if (l.first != key) continue;
-    const EntityState* state = observed.Find(id);
-    const auto centre = centres.find(id);
-    if (state == nullptr || centre == centres.end()) continue;
-    const Vec2 away = state->position - centre->second;
-    if (Norm(away) <= 0.0) continue;
-    const double angle = std::atan2(away.y, away.x) - now_phase - 2.0 * kPi * l.second / n;
-    sum = sum + Vec2{std::cos(angle), std::sin(angle)};
+  const double shortest = *std::min_element(r.begin(), r.end());
+  for (size_t k = 0; k < n; ++k) {
+    r[k] = shortest;
+    slots[k] = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(n);
   }
-  return Norm(sum) > 0.0 ? std::atan2(sum.y, sum.x) : 0.0;
+  return slots;
 }
 
 std::map<std::string, FlightCommand> OrbitPlanner::Commands(
@@ -169,20 +196,33 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     const std::map<std::string, Vec2>& centres) {
   const ControllerOptions& o = config_.controller;
   const double t = observed.time;
-  const double omega = o.orbit_speed / o.orbit_radius;
-  // Phase locks: the k-th robot of a centroid task of n robots at 2 pi k / n.
-  std::map<std::string, std::pair<std::string, int>> lock;  // robot -> (key, k)
-  std::map<std::string, int> size;
+  const double base_omega = o.orbit_speed / o.orbit_radius;
+  // Phase groups: the robots of a centroid task, phase-locked in task
+  // order; every other aircraft is a group of its own.
+  std::map<std::string, std::vector<std::string>> groups;  // key -> robots
+  std::map<std::string, std::string> group_of;
   for (const Task& task : tasks) {
     if (task.type != TaskType::kCentroid) continue;
     std::string key = task.id;
     for (const std::string& r : task.robots) key += "/" + r;
-    size[key] = static_cast<int>(task.robots.size());
-    for (size_t k = 0; k < task.robots.size(); ++k)
-      lock.try_emplace(task.robots[k], key, static_cast<int>(k));
+    for (const std::string& r : task.robots) {
+      if (group_of.count(r)) continue;
+      group_of[r] = key;
+      groups[key].push_back(r);
+    }
   }
-  std::map<std::string, double> base;  // key -> theta of robot 0
-  std::map<std::string, FlightCommand> commands;
+  // Each aircraft's centre, its velocity (from successive centres,
+  // smoothed, at most 60 % of max_speed) and the relative speed at which it
+  // can circle it (CirclingSpeed).
+  struct Aircraft {
+    const VehicleSpec* spec = nullptr;
+    const EntityState* state = nullptr;
+    Orbit* orbit = nullptr;
+    double speed = 0.0;   // relative to the centre
+    double radius = 0.0;
+    double slot = 0.0;
+  };
+  std::map<std::string, Aircraft> aircraft;
   for (const VehicleSpec& spec : config_.vehicles) {
     if (!spec.controlled || spec.model.kind != VehicleKind::kAmase) continue;
     const EntityState* state = observed.Find(spec.id);
@@ -194,43 +234,86 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
       orbit.centre = centre->second;
     } else if (t > orbit.last_time) {
       const Vec2 velocity = (1.0 / (t - orbit.last_time)) * (centre->second - orbit.centre);
-      orbit.velocity = Capped(0.5 * (orbit.velocity + velocity), 0.6 * o.orbit_speed);
+      orbit.velocity = Capped(0.5 * (orbit.velocity + velocity), 0.6 * spec.model.max_speed);
       orbit.centre = centre->second;
     }
     orbit.last_time = t;
-    const Vec2 away = state->position - orbit.centre;
-    const double own = (Norm(away) > 0.0 ? std::atan2(away.y, away.x) : 0.0) - omega * t;
-    const auto locked = lock.find(spec.id);
-    const std::string key = locked == lock.end() ? "" : locked->second.first;
-    if (fresh || orbit.locked_to != key) {
-      if (key.empty()) {
-        orbit.theta = own;
-      } else {
-        // The coalition's phase: kept from a robot already locked to it,
-        // else fitted to where its robots are now (Base); once per tick.
-        auto b = base.find(key);
-        if (b == base.end())
-          b = base.emplace(key, Base(key, lock, size[key], observed, centres, omega * t)).first;
-        orbit.theta = b->second + 2.0 * kPi * locked->second.second / size[key];
-      }
-      orbit.locked_to = key;
+    Aircraft& a = aircraft[spec.id];
+    a.spec = &spec;
+    a.state = state;
+    a.orbit = &orbit;
+    a.speed = o.adaptive_circling
+                  ? CirclingSpeed(Norm(orbit.velocity), spec.model, o.orbit_speed, 2.0)
+                  : o.orbit_speed;
+    if (!group_of.count(spec.id)) {
+      group_of[spec.id] = "/" + spec.id;
+      groups["/" + spec.id].push_back(spec.id);
     }
+  }
+  // Per group: one angular rate (the fastest member's relative speed on
+  // orbit_radius, at least orbit_speed's), radii of each member's speed at
+  // that rate, slots at which the radii cancel (so the centroid of the
+  // aircraft is that of the centres), and the phase clock.
+  std::map<std::string, Clock> clocks;
+  std::map<std::string, double> omegas;
+  for (auto& [key, members] : groups) {
+    std::vector<std::string> present;
+    for (const std::string& id : members)
+      if (aircraft.count(id)) present.push_back(id);
+    if (present.empty()) continue;
+    double omega = base_omega;
+    for (const std::string& id : present) omega = std::max(omega, aircraft[id].speed / o.orbit_radius);
+    std::vector<double> radii;
+    for (const std::string& id : present) radii.push_back(aircraft[id].speed / omega);
+    const std::vector<double> slots = CancellingSlots(radii);
+    for (size_t k = 0; k < present.size(); ++k) {
+      aircraft[present[k]].radius = radii[k];
+      aircraft[present[k]].slot = slots[k];
+    }
+    const auto old = clocks_.find(key);
+    Clock clock;
+    if (old != clocks_.end()) {
+      clock = old->second;
+      clock.phase = WrapAngle(clock.phase + omega * (t - clock.last_time));
+    } else {
+      // A new group: the phase that best fits where its aircraft are now
+      // (the mean of their angles about their centres less their slots).
+      Vec2 sum{0.0, 0.0};
+      for (const std::string& id : present) {
+        const Aircraft& a = aircraft[id];
+        const Vec2 away = a.state->position - a.orbit->centre;
+        if (Norm(away) <= 0.0) continue;
+        const double angle = std::atan2(away.y, away.x) - a.slot;
+        sum = sum + Vec2{std::cos(angle), std::sin(angle)};
+      }
+      clock.phase = Norm(sum) > 0.0 ? std::atan2(sum.y, sum.x) : 0.0;
+    }
+    clock.last_time = t;
+    clocks[key] = clock;
+    omegas[key] = omega;
+  }
+  clocks_ = std::move(clocks);
+  std::map<std::string, FlightCommand> commands;
+  for (const auto& [id, a] : aircraft) {
+    const std::string& key = group_of.at(id);
+    const Orbit& orbit = *a.orbit;
+    const EntityState& state = *a.state;
     // Far from its orbit (more than two radii from the centre) an aircraft
     // whose straight way to the centre crosses an obstacle (grown by
     // obstacle_plan_margin) flies round it, at the first corner of the
     // shortest way, instead: over an obstacle it would see nothing.
-    if (Norm(state->position - orbit.centre) > 2.0 * o.orbit_radius) {
-      const Vec2 via = TransitWaypoint(grown_, corners_, state->position, orbit.centre);
+    if (Norm(state.position - orbit.centre) > 2.0 * o.orbit_radius) {
+      const Vec2 via = TransitWaypoint(grown_, corners_, state.position, orbit.centre);
       if (!(via == orbit.centre)) {
         OrbitReference transit;
         transit.centre = via;
         transit.time = t;
         transit.radius = 0.0;
-        transit.omega = omega;
+        transit.omega = base_omega;
         // At orbit_speed towards the corner (gain 1/s: full speed until
         // within orbit_speed metres of it).
-        commands[spec.id] =
-            TrackOrbit(*state, spec.model, transit, t, config_.time_step, 1.0, o.orbit_speed);
+        commands[id] =
+            TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, o.orbit_speed);
         continue;
       }
     }
@@ -238,11 +321,11 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     reference.centre = orbit.centre;
     reference.time = t;
     reference.centre_velocity = orbit.velocity;
-    reference.radius = o.orbit_radius;
-    reference.omega = omega;
-    reference.theta = orbit.theta;
-    commands[spec.id] = TrackOrbit(*state, spec.model, reference, t, config_.time_step,
-                                   o.orbit_gain, o.orbit_speed);
+    reference.radius = a.radius;
+    reference.omega = omegas.at(key);
+    reference.theta = clocks_.at(key).phase + a.slot - reference.omega * t;
+    commands[id] = TrackOrbit(state, a.spec->model, reference, t, config_.time_step,
+                              o.orbit_gain, o.orbit_speed);
   }
   return commands;
 }

@@ -40,6 +40,22 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
                          const OrbitReference& reference, double t, double hold,
                          double gain, double max_correction);
 
+// The speed relative to a centre moving at `centre_speed` at which an
+// aircraft of `model` circles it, closest to `preferred`, with its airspeed
+// inside [lo, hi] = [min_speed + margin, max_speed - margin]: the fast
+// branch (min(preferred, hi - w), allowed to undershoot lo upwind by 5 m/s)
+// while the centre is slow; the slow branch (min(preferred, w - lo, hi -
+// w): it flies along with the centre and drifts round it) once the centre
+// is faster than lo; between the two, the fast branch.
+double CirclingSpeed(double centre_speed, const VehicleModel& model, double preferred,
+                     double margin);
+
+// The angles (relative to robot 0) at which vectors of lengths `radii`
+// cancel, or come closest to: 2 pi k / n for equal radii, the triangle of
+// the three for n = 3 (the longest opposite the others when it is longer
+// than their sum), 2 pi k / n otherwise.
+std::vector<double> CancellingSlots(std::vector<double> radii);
+
 // `obstacle` grown outwards by `margin` (mitred corners, at most 3 margin
 // out; the obstacle itself when the result would not be simple).  Holes are
 // dropped.  Defined in controller.cc.
@@ -65,16 +81,18 @@ class OrbitPlanner {
   struct Orbit {
     Vec2 centre;
     Vec2 velocity;
-    double theta = 0.0;
-    std::string locked_to;  // the centroid task that set theta ("" = own)
     double last_time = 0.0;
   };
-  double Base(const std::string& key,
-              const std::map<std::string, std::pair<std::string, int>>& lock, int n,
-              const WorldState& observed, const std::map<std::string, Vec2>& centres,
-              double now_phase) const;
+  // A phase clock: the reference angle of a group's robot 0 (a centroid
+  // coalition, phase-locked) or of one unlocked aircraft, advanced every
+  // tick by the group's angular rate.
+  struct Clock {
+    double phase = 0.0;
+    double last_time = 0.0;
+  };
   const SimulationConfig& config_;
   std::map<std::string, Orbit> orbits_;
+  std::map<std::string, Clock> clocks_;
   // Transits (an aircraft more than two radii from its centre) go round the
   // obstacles grown by obstacle_plan_margin, over the corners of those grown
   // a little more.

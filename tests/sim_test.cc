@@ -384,6 +384,57 @@ TEST(Orbits, TransitGoesRoundObstacles) {
   EXPECT_EQ(TransitWaypoint(map, corners, {0, 0}, {300, 50}), (Vec2{300, 50}));
 }
 
+// A centre moving at 60 % of the maximum airspeed (24 m/s, straight, then
+// turning) is tracked (issue 28): with CirclingSpeed's relative speed the
+// orbit reference stays inside the airspeed band and TrackOrbit holds an
+// AMASE aircraft, started 300 m off, within 25 m of its reference after
+// 60 s of convergence.  At the constant orbit_speed (25 m/s relative: up
+// to 49 m/s over ground) it falls behind.
+TEST(Orbits, TracksACentreMovingAtSixtyPercentOfMaxSpeed) {
+  VehicleModel model;
+  model.kind = VehicleKind::kAmase;
+  model.min_speed = 15.0;
+  model.nominal_speed = 25.0;
+  model.max_speed = 40.0;
+  const double w = 0.6 * model.max_speed;
+  auto worst_error = [&](double relative_speed, double turn) {
+    EntityState state;
+    state.id = "v2";
+    state.position = {-300.0, 0.0};
+    state.speed = 25.0;
+    AmaseFlight flight;
+    OrbitReference reference;
+    reference.radius = 100.0;
+    reference.omega = relative_speed / reference.radius;
+    double course = 0.5, worst = 0.0;
+    const double tick = 0.5;
+    for (int k = 0; k < 480; ++k) {
+      const double t = k * tick;
+      reference.centre_velocity = {w * std::cos(course), w * std::sin(course)};
+      const FlightCommand command =
+          TrackOrbit(state, model, reference, t, tick, 0.25, 25.0);
+      flight.command_heading = command.heading;
+      flight.command_speed = command.speed;
+      flight.initialized = true;
+      for (int f = 0; f < 15; ++f) state = AmaseFrame(state, model, &flight, tick / 15.0);
+      // The centre moves on; the reference is re-anchored every tick.
+      reference.centre = reference.centre + tick * reference.centre_velocity;
+      reference.time = t + tick;
+      course += turn * tick;
+      if (t + tick >= 60.0)
+        worst = std::max(worst, Norm(state.position - reference.Position(t + tick)));
+    }
+    return worst;
+  };
+  const double adaptive = CirclingSpeed(w, model, 25.0, 2.0);
+  EXPECT_GT(adaptive, 0.0);
+  EXPECT_LT(adaptive, w - model.min_speed);
+  for (const double turn : {0.0, 0.01}) {  // rad/s of the centre's course
+    EXPECT_LT(worst_error(adaptive, turn), 25.0) << "turn " << turn;
+    EXPECT_GT(worst_error(25.0, turn), 100.0) << "turn " << turn;
+  }
+}
+
 void ExpectError(const std::string& text, const std::string& expected) {
   Error error;
   EXPECT_FALSE(ParseSimulationConfig(text, "bad.yaml", &error).has_value()) << text;

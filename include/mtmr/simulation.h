@@ -205,6 +205,14 @@ struct ControllerOptions {
   // the orbit.  Defaults 100 m, 26 m/s.  Positive.
   double orbit_radius = 100.0;
   double orbit_speed = 26.0;
+  // kOrbit: the speed of each orbit relative to its centre adapts to the
+  // centre's speed w (sim/orbit.h CirclingSpeed, docs/simulation.md
+  // "Moving centres"): orbit_speed while the airspeed band allows it, at
+  // most max_speed - 2 - w, and a slow drift round a centre faster than
+  // min_speed + 2, which the aircraft flies along with; the radii of a
+  // phase-locked coalition then differ and their slots are chosen so that
+  // their offsets cancel.  Default false: orbit_speed always.
+  bool adaptive_circling = false;
   // kOrbit: position gain of the tracking law, 1/s (desired velocity = the
   // reference's + gain x position error, the correction capped at
   // orbit_speed).  Default 0.25.  Positive.
