@@ -185,7 +185,7 @@ class ConfigParser {
     if (!node.IsSequence()) reader_.Fail(node, "vehicles must be a list");
     for (const YAML::Node& v : node) {
       reader_.ExpectKeys(v, {"id", "controlled", "radius", "colour", "start", "heading", "speed",
-                             "model", "route", "appear", "vanish"},
+                             "model", "route", "appear", "vanish", "ground"},
                          "vehicle");
       VehicleSpec spec;
       spec.location = reader_.At(v);
@@ -197,10 +197,11 @@ class ConfigParser {
       if (v["radius"].IsDefined()) spec.radius = reader_.NonNegative(v["radius"], "radius of " + what);
       if (v["colour"].IsDefined()) spec.colour = reader_.String(v["colour"], "colour of " + what);
       if (v["heading"].IsDefined()) spec.heading = reader_.Number(v["heading"], "heading of " + what);
+      if (v["ground"].IsDefined()) spec.ground = reader_.Bool(v["ground"], "ground of " + what);
       spec.model = model;
       if (spec.controlled) {
         spec.start = reader_.Point(reader_.Require(v, "start", what), "start of " + what);
-        for (const char* key : {"route", "appear", "vanish"})
+        for (const char* key : {"route", "appear", "vanish", "ground"})
           if (v[key].IsDefined())
             reader_.Fail(v[key], what + ": '" + key + "' is for uncontrolled vehicles only");
         if (v["model"].IsDefined()) spec.model = ReadModel(v["model"], model);

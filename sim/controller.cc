@@ -131,14 +131,15 @@ std::vector<ConstraintReport> Evaluate(const Scenario& scenario, const Simulatio
       }
     }
   }
-  // Separation of every present entity from its nearest present neighbour.
+  // Separation of every present aircraft from its nearest present
+  // neighbour (ground entities are flown over).
   for (size_t i = 0; i < config.vehicles.size(); ++i) {
     const EntityState* a = state.Find(config.vehicles[i].id);
-    if (a == nullptr) continue;
+    if (a == nullptr || config.vehicles[i].ground) continue;
     double best = kInfinity;
     std::string other;
     for (size_t j = 0; j < config.vehicles.size(); ++j) {
-      if (j == i) continue;
+      if (j == i || config.vehicles[j].ground) continue;
       const EntityState* b = state.Find(config.vehicles[j].id);
       if (b == nullptr) continue;
       const double m = Norm(a->position - b->position) - config.vehicles[i].radius -

@@ -79,7 +79,8 @@ bool operator==(const VehicleSpec& a, const VehicleSpec& b) {
   return a.id == b.id && a.controlled == b.controlled && a.radius == b.radius &&
          a.colour == b.colour && a.start == b.start && a.heading == b.heading &&
          a.speed == b.speed && a.model == b.model && a.route == b.route &&
-         a.appear_time == b.appear_time && a.vanish_at_end == b.vanish_at_end;
+         a.appear_time == b.appear_time && a.vanish_at_end == b.vanish_at_end &&
+         a.ground == b.ground;
 }
 bool operator==(const TaskSpec& a, const TaskSpec& b) {
   return a.id == b.id && a.type == b.type && a.coalition_size == b.coalition_size &&

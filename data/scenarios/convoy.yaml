@@ -34,6 +34,7 @@ vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (Kinema
 vehicles:
   - id: v1              # the convoy
     controlled: false
+    ground: true        # flown over: no separation from it
     radius: 5
     route: {speed: 12, waypoints: [[300, 1000], [1200, 1000], [1800, 1300], [2700, 1300]]}
   # The escorts start on their orbit: 100 m around the convoy, 120 degrees
@@ -54,7 +55,7 @@ vehicles:
     vanish: true
     route: {speed: 15, waypoints: [[1500, -100], [1850, 750], [2450, 800], [3100, 450]]}
   - {id: v7, start: [900, 450], heading: 3.1416, speed: 25, radius: 3}   # on its relay orbit
-  - {id: v8, controlled: false, start: [1500, 300], radius: 5}   # ground station
+  - {id: v8, controlled: false, ground: true, start: [1500, 300], radius: 5}   # ground station
 obstacles:
   - id: ridge           # terrain between the station and the road
     polygon: [[820, 600], [1000, 610], [1010, 690], [830, 680]]

@@ -136,6 +136,10 @@ struct VehicleSpec {
   std::optional<Route> route;
   double appear_time = 0.0;
   bool vanish_at_end = false;
+  // Uncontrolled only: a ground entity (the convoy, the station), which the
+  // aircraft fly over: the "separation" reports (and summary.json's closest
+  // approach) are between aircraft only.  Default false.
+  bool ground = false;
   Location location;
 };
 bool operator==(const VehicleSpec& a, const VehicleSpec& b);
