@@ -89,7 +89,8 @@ class ConfigParser {
     reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
-                              "orbit_speed", "orbit_gain", "adaptive_circling"},
+                              "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
+                              "prediction_step", "prediction_centre_speed"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -129,6 +130,14 @@ class ConfigParser {
     }
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
+    if (node["prediction_horizon"].IsDefined())
+      options->prediction_horizon =
+          reader_.NonNegative(node["prediction_horizon"], "prediction_horizon");
+    if (node["prediction_step"].IsDefined())
+      options->prediction_step = reader_.Positive(node["prediction_step"], "prediction_step");
+    if (node["prediction_centre_speed"].IsDefined())
+      options->prediction_centre_speed =
+          reader_.Positive(node["prediction_centre_speed"], "prediction_centre_speed");
     if (node["adaptive_circling"].IsDefined())
       options->adaptive_circling = reader_.Bool(node["adaptive_circling"], "adaptive_circling");
   }

@@ -15,6 +15,7 @@
 #include "mtmr/info.h"
 #include "mtmr/simulation.h"
 #include "sim/orbit.h"
+#include "sim/velocity.h"
 
 namespace mtmr {
 namespace sim {
@@ -220,6 +221,11 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("goal_speed_fraction must lie in [0, 1]");
   if (!(reoffer_period > 0.0) || !std::isfinite(reoffer_period))
     return fail("reoffer_period must be positive");
+  if (!(prediction_horizon >= 0.0) || !std::isfinite(prediction_horizon))
+    return fail("prediction_horizon must not be negative");
+  if (!(prediction_step > 0.0) || !std::isfinite(prediction_step) ||
+      !(prediction_centre_speed > 0.0) || !std::isfinite(prediction_centre_speed))
+    return fail("prediction_step and prediction_centre_speed must be positive");
   for (double v : {orbit_radius, orbit_speed, orbit_gain})
     if (!(v > 0.0) || !std::isfinite(v))
       return fail("orbit_radius, orbit_speed and orbit_gain must be positive");
@@ -382,7 +388,77 @@ struct Controller::Impl {
     RealizeSummary summary;
     const Realization r = Realize(candidate, config.controller.realize, &summary);
     offering.record->realize_solves += summary.solves;
-    return static_cast<bool>(r);
+    std::string who;
+    for (int i : coalition) who += (who.empty() ? "" : "+") + robots[i];
+    if (!r) {
+      offering.reasons.push_back(who + ": not realizable now (" + RealizeStatusName(r.status) + ")");
+      return false;
+    }
+    const std::string why = PredictHold(candidate, r, *offering.held);
+    if (!why.empty()) {
+      offering.reasons.push_back(who + ": " + why);
+      return false;
+    }
+    return true;
+  }
+
+  // Whether the candidate setting `now` (realized as `plan`) can be held
+  // over ControllerOptions::prediction_horizon: "" if so, else why not.
+  std::string PredictHold(const Scenario& now, const Realization& plan, const Held& held) {
+    const ControllerOptions& o = config.controller;
+    if (o.prediction_horizon <= 0.0) return "";
+    Scenario s = now;
+    // Tasks of lower priority than the candidate do not restrict it.
+    const int priority = Priority(held);
+    s.tasks.erase(std::remove_if(s.tasks.begin(), s.tasks.end(),
+                                 [&](const Task& task) {
+                                   const int index = Find(task.id);
+                                   return index >= 0 && Priority(tasks[index]) < priority;
+                                 }),
+                  s.tasks.end());
+    std::map<std::string, Vec2> previous = plan.positions;
+    std::map<std::string, Vec2> origin;
+    for (const Target& t : s.targets)
+      if (t.position) origin[t.id] = *t.position;
+    std::optional<Realization> last = plan;
+    for (double d = o.prediction_step; d <= o.prediction_horizon + 1e-9; d += o.prediction_step) {
+      bool left = false;
+      for (Target& t : s.targets) {
+        t.position = origin[t.id] + d * velocities.Velocity(t.id);
+        if (t.id == held.target && !InArea(*t.position)) left = true;
+      }
+      if (left) break;  // the task would end before: held so far
+      for (Robot& r : s.robots)
+        if (previous.count(r.id)) r.start = previous.at(r.id);
+      RealizeSummary summary;
+      Realization next = Realize(s, o.realize, *last, &summary);
+      offering.record->realize_solves += summary.solves;
+      char text[160];
+      if (!next) {
+        std::snprintf(text, sizeof text, "not realizable in %.0f s (%s)", d,
+                      RealizeStatusName(next.status));
+        return text;
+      }
+      for (const auto& [id, p] : next.positions) {
+        const auto old = previous.find(id);
+        if (old == previous.end()) continue;
+        const double speed = Norm(p - old->second) / o.prediction_step;
+        if (speed > o.prediction_centre_speed) {
+          std::snprintf(text, sizeof text,
+                        "the orbit centre of %s would move at %.1f m/s in %.0f-%.0f s "
+                        "(limit %.1f)",
+                        id.c_str(), speed, d - o.prediction_step, d, o.prediction_centre_speed);
+          return text;
+        }
+      }
+      previous = next.positions;
+      last = std::move(next);
+    }
+    return "";
+  }
+
+  int Priority(const Held& held) const {
+    return held.spec != nullptr ? held.spec->priority : config.monitoring.priority;
   }
 
   // Makes every target seen for the first time known to the assigner.
@@ -397,8 +473,9 @@ struct Controller::Impl {
   }
 
   void Offer(Held* held, const WorldState& observed, TickRecord* record) {
-    offering = {&observed, held, record};
+    offering = {&observed, held, record, {}};
     const OfferDecision& decision = assigner->Offer(MakeOffer(*held, true));
+    const std::vector<std::string> reasons = std::move(offering.reasons);
     offering = {};
     if (decision.accepted) {
       held->coalition = decision.coalition;
@@ -408,7 +485,11 @@ struct Controller::Impl {
       return;
     }
     held->next_offer = observed.time + config.controller.reoffer_period;
-    record->events.push_back("declined " + held->id + " (no compatible, realizable coalition)");
+    std::string reason;
+    for (const std::string& r : reasons) reason += (reason.empty() ? "" : "; ") + r;
+    if (reason.empty()) reason = "no compatible coalition";
+    record->events.push_back("declined " + held->id + " (" + reason + ")");
+    record->declined.push_back({held->id, reason});
   }
 
   void Remove(size_t index, TickRecord* record, const std::string& why) {
@@ -584,7 +665,9 @@ struct Controller::Impl {
     const WorldState* observed = nullptr;
     const Held* held = nullptr;
     TickRecord* record = nullptr;
+    std::vector<std::string> reasons;  // of the coalitions declined
   } offering;
+  VelocityEstimator velocities;  // of every entity, from its positions
   std::vector<Held> tasks;
   Scenario base;
   Scenario scenario;                 // real ranges, of the last Step
@@ -616,6 +699,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
   record.tick = m.tick++;
   record.time = observed.time;
   record.observed = observed;
+  m.velocities.Observe(observed);
   m.AddSeenTargets(observed);
   m.UpdateTasks(observed, &record);
   for (Impl::Held& h : m.tasks)

@@ -384,6 +384,37 @@ TEST(Orbits, TransitGoesRoundObstacles) {
   EXPECT_EQ(TransitWaypoint(map, corners, {0, 0}, {300, 50}), (Vec2{300, 50}));
 }
 
+// Accept only what can be held (issue 28): with the prediction on and a
+// centre speed limit the monitoring escort cannot meet, the monitoring
+// tasks are declined with a reason naming the robot and the speed, the
+// decline is in the tick's record (log.jsonl, summary.json), and the task
+// is offered again reoffer_period later.
+TEST(SimulationTest, DeclinesAMonitoringTaskThatCannotBeHeldWithItsReason) {
+  SimulationConfig config = Convoy();
+  config.controller.prediction_horizon = 40.0;
+  config.controller.prediction_centre_speed = 10.0;
+  SimulationOptions options;
+  options.seconds = 120.0;
+  const SimulationResult result = RunSimulation(config, options);
+  std::vector<std::pair<double, DeclinedTask>> declined;
+  for (const TickRecord& tick : result.ticks)
+    for (const DeclinedTask& d : tick.declined) declined.emplace_back(tick.time, d);
+  ASSERT_GE(declined.size(), 2u);
+  EXPECT_EQ(declined[0].second.task, "monitor-v5");
+  EXPECT_NE(declined[0].second.reason.find("would move at"), std::string::npos)
+      << declined[0].second.reason;
+  EXPECT_NE(declined[0].second.reason.find("limit 10.0"), std::string::npos);
+  // Offered again, reoffer_period later.
+  for (size_t i = 1; i < declined.size(); ++i) {
+    if (declined[i].second.task != declined[0].second.task) continue;
+    EXPECT_NEAR(declined[i].first - declined[0].first, config.controller.reoffer_period, 1e-9);
+    break;
+  }
+  // Without the prediction the same task is accepted at once.
+  const SimulationResult plain = RunSimulation(Convoy(), options);
+  for (const TickRecord& tick : plain.ticks) EXPECT_TRUE(tick.declined.empty()) << tick.time;
+}
+
 // A centre moving at 60 % of the maximum airspeed (24 m/s, straight, then
 // turning) is tracked (issue 28): with CirclingSpeed's relative speed the
 // orbit reference stays inside the airspeed band and TrackOrbit holds an

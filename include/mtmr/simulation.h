@@ -249,6 +249,19 @@ struct ControllerOptions {
   // Besides the symbolic test (IncrementalChecker), a candidate coalition
   // must be realizable at the current positions.  Default true.
   bool numeric_offer_test = true;
+  // Accept only what can be held (docs/simulation.md, "Acceptance"): a
+  // candidate coalition that passes the numeric offer test must also be
+  // realizable, with the standing tasks of equal or higher priority, at
+  // every prediction_step over the next prediction_horizon seconds, the
+  // uncontrolled entities extrapolated from their observed positions
+  // (VelocityEstimator: never their routes) and each plan warm-started from
+  // the one before; and no robot's planned centre may move faster than
+  // prediction_centre_speed between two of those plans (an orbit cannot
+  // follow a faster centre).  0 = off (the instant test only).  Default 0;
+  // the convoy files set it.
+  double prediction_horizon = 0.0;
+  double prediction_step = 5.0;           // s, > 0
+  double prediction_centre_speed = 14.0;  // m/s, > 0
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible).  max_seconds stays 10: it only bounds pathological solves
