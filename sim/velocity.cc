@@ -17,21 +17,28 @@ void VelocityEstimator::Observe(const WorldState& state) {
   for (const EntityState& e : state.entities) {
     if (!e.present) continue;
     seen.insert(e.id);
-    auto& h = history_[e.id];
-    if (!h.empty()) {
-      const double dt = state.time - h.back().first;
-      assert(dt >= 0.0 && "observations must not go back in time");
-      if (dt <= 0.0) {
-        h.back().second = e.position;
-        continue;
-      }
-      if (Norm(e.position - h.back().second) > max_speed_ * dt) h.clear();
-    }
-    h.emplace_back(state.time, e.position);
-    while (h.size() > 2 && state.time - h.front().first > window_ + 1e-9) h.pop_front();
+    assert((!history_.count(e.id) || history_.at(e.id).empty() ||
+            state.time >= history_.at(e.id).back().first) &&
+           "observations must not go back in time");
+    ObserveOne(e.id, state.time, e.position);
   }
   for (auto it = history_.begin(); it != history_.end();)
     it = seen.count(it->first) ? std::next(it) : history_.erase(it);
+}
+
+void VelocityEstimator::ObserveOne(const std::string& id, double time, Vec2 position) {
+  auto& h = history_[id];
+  if (!h.empty()) {
+    const double dt = time - h.back().first;
+    if (dt < 0.0) return;
+    if (dt == 0.0) {
+      h.back().second = position;
+      return;
+    }
+    if (Norm(position - h.back().second) > max_speed_ * dt) h.clear();
+  }
+  h.emplace_back(time, position);
+  while (h.size() > 2 && time - h.front().first > window_ + 1e-9) h.pop_front();
 }
 
 Vec2 VelocityEstimator::Velocity(const std::string& id) const {

@@ -35,6 +35,12 @@ class VelocityEstimator {
   // Adds one observation; entities absent from it (or not present) are
   // forgotten.  Times must not decrease.
   void Observe(const WorldState& state);
+  // Adds one position of `id` at `time` (seconds), forgetting nothing else:
+  // for sources that report entities one at a time at their own times (the
+  // AMASE bridge feeds each state as it arrives, so an entity that stayed
+  // silent in an instant is not taken to stand still).  A time earlier than
+  // the entity's last one is ignored; the same time replaces the position.
+  void ObserveOne(const std::string& id, double time, Vec2 position);
   // The estimated velocity of `id`, m/s; {0, 0} when it has been observed
   // fewer than twice since it last appeared.
   Vec2 Velocity(const std::string& id) const;

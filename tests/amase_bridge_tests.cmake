@@ -23,3 +23,14 @@ if(TARGET mtmr_amase)
     MTMR_LMCP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/lmcp")
   mtmr_gtest(amase_export_test)
 endif()
+
+# Velocities from successive positions (sim/velocity.h, issue 28) on the
+# recorded OpenAMASE traffic of ../shared/lmcp and the exported convoy routes.
+if(TARGET mtmr_amase)
+  add_executable(amase_velocity_test ${CMAKE_CURRENT_LIST_DIR}/amase_velocity_test.cc)
+  target_link_libraries(amase_velocity_test PRIVATE mtmr_amase GTest::gtest_main)
+  target_compile_definitions(amase_velocity_test PRIVATE
+    MTMR_LMCP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/lmcp"
+    MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  mtmr_gtest(amase_velocity_test)
+endif()
