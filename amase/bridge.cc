@@ -22,6 +22,7 @@
 #include "lmcp/cmasi.h"
 #include "lmcp/schema.h"
 #include "lmcp/tcp.h"
+#include "sim/velocity.h"
 
 namespace mtmr {
 namespace amase {
@@ -281,6 +282,8 @@ bool BridgeOptions::IsValid(std::string* error) const {
     return fail("the answer timeout must be positive");
   if (!std::isfinite(mismatch_distance) || mismatch_distance <= 0.0)
     return fail("the mismatch distance must be positive");
+  if (!std::isfinite(stall_timeout) || stall_timeout <= 0.0)
+    return fail("the stall timeout must be positive");
   if (max_frame_size < 1024 || max_frame_size > (size_t{64} << 20))
     return fail("the frame size limit must be in 1 KiB..64 MiB");
   return true;
@@ -297,12 +300,28 @@ double MaxAmaseSpeed(const sim::SimulationConfig& config, const BridgeOptions& o
   return speed;
 }
 
+bool BridgeStall::operator==(const BridgeStall& other) const {
+  return time == other.time && still_seconds == other.still_seconds &&
+         ahead_seconds == other.ahead_seconds;
+}
+
+std::ostream& operator<<(std::ostream& os, const BridgeStall& stall) {
+  os << "stall at t = " << FormatSeconds(stall.time) << " s";
+  if (stall.still_seconds > 0.0)
+    os << ": no new state for " << FormatSeconds(stall.still_seconds) << " s of wall time";
+  if (stall.ahead_seconds > 0.0) {
+    os << (stall.still_seconds > 0.0 ? ", then" : ":") << " AMASE's clock "
+       << FormatSeconds(stall.ahead_seconds) << " s ahead of the wall clock";
+  }
+  return os;
+}
+
 int BridgeSummary::ExitStatus() const {
   switch (stop) {
     case BridgeStop::kScenarioEnd:
     case BridgeStop::kSessionStopped:
     case BridgeStop::kMaxTicks:
-      return 0;
+      return stalls.empty() || allow_stalls ? 0 : 4;
     case BridgeStop::kNone:
     case BridgeStop::kConnectFailed:
     case BridgeStop::kNoAnswer:
@@ -316,6 +335,28 @@ int BridgeSummary::ExitStatus() const {
       return 130;
   }
   return 1;
+}
+
+std::string BridgeSummaryJson(const BridgeSummary& summary) {
+  nlohmann::json stalls = nlohmann::json::array();
+  // Rounded to milliseconds: wall-clock figures, not for comparing bytes.
+  auto ms = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
+  for (const BridgeStall& stall : summary.stalls)
+    stalls.push_back({{"time", ms(stall.time)},
+                      {"still_seconds", ms(stall.still_seconds)},
+                      {"ahead_seconds", ms(stall.ahead_seconds)}});
+  const bool ended = summary.stop != BridgeStop::kNone;
+  nlohmann::json doc = {{"stop", ended ? BridgeStopName(summary.stop) : "running"},
+                        {"exit_status", nullptr},
+                        {"ticks", summary.ticks},
+                        {"commands", summary.commands.size()},
+                        {"states", summary.states},
+                        {"invalid", summary.invalid},
+                        {"stalls", summary.stalls.size()},
+                        {"stall_list", stalls},
+                        {"allow_stalls", summary.allow_stalls}};
+  if (ended) doc["exit_status"] = summary.ExitStatus();
+  return doc.dump();
 }
 
 std::string CommandToJson(const SentCommand& command) {
@@ -354,6 +395,7 @@ struct Bridge::Impl {
   Impl(const sim::SimulationConfig& c, const BridgeOptions& o)
       : config(c), options(o), controller(c), script(std::make_unique<sim::KinematicWorld>(c)),
         reach_speed(MaxAmaseSpeed(c, o)) {
+    summary.allow_stalls = o.allow_stalls;
     const std::vector<AmaseEntity> entities = AmaseEntities(SimulationScenario(c));
     for (const AmaseEntity& e : entities) {
       by_amase_id[e.id] = e.name;
@@ -445,6 +487,7 @@ struct Bridge::Impl {
     if (t && !TimeInRange(*t)) return Invalid();
     if (t && have_time && *t > now + kTimeEpsilon) {
       // The instant `now` is complete: stop on a mismatch, else tick.
+      CheckMissing();
       if (mismatch_count > 0) return Stop(BridgeStop::kScenarioMismatch, MismatchMessage());
       if (TickDue()) Tick(commands);
     }
@@ -453,6 +496,9 @@ struct Bridge::Impl {
       // A new instant: the vehicles of the one before are what it waits for.
       if (!instant_ids.empty()) expected_ids = std::move(instant_ids);
       instant_ids.clear();
+      if (!have_time) first_instant_whole = message.object.type == kSessionStatusType;
+      ++instant_index;
+      NewInstant(*t);
     }
     if (t && (!have_time || *t > now)) {
       now = *t;
@@ -466,6 +512,7 @@ struct Bridge::Impl {
       const std::optional<SessionStatus> status = As<SessionStatus>(o);
       if (!status) return Ignore();
       Answered();
+      SetMultiple(status->real_time_multiple);
       if (status->state == SimulationStatusType::kRunning) {
         if (!running) Say("AMASE session running at t = " + FormatSeconds(now) + " s");
         running = true;
@@ -568,6 +615,7 @@ struct Bridge::Impl {
       return Ignore();
     }
     const AmaseEntity& expected = exported.at(it->second);
+    reported.insert(it->second);
     const std::string who = "AMASE vehicle " + std::to_string(state.id) + " (" + it->second + ")";
     if (air != expected.controlled) {
       if (wrong_kind_ids.insert(state.id).second) {
@@ -582,18 +630,7 @@ struct Bridge::Impl {
                                                  state.location->longitude});
     Observed& v = observed[it->second];
     if (!v.seen) {
-      // How far from the export's position it may be: the tolerance plus
-      // what it can have flown since time 0.
-      const double distance = Norm(position - expected.position) * options.frame.scale;
-      const double reach = options.mismatch_distance + reach_speed * now;
-      if (distance > reach) {
-        Mismatch(who + " is first reported at t = " + FormatSeconds(now) + " s at " +
-                 FormatPoint(position) + " m, " + FormatMetres(distance) +
-                 " AMASE m from where the export puts it, " + FormatPoint(expected.position) +
-                 " m (allowed: " + FormatMetres(options.mismatch_distance) + " m + " +
-                 FormatMetres(reach_speed) + " m/s x " + FormatSeconds(now) + " s)");
-        return Ignore();
-      }
+      if (!CheckFirstState(it->second, who, position)) return Ignore();
       Say("AMASE vehicle " + std::to_string(state.id) + " is " + it->second);
     } else {
       // A jump farther than the vehicle can fly is not a position: skipped.
@@ -601,6 +638,7 @@ struct Bridge::Impl {
       if (jump > options.mismatch_distance + reach_speed * std::max(0.0, now - v.time))
         return Invalid();
     }
+    if (!expected.controlled) velocities.ObserveOne(it->second, now, position);
     v.seen = true;
     v.time = now;
     v.position = position;
@@ -610,6 +648,159 @@ struct Bridge::Impl {
     any_state = true;
     instant_ids.insert(state.id);
     ++summary.states;
+  }
+
+  // The first state of `name` at `position`, time `now`, against the export
+  // (BridgeOptions::mismatch_distance): false (and the evidence recorded)
+  // when it shows another scenario.
+  bool CheckFirstState(const std::string& name, const std::string& who, Vec2 position) {
+    if (!options.check_scenario) return true;
+    const sim::VehicleSpec& spec = config.vehicles[config.FindVehicle(name)];
+    if (!spec.controlled && now < spec.appear_time - kAppearSlack) {
+      Mismatch(who + " is first reported at t = " + FormatSeconds(now) +
+               " s, but the export creates it at t = " + FormatSeconds(spec.appear_time) + " s");
+      return false;
+    }
+    double moved = 0.0;
+    const Vec2 expected = ExpectedPosition(spec, now, &moved);
+    const double distance = Norm(position - expected) * options.frame.scale;
+    const double allowed =
+        options.mismatch_distance + kMismatchDrift * moved * options.frame.scale;
+    if (distance <= allowed) return true;
+    Mismatch(who + " is first reported at t = " + FormatSeconds(now) + " s at " +
+             FormatPoint(position) + " m, " + FormatMetres(distance) +
+             " AMASE m from where the export puts it then, " + FormatPoint(expected) +
+             " m (allowed: " + FormatMetres(options.mismatch_distance) + " m + 5 % of the " +
+             FormatMetres(moved * options.frame.scale) + " m it has moved)");
+    return false;
+  }
+
+  // Where the exported scenario puts `spec` at AMASE time `time`, before
+  // anyone commands it (BridgeOptions::mismatch_distance), and how far it has
+  // moved by then (*moved), scenario metres.
+  Vec2 ExpectedPosition(const sim::VehicleSpec& spec, double time, double* moved) {
+    if (spec.controlled) {
+      *moved = spec.speed * time;
+      return spec.start + *moved * Vec2{std::cos(spec.heading), std::sin(spec.heading)};
+    }
+    *moved = spec.route ? spec.route->speed * std::max(0.0, time - spec.appear_time) : 0.0;
+    const sim::WorldState scripted = Script(time);
+    const sim::EntityState* e = scripted.Find(spec.id);
+    return e != nullptr ? e->position : InitialPosition(spec);
+  }
+
+  // At the end of instant `now` (or its tick): an exported vehicle that AMASE
+  // should have reported by now and has not is another scenario's sign.  A
+  // vehicle the export has from time 0 must be in the first instant (the
+  // second when the bridge joined the first one after its SessionStatus);
+  // one it creates at A > 0 by the first instant at A + kAppearSlack.
+  void CheckMissing() {
+    if (!options.check_scenario || instant_index == 0) return;
+    for (const auto& [amase, name] : by_amase_id) {
+      if (reported.count(name) || missing.count(name)) continue;
+      const sim::VehicleSpec& spec = config.vehicles[config.FindVehicle(name)];
+      const double appear = spec.controlled ? 0.0 : spec.appear_time;
+      const bool due = appear <= 0.0 ? instant_index >= (first_instant_whole ? 1 : 2)
+                                     : now >= appear + kAppearSlack - kTimeEpsilon;
+      if (!due) continue;
+      missing.insert(name);
+      Mismatch("AMASE vehicle " + std::to_string(amase) + " (" + name +
+               ") is not reported by t = " + FormatSeconds(now) + " s, though the export " +
+               (appear <= 0.0 ? "has it from the start"
+                              : "creates it at t = " + FormatSeconds(appear) + " s"));
+    }
+  }
+
+  // ------------------------------------------------------------ stalls --
+
+  void SetMultiple(float multiple) {
+    const double m = std::isfinite(multiple) && multiple > 0.0f ? multiple : 1.0;
+    if (m != real_time_multiple) have_lead = false;  // Measured afresh.
+    real_time_multiple = m;
+  }
+
+  double StillLimit() const { return options.stall_timeout / std::min(1.0, real_time_multiple); }
+
+  // A new instant at AMASE time t, read at wall time `wall` (if known).
+  void NewInstant(double t) {
+    if (!have_wall) return;
+    new_instant_read = true;
+    if (still) {
+      still = false;
+      stalls_closed_at = t;
+      summary.stalls[still_index].still_seconds = wall - still_reference;
+      Say("AMASE resumed at t = " + FormatSeconds(t) + " s after " +
+          FormatSeconds(wall - still_reference) + " s of wall time without a new state");
+    }
+    const double lead = t - real_time_multiple * wall;
+    if (!have_lead) {
+      have_lead = true;
+      min_lead = lead;
+      anchor_time = t;
+    } else if (ahead) {
+      const double ds = t - last_instant_time;
+      const double dw = wall - last_instant_wall;
+      if (ds < 2.0 * real_time_multiple * dw) {
+        ahead = false;
+        Say("AMASE's clock is back in step with the wall clock at t = " + FormatSeconds(t) +
+            " s, after running " + FormatSeconds(summary.stalls[ahead_index].ahead_seconds) +
+            " s ahead of it");
+        min_lead = lead;
+        anchor_time = t;
+      } else {
+        summary.stalls[ahead_index].ahead_seconds =
+            std::max(summary.stalls[ahead_index].ahead_seconds, lead - min_lead);
+      }
+    } else if (lead < min_lead) {
+      min_lead = lead;
+      anchor_time = t;
+    } else if (lead - min_lead > options.stall_timeout) {
+      ahead = true;
+      // A catch-up from the instant that ended a stand-still is that stall.
+      const bool same = !summary.stalls.empty() && summary.stalls.back().still_seconds > 0.0 &&
+                        stalls_closed_at == anchor_time;
+      if (!same) summary.stalls.push_back(BridgeStall{anchor_time, 0.0, 0.0});
+      ahead_index = summary.stalls.size() - 1;
+      summary.stalls[ahead_index].ahead_seconds = lead - min_lead;
+      Say("warning: AMASE stalled: its clock ran " + FormatSeconds(lead - min_lead) +
+          " s ahead of the wall clock (x" + FormatSeconds(real_time_multiple) + ") from t = " +
+          FormatSeconds(anchor_time) + " s to t = " + FormatSeconds(t) +
+          " s: its vehicles flew on before this bridge's commands for those instants reached "
+          "them");
+    }
+    last_instant_time = t;
+    last_instant_wall = wall;
+  }
+
+  void SetWallTime(double seconds) {
+    wall = seconds;
+    have_wall = true;
+  }
+
+  // At wall time `seconds`: has AMASE stood still for too long?  The
+  // silence counts from the end of the handling of the last batch of
+  // messages with a new instant, so that the bridge's own ticks never count.
+  void CheckStall(double seconds) {
+    SetWallTime(seconds);
+    if (new_instant_read) {
+      new_instant_read = false;
+      still_reference = seconds;
+      return;
+    }
+    if (!answered || !have_time || stop != BridgeStop::kNone) return;
+    if (still_reference < 0.0) return;  // No instant read with a wall time yet.
+    const double silent = wall - still_reference;
+    if (still) {
+      summary.stalls[still_index].still_seconds = silent;
+      return;
+    }
+    if (silent <= StillLimit()) return;
+    still = true;
+    summary.stalls.push_back(BridgeStall{now, silent, 0.0});
+    still_index = summary.stalls.size() - 1;
+    Say("warning: AMASE stalled at t = " + FormatSeconds(now) + " s: no new state for " +
+        FormatSeconds(silent) + " s of wall time (--stall-timeout " +
+        FormatSeconds(options.stall_timeout) + ")");
   }
 
   // The scripted uncontrolled vehicles at AMASE time `time`.
@@ -652,6 +843,12 @@ struct Bridge::Impl {
         e.position = v.position;
         e.heading = v.heading;
         e.speed = v.speed;
+        if (!spec.controlled && velocities.Known(spec.id)) {
+          // AMASE's Groundspeed of a ground entity is 0: from its positions.
+          const Vec2 velocity = velocities.Velocity(spec.id);
+          e.speed = Norm(velocity);
+          if (e.speed > 1e-9) e.heading = std::atan2(velocity.y, velocity.x);
+        }
         world.entities.push_back(e);
         continue;
       }
@@ -736,6 +933,7 @@ struct Bridge::Impl {
   // One controller tick at `now`; `commands` null = log only.  A recorded
   // mismatch stops the bridge instead, before anything is commanded.
   void Tick(std::vector<Message>* commands) {
+    CheckMissing();
     if (mismatch_count > 0) return Stop(BridgeStop::kScenarioMismatch, MismatchMessage());
     if (!EnsureLog()) return;
     const sim::WorldState world = Observation();
@@ -791,9 +989,10 @@ struct Bridge::Impl {
   // summary.json (sim::SummaryJson) of the ticks so far, rewritten after
   // every tick through a temporary file, so it is whole whenever the run ends.
   void WriteSummary() {
+    nlohmann::json doc = nlohmann::json::parse(sim::SummaryJson(held.tasks()));
+    doc["bridge"] = nlohmann::json::parse(BridgeSummaryJson(summary));
     std::string error;
-    if (!internal::WriteFileAtomically(options.summary_path, sim::SummaryJson(held.tasks()),
-                                       &error))
+    if (!internal::WriteFileAtomically(options.summary_path, doc.dump() + "\n", &error))
       FailLog(error);
   }
 
@@ -828,6 +1027,27 @@ struct Bridge::Impl {
   std::set<int64_t> unknown_ids;
   std::set<int64_t> wrong_kind_ids;
   int mismatch_count = 0;
+  std::set<std::string> reported;  // Vehicles with a state, valid or not.
+  std::set<std::string> missing;   // Reported missing (CheckMissing).
+  int instant_index = 0;          // Instants begun so far (1 = the first).
+  bool first_instant_whole = false;  // The first began with its SessionStatus.
+  sim::VelocityEstimator velocities;  // Of the uncontrolled vehicles.
+  // Stalls (BridgeOptions::stall_timeout).  Wall seconds from SetWallTime.
+  bool have_wall = false;
+  double wall = 0.0;
+  double real_time_multiple = 1.0;
+  double last_instant_time = 0.0;
+  double last_instant_wall = 0.0;
+  bool new_instant_read = false;    // Since the last CheckStall.
+  double still_reference = -1.0;    // Wall time silences count from; < 0: none.
+  bool still = false;               // No new instant for StillLimit().
+  size_t still_index = 0;           // Its summary.stalls entry.
+  double stalls_closed_at = -1.0;   // AMASE time of the instant that ended it.
+  bool have_lead = false;           // min_lead is set.
+  double min_lead = 0.0;            // Smallest AMASE time - m x wall time.
+  double anchor_time = 0.0;         // The AMASE time where it was.
+  bool ahead = false;               // Running ahead of the wall clock.
+  size_t ahead_index = 0;
   std::ofstream log;
   bool log_ok = true;
   bool answered = false;
@@ -870,11 +1090,19 @@ void Bridge::CountBadFrame(const ReadResult& result) {
 
 void Bridge::Finish() {
   if (impl_->stop != BridgeStop::kNone) return;
+  impl_->CheckMissing();
   if (impl_->mismatch_count > 0) {
     impl_->Stop(BridgeStop::kScenarioMismatch, impl_->MismatchMessage());
   } else if (impl_->TickDue()) {
     impl_->Tick(nullptr);
   }
+}
+
+void Bridge::SetWallTime(double seconds) { impl_->SetWallTime(seconds); }
+void Bridge::CheckStall(double seconds) { impl_->CheckStall(seconds); }
+void Bridge::WriteSummary() {
+  if (impl_->summary.ran() && !impl_->options.summary_path.empty() && impl_->log_ok)
+    impl_->WriteSummary();
 }
 
 bool Bridge::answered() const { return impl_->answered; }
@@ -945,12 +1173,18 @@ class Session {
   // Fills *summary_ from the bridge; `why` applies unless the bridge stopped
   // by itself.  Returns the exit status.
   int Finish(BridgeStop why, const std::string& message) {
-    *summary_ = bridge_.summary();
-    if (summary_->stop == BridgeStop::kNone) {
-      summary_->stop = why;
-      summary_->message = message;
+    BridgeSummary* final = bridge_.mutable_summary();
+    if (final->stop == BridgeStop::kNone) {
+      final->stop = why;
+      final->message = message;
     }
+    bridge_.WriteSummary();  // With the stop and the exit status.
+    *summary_ = bridge_.summary();
     return summary_->ExitStatus();
+  }
+
+  double WallSeconds() const {
+    return std::chrono::duration<double>(Clock::now() - started_).count();
   }
 
   // TCP connection, retried every 0.5 s while options.wait lasts.
@@ -1024,6 +1258,7 @@ class Session {
         return Outcome::kDone;
       }
       if (!results.empty()) last_message = Clock::now();
+      bridge_.SetWallTime(WallSeconds());
       for (const ReadResult& result : results) {
         if (!result.ok()) {
           bridge_.CountBadFrame(result);
@@ -1044,6 +1279,7 @@ class Session {
           return Outcome::kDone;
         }
       }
+      bridge_.CheckStall(WallSeconds());
       if (amase->closed()) {
         if (!bridge_.answered()) return NotAnswered("closed the connection");
         Closed("AMASE closed the connection");
@@ -1074,6 +1310,7 @@ class Session {
   Bridge bridge_;
   const std::string where_;
   const Clock::time_point wait_until_;
+  const Clock::time_point started_ = Clock::now();
   std::string connect_error_;
 };
 

@@ -24,9 +24,15 @@
 //
 // Trust (docs/amase.md "What the bridge guarantees"): "connected" only once
 // AMASE answered; the run ends normally at options.duration; states that
-// show another scenario stop it before any command; bad frames and
+// show another scenario stop it before any command; AMASE stalling is
+// reported, counted and makes the exit status 4; bad frames and
 // out-of-range values are counted and skipped; the log appears at the first
 // tick and records every command sent.
+//
+// Uncontrolled vehicles: AMASE's EntityState of a ground vehicle carries
+// Groundspeed 0, so their speed and heading (logged, and given to the
+// controller) are estimated from their successive positions
+// (sim::VelocityEstimator) once AMASE has reported them twice.
 //
 //   Error error;
 //   auto config = sim::LoadSimulationConfig("data/scenarios/convoy.yaml", &error);
@@ -148,11 +154,21 @@ struct BridgeOptions {
   // within what is left of `wait`, if longer); otherwise the run ends
   // (BridgeStop::kNoAnswer).  Default 10.  > 0.
   double answer_timeout = 10.0;
-  // Scenario check (BridgeStop::kScenarioMismatch): a vehicle's first state
-  // must lie within this many AMASE metres of where the export puts it, plus
-  // the distance it can have flown since time 0 (MaxAmaseSpeed).  Default
-  // 300.  > 0.
-  double mismatch_distance = 300.0;
+  // Scenario check (BridgeStop::kScenarioMismatch, docs/amase.md "Another
+  // scenario in AMASE"): each vehicle's first state must lie within this many
+  // AMASE metres of where the exported scenario puts it at that state's time
+  // before anyone commands it (a controlled vehicle: its start, flown along
+  // its file heading at its file speed, as AMASE does without a command; an
+  // uncontrolled one: its route from its appear time, as AMASE moves it, or
+  // its start), plus kMismatchDrift of the distance it has moved by then.
+  // Also the largest jump between two states of a vehicle: this plus what it
+  // can fly in between (MaxAmaseSpeed).  Default 30, well under the convoy's
+  // 100 m orbit radius.  > 0.
+  double mismatch_distance = 30.0;
+  // False: no scenario check at all (ids, kinds, positions, appearance
+  // times, vehicles missing): for replaying traffic of another scenario, and
+  // for tests that play a partial AMASE.  Default true.
+  bool check_scenario = true;
   // Frames whose body is longer than this many bytes are counted and skipped
   // unread (AMASE's messages are a few kilobytes).  Default 1 MiB.  In
   // [1 KiB, 64 MiB].
@@ -189,13 +205,24 @@ struct BridgeOptions {
   // (no AMASE, no answer, a scenario mismatch) leaves nothing.  "" = no log.
   std::string log_path;
   // Where summary.json (sim::SummaryJson: each task's held fraction at
-  // AMASE's positions) goes, rewritten after every tick.  "" = none.
+  // AMASE's positions, plus "bridge": BridgeSummaryJson) goes, rewritten
+  // after every tick and once more when the run ends.  "" = none.
   std::string summary_path;
   // Stop after this many ticks (for tests).  0 = no limit.  >= 0.
   int max_ticks = 0;
   // Stop when no message arrived for this many wall-clock seconds, once
   // AMASE has answered.  0 = wait forever.  >= 0.
   double idle_timeout = 0.0;
+  // Stalls (BridgeStall, docs/amase.md "Stalls"): AMASE sent no new instant
+  // (no message with a later time) for stall_timeout / min(1, m) seconds of
+  // wall time, or AMASE's clock ran more than stall_timeout seconds ahead of
+  // m x the wall clock since it was last furthest behind it (m: the
+  // RealTimeMultiple of AMASE's latest SessionStatus, 1 before one).  Each
+  // is reported when it happens, counted in summary.json's "bridge" object,
+  // and turns an exit status 0 into 4 unless allow_stalls.  Default 3 s (six
+  // ticks at the default rate).  > 0.
+  double stall_timeout = 3.0;
+  bool allow_stalls = false;
   // When non-null and set, RunBridge stops within ~0.1 s (SIGINT).
   const std::atomic<bool>* stop = nullptr;
   // Progress and warnings, one line each; null = silent.
@@ -203,6 +230,17 @@ struct BridgeOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// The scenario check's tolerance grows by this fraction of the distance a
+// vehicle has moved since the export placed it (its speed times the time
+// since it appeared): AMASE's geodesy and our spherical mapping differ by
+// about 0.25 % (the recorded aircraft, tests/amase_velocity_test.cc).
+constexpr double kMismatchDrift = 0.05;
+// An entity the export creates at a time A > 0 must have been reported by
+// the end of the first instant at A + kAppearSlack or later (AMASE creates
+// it at A and reports it with its next SessionStatus, within 0.53 s), and
+// must not be reported before A - kAppearSlack.
+constexpr double kAppearSlack = 1.0;
 
 // The connection closing at an AMASE time within this many seconds of
 // options.duration is the scenario's normal end (AMASE publishes its
@@ -219,7 +257,8 @@ double MaxAmaseSpeed(const sim::SimulationConfig& config, const BridgeOptions& o
 
 // How a run ended.  Exit statuses (BridgeSummary::ExitStatus, docs/amase.md
 // "What the bridge guarantees"): 0 normal end, 1 AMASE failed us, 3 another
-// scenario, 130 interrupted.
+// scenario, 4 a normal end after a stall (unless allow_stalls), 130
+// interrupted.
 enum class BridgeStop {
   kNone,              // still running (Bridge) / not started
   kScenarioEnd,       // 0: AMASE's time reached options.duration
@@ -250,6 +289,20 @@ struct SentCommand {
 // "time", "type" (the LMCP type name), "goal" [x, y] (scenario metres),
 // "lmcp" (the whole message as lmcp's operator<< prints it)}, one line.
 std::string CommandToJson(const SentCommand& command);
+
+// A stall of AMASE (BridgeOptions::stall_timeout): a time AMASE's clock
+// stood still while the wall clock ran, and/or a time it ran ahead of the
+// wall clock (AMASE catches up after a pause: its Timer runs frames
+// without sleeping until it is back on real time, so the bridge's commands
+// of those instants reach it late).  A catch-up right after a stand-still
+// is the same stall.
+struct BridgeStall {
+  double time = 0.0;           // AMASE time when it began, s.
+  double still_seconds = 0.0;  // Wall seconds without a new instant (0: none).
+  double ahead_seconds = 0.0;  // AMASE seconds run ahead of the wall clock (0: none).
+  bool operator==(const BridgeStall& other) const;
+};
+std::ostream& operator<<(std::ostream& os, const BridgeStall& stall);
 
 // Bad input from the socket, counted by kind (lmcp::ReadError) and skipped.
 struct FrameCounts {
@@ -285,15 +338,25 @@ struct BridgeSummary {
   // types, vehicles far from the export), at most a few, for the user.
   std::vector<std::string> mismatches;
   double time = 0.0;       // Last AMASE time seen, seconds.
+  std::vector<BridgeStall> stalls;  // In time order.
+  bool allow_stalls = false;        // options.allow_stalls.
   std::vector<SentCommand> commands;
   std::map<std::string, Vec2> goals;  // Of the last tick.
 
   bool ran() const { return ticks > 0; }
-  // 0 on kScenarioEnd, kSessionStopped, kMaxTicks; 1 on kConnectFailed,
-  // kNoAnswer, kConnectionClosed, kIdleTimeout, kLogFailed (and kNone);
-  // 3 on kScenarioMismatch; 130 on kInterrupted.
+  // 0 on kScenarioEnd, kSessionStopped, kMaxTicks (4 instead when stalls
+  // is not empty and !allow_stalls); 1 on kConnectFailed, kNoAnswer,
+  // kConnectionClosed, kIdleTimeout, kLogFailed (and kNone); 3 on
+  // kScenarioMismatch; 130 on kInterrupted.
   int ExitStatus() const;
 };
+
+// summary.json's "bridge" object: {"stop" (BridgeStopName; "running"
+// before the end), "exit_status" (null before the end), "ticks",
+// "commands", "states", "invalid", "stalls" (the count), "stall_list"
+// [{"time", "still_seconds", "ahead_seconds"}], "allow_stalls"}, as one
+// line of JSON text.
+std::string BridgeSummaryJson(const BridgeSummary& summary);
 
 // ------------------------------------------------------------------ bridge --
 
@@ -314,6 +377,15 @@ class Bridge {
   void Handle(const lmcp::Message& message, std::vector<lmcp::Message>* commands);
   // Counts a frame the reader could not decode (by result.kind).
   void CountBadFrame(const lmcp::ReadResult& result);
+  // The wall clock (seconds, any origin, never decreasing) at which the
+  // messages handled next were read; without it no stall is detected
+  // (BridgeOptions::stall_timeout).  CheckStall, called with the wall time
+  // often (RunBridge: every 0.1 s), detects AMASE standing still.
+  void SetWallTime(double seconds);
+  void CheckStall(double seconds);
+  // Rewrites options.summary_path with summary() as it stands (its "bridge"
+  // object then has the stop and the exit status), once a tick has run.
+  void WriteSummary();
   // The stream ended: runs a due tick (logged; it sends nothing).
   void Finish();
   // True once a SessionStatus, AirVehicleState or EntityState arrived

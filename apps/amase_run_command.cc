@@ -12,7 +12,8 @@
 // (within --wait), no answer, the connection closed before the scenario's
 // end, --idle-timeout, or the log could not be written; 2 bad usage (a bad
 // HOST:PORT or option, an invalid simulation file); 3 AMASE runs another
-// scenario; 130 interrupted (SIGINT).
+// scenario; 4 the scenario's end was reached but AMASE stalled (unless
+// --allow-stalls); 130 interrupted (SIGINT).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -92,7 +93,7 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
   const int status = amase::RunBridge(*config, options, &summary);
   sigaction(SIGINT, &previous, nullptr);
 
-  std::ostream& report = status == 0 ? out : err;
+  std::ostream& report = status == 0 || status == 4 ? out : err;
   report << "mtmr amase run: " << summary.message << "\n";
   if (summary.connected) {
     const amase::FrameCounts& f = summary.frames;
@@ -104,8 +105,16 @@ int RunAmaseRun(const RunArguments& arguments, std::ostream& out, std::ostream& 
           << f.oversized << ", checksum " << f.checksum << ", undecodable " << f.undecodable
           << ", truncated " << f.truncated << ")";
     }
+    out << "; stalls " << summary.stalls.size();
     if (!options.log_path.empty() && summary.ran()) out << "; log " << options.log_path;
     out << "\n";
+    for (const amase::BridgeStall& stall : summary.stalls) out << stall << "\n";
+    if (status == 4) {
+      err << "mtmr amase run: AMASE stalled " << summary.stalls.size()
+          << (summary.stalls.size() == 1 ? " time" : " times")
+          << " (above), so some ticks were not steered in time: exit status 4 "
+             "(--allow-stalls accepts stalls)\n";
+    }
   }
   return status;
 }
@@ -128,10 +137,27 @@ void AddAmaseRun(CLI::App& app, int* status) {
       ->capture_default_str();
   command->add_flag("--no-log", arguments->no_log, "do not write log.jsonl");
   AddAmaseCommonOptions(command, &arguments->common);
+  // A bare --wait waits kBareWait seconds; a value that is not a number gets
+  // a message saying so (CLI11's own is "Could not convert: --wait = X").
   command
       ->add_option("--wait", options.wait,
-                   "retry the connection for this many seconds until AMASE is up (0: one try)")
-      ->capture_default_str();
+                   "retry the connection for this many seconds until AMASE is up (absent: one "
+                   "try; a bare --wait: 60 s)")
+      ->expected(0, 1)
+      ->default_str("60")
+      ->option_text("[SECONDS]")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              size_t used = 0;
+              std::stod(text, &used);
+              if (used == text.size()) return "";
+            } catch (const std::exception&) {
+            }
+            return "it takes a number of seconds, and '" + text +
+                   "' is not one (a bare --wait waits 60 s; give SIMULATION before it)";
+          },
+          "SECONDS"));
   command
       ->add_option("--answer-timeout", options.answer_timeout,
                    "seconds AMASE has to send its first SessionStatus or vehicle state once "
@@ -139,9 +165,24 @@ void AddAmaseRun(CLI::App& app, int* status) {
       ->capture_default_str();
   command
       ->add_option("--mismatch-distance", options.mismatch_distance,
-                   "a vehicle first reported farther than this (AMASE metres, plus what it "
-                   "can have flown since t = 0) from the export means another scenario")
+                   "a vehicle first reported farther than this (AMASE metres, plus 5 % of how "
+                   "far it has moved) from where the export puts it at that time means another "
+                   "scenario")
       ->capture_default_str();
+  command->add_flag_function(
+      "--no-scenario-check", [&options](int64_t) { options.check_scenario = false; },
+      "do not compare AMASE's vehicles with the export (ids, kinds, positions, appearance "
+      "times): for replaying another scenario's traffic");
+  command
+      ->add_option("--stall-timeout", options.stall_timeout,
+                   "AMASE stalls when no new state comes for this many wall-clock seconds, or "
+                   "its clock runs this much ahead of the wall clock (times its real-time "
+                   "multiple); a stall is reported, counted in summary.json and makes the exit "
+                   "status 4")
+      ->capture_default_str();
+  command->add_flag("--allow-stalls", options.allow_stalls,
+                    "exit status 0 at the scenario's end even after a stall (still reported and "
+                    "counted)");
   command
       ->add_option("--max-frame", options.max_frame_size,
                    "frames with a longer body (bytes) are counted and skipped")

@@ -140,7 +140,35 @@ BridgeOptions TestOptions(int port) {
   options.host = "127.0.0.1";
   options.port = port;
   options.idle_timeout = 60.0;  // Never hang a test run.
+  // The test AMASEs send their instants at once, far faster than real time:
+  // the bridge counts that as AMASE's clock running ahead (a stall), which
+  // would make the exit status 4.  The stall tests turn this back off.
+  options.allow_stalls = true;
   return options;
+}
+
+// A test AMASE that plays only some of the convoy's vehicles (v2 alone, or
+// v7): the scenario check, which wants every exported vehicle, is off.
+BridgeOptions PartialOptions(int port) {
+  BridgeOptions options = TestOptions(port);
+  options.check_scenario = false;
+  return options;
+}
+
+// Where the exported convoy puts each vehicle at time `seconds` before any
+// command: the aircraft flown straight from their starts, the convoy and the
+// intruders along their routes (as AMASE moves them).
+std::map<std::string, Vec2> ExportedPositions(const sim::SimulationConfig& config,
+                                              double seconds) {
+  sim::KinematicWorld world(config);
+  if (seconds > 0.0) world.Advance({}, seconds);
+  std::map<std::string, Vec2> positions;
+  for (const sim::EntityState& e : world.State().entities) positions[e.id] = e.position;
+  for (const sim::VehicleSpec& v : config.vehicles) {
+    if (!v.controlled) continue;
+    positions[v.id] = v.start + v.speed * seconds * Vec2{std::cos(v.heading), std::sin(v.heading)};
+  }
+  return positions;
 }
 
 // What a TestAmase sends: v2's state at scenario times 500 * k ms, for k from
@@ -153,7 +181,7 @@ void SendV2States(TestAmase* amase, TcpStream* client, const std::map<std::strin
 
 // Options of a bridge that waits up to 20 s for AMASE and plays 1 s.
 BridgeOptions WaitingOptions(int port, std::ostringstream* said) {
-  BridgeOptions options = TestOptions(port);
+  BridgeOptions options = PartialOptions(port);
   options.wait = 20.0;
   options.duration = 1.0;
   options.messages = said;
@@ -262,6 +290,7 @@ TEST(AmaseBridge, StopsWhenTheSessionStopsButNotBeforeItRan) {
   const std::map<std::string, Vec2> at = InitialPositions(config);
   BridgeOptions options;
   options.tick = BridgeTickTiming::kNextInstant;
+  options.check_scenario = false;  // Only v2 reports.
   Bridge bridge(config, options);
   std::vector<Message> commands;
   // AMASE before Play: Stopped, which must not end the run.
@@ -331,18 +360,25 @@ TEST(AmaseBridgeCapture, AnotherScenarioIsDetectedBeforeAnyCommand) {
   EXPECT_TRUE(summary.commands.empty());
   EXPECT_EQ(summary.ticks, 0);
   EXPECT_TRUE(summary.connected);  // It is AMASE, only not with our scenario.
-  ASSERT_EQ(summary.mismatches.size(), 3u) << summary.message;
+  // Its three aircraft far from v2-v4; v7, v1 and v8 not reported at all
+  // (the list names five, then "and 1 more").
+  ASSERT_EQ(summary.mismatches.size(), 5u) << summary.message;
   EXPECT_NE(summary.message.find("AMASE vehicle 1 (v2) is first reported at t = 0.51 s"),
             std::string::npos)
       << summary.message;
+  EXPECT_NE(summary.message.find("AMASE vehicle 4 (v7) is not reported by t = 0.51 s, though the "
+                                 "export has it from the start"),
+            std::string::npos)
+      << summary.message;
+  EXPECT_NE(summary.message.find("and 1 more"), std::string::npos) << summary.message;
   EXPECT_NE(summary.message.find("mtmr amase export"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/run")) << "a run that never ticked left a log";
   EXPECT_EQ(said.str().find("AMASE vehicle 1 is v2"), std::string::npos) << said.str();
   std::filesystem::remove_all(dir);
 }
 
-// The same traffic with the position check made blind (a tolerance larger
-// than the Earth): real OpenAMASE traffic, as v2-v4, gets valid commands.
+// The same traffic with the scenario check off (and the jump check made
+// blind): real OpenAMASE traffic, as v2-v4, gets valid commands.
 TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
   MTMR_REQUIRE_SHARED(capture, "amase-TeamSearches-20s.bin");
   const sim::SimulationConfig config = LoadConvoy();
@@ -351,7 +387,8 @@ TEST(AmaseBridgeCapture, ReplayGetsValidCommandsForTheControlledVehicles) {
   const std::string dir = TempDir("capture");
   BridgeOptions options = TestOptions(amase.port());
   options.log_path = dir + "/log.jsonl";
-  options.mismatch_distance = 1e8;
+  options.check_scenario = false;
+  options.mismatch_distance = 1e8;  // TeamSearches' aircraft are not near the convoy's.
   // The capture ends at 20.41 s, as a headless AMASE ends its scenario.
   options.duration = 21.0;
   BridgeSummary summary;
@@ -436,8 +473,10 @@ TEST(AmaseBridgeSynthetic, CommandsTakeTheVehiclesToTheControllersGoals) {
   amase.Start([&](TestAmase* self, TcpStream* client) {
     for (int k = 0; k < kFrames; ++k) {
       std::string bytes = SessionFrame(SimulationStatusType::kRunning, 500 * k);
-      for (const sim::VehicleSpec& v : config.vehicles)
+      for (const sim::VehicleSpec& v : config.vehicles) {
+        if (v.appear_time > 0.5 * k) continue;  // AMASE creates the intruders later.
         bytes += StateFrame(frame, ids.AmaseId(v.id), v.controlled, at.at(v.id), 500 * k);
+      }
       self->Send(client, bytes);
     }
   });
@@ -452,7 +491,7 @@ TEST(AmaseBridgeSynthetic, CommandsTakeTheVehiclesToTheControllersGoals) {
   EXPECT_EQ(status, 0) << summary.message;
   EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
   EXPECT_EQ(summary.ticks, kFrames);  // the last one when AMASE closed
-  EXPECT_EQ(summary.states, kFrames * 8);
+  EXPECT_EQ(summary.states, kFrames * 6);  // all but the intruders
 
   // The same ticks on our own controller, from the exact positions.
   sim::Controller controller(config);
@@ -464,6 +503,7 @@ TEST(AmaseBridgeSynthetic, CommandsTakeTheVehiclesToTheControllersGoals) {
       sim::EntityState e;
       e.id = v.id;
       e.position = at.at(v.id);
+      e.present = v.appear_time <= world.time;
       world.entities.push_back(e);
     }
     goals.push_back(controller.Step(world).goals);
@@ -527,6 +567,7 @@ TEST(AmaseBridgeSynthetic, ManyStatesDoNotFloodTheSimulator) {
       const int64_t t = std::max(0, k) * kStepMs;
       bytes += SessionFrame(SimulationStatusType::kRunning, t);
       for (const sim::VehicleSpec& v : config.vehicles) {
+        if (v.appear_time > 0.0) continue;  // The intruders appear later.
         // Everything drifts east at 12 m/s, so the goals keep moving.
         const Vec2 p = at.at(v.id) + Vec2{12.0 * t / 1000.0, 0.0};
         bytes += StateFrame(frame, ids.AmaseId(v.id), v.controlled, p, t);
@@ -564,6 +605,7 @@ TEST(AmaseBridgeSynthetic, UnchangedGoalsAreResentOnlyAfterThePeriod) {
   BridgeOptions options;
   options.resend_period = 2.0;
   options.resend_distance = 1e6;  // goals never "move"
+  options.check_scenario = false;  // Only v7 reports.
   Bridge bridge(config, options);
   std::vector<Message> commands;
   for (int k = 0; k <= 10; ++k) {  // t = 0 .. 5 s
@@ -583,6 +625,7 @@ TEST(AmaseBridgeSynthetic, LoiterCommands) {
   BridgeOptions options;
   options.command = BridgeCommandKind::kLoiter;
   options.loiter_radius = 120.0;
+  options.check_scenario = false;  // Only v7 reports.
   Bridge bridge(config, options);
   std::vector<Message> commands;
   bridge.Handle(Decode(StateFrame(GeoFrame{}, 4, true, config.vehicles[config.FindVehicle("v7")].start, 0)), &commands);
@@ -685,7 +728,7 @@ TEST(AmaseBridgeConnection, ConnectedOnlyOnceAmaseAnswers) {
     SendV2States(self, client, at, 0, 2);
   });
   std::ostringstream said;
-  BridgeOptions options = TestOptions(amase.port());
+  BridgeOptions options = PartialOptions(amase.port());
   options.duration = 1.0;
   options.messages = &said;
   BridgeSummary summary;
@@ -779,7 +822,7 @@ TEST(AmaseBridgeConnection, IdleAfterAnswerIsExitOne) {
         self->Hold(client, 10000);
       },
       AfterScript::kKeepOpen);
-  BridgeOptions options = TestOptions(amase.port());
+  BridgeOptions options = PartialOptions(amase.port());
   options.idle_timeout = 0.5;
   BridgeSummary summary;
   EXPECT_EQ(RunBridge(config, options, &summary), 1);
@@ -815,7 +858,7 @@ TEST(AmaseBridgeConnection, ClosingBeforeTheEndIsExitOne) {
   TestAmase amase;
   amase.Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 3); });
   const std::string dir = TempDir("early-close");
-  BridgeOptions options = TestOptions(amase.port());
+  BridgeOptions options = PartialOptions(amase.port());
   options.duration = 60.0;
   options.log_path = dir + "/log.jsonl";
   BridgeSummary summary;
@@ -849,7 +892,7 @@ TEST(AmaseBridgeConnection, ReachingTheDurationIsExitZero) {
           if (stays_open) self->Hold(client, 10000);
         },
         stays_open ? AfterScript::kKeepOpen : AfterScript::kHalfClose);
-    BridgeOptions options = TestOptions(amase.port());
+    BridgeOptions options = PartialOptions(amase.port());
     options.duration = 5.0;
     BridgeSummary summary;
     EXPECT_EQ(RunBridge(config, options, &summary), 0) << stays_open << ": " << summary.message;
@@ -866,6 +909,7 @@ TEST(AmaseBridge, StoppedAtTheDurationIsTheScenarioEnd) {
   const sim::SimulationConfig config = LoadConvoy();
   BridgeOptions options;
   options.duration = 3.0;
+  options.check_scenario = false;  // Only v2 reports.
   Bridge bridge(config, options);
   std::vector<Message> commands;
   bridge.Handle(Decode(SessionFrame(SimulationStatusType::kRunning, 0)), &commands);
@@ -881,7 +925,7 @@ TEST(AmaseBridgeConnection, MaxTicksIsExitZero) {
   const std::map<std::string, Vec2> at = InitialPositions(config);
   TestAmase amase;
   amase.Start([&](TestAmase* self, TcpStream* client) { SendV2States(self, client, at, 0, 9); });
-  BridgeOptions options = TestOptions(amase.port());
+  BridgeOptions options = PartialOptions(amase.port());
   options.max_ticks = 3;
   BridgeSummary summary;
   EXPECT_EQ(RunBridge(config, options, &summary), 0);
@@ -892,15 +936,16 @@ TEST(AmaseBridgeConnection, MaxTicksIsExitZero) {
 
 // --- (e) Another scenario in AMASE -------------------------------------------------
 
-// One instant of the convoy as the export places it, with `change` applied
-// to vehicle `id`'s frame (its position moved by `offset`, its kind
-// swapped), then a later SessionStatus that completes the instant.
+// One instant of the convoy as the export places it at that time (the
+// vehicles that exist by then, ExportedPositions), with `change` applied to
+// vehicle `id`'s frame (its position moved by `offset`, its kind swapped).
 std::vector<Message> ConvoyInstant(const sim::SimulationConfig& config, int64_t time_ms,
                                    const std::string& changed, Vec2 offset, bool swap_kind) {
-  const std::map<std::string, Vec2> at = InitialPositions(config);
+  const std::map<std::string, Vec2> at = ExportedPositions(config, time_ms / 1000.0);
   Bridge ids(config, BridgeOptions{});
   std::vector<Message> messages = {Decode(SessionFrame(SimulationStatusType::kRunning, time_ms))};
   for (const sim::VehicleSpec& v : config.vehicles) {
+    if (v.appear_time > time_ms / 1000.0) continue;  // Not created yet.
     const bool change = v.id == changed;
     const bool air = change && swap_kind ? !v.controlled : v.controlled;
     messages.push_back(Decode(StateFrame(GeoFrame{}, ids.AmaseId(v.id), air,
@@ -919,7 +964,8 @@ BridgeSummary Feed(const sim::SimulationConfig& config, const BridgeOptions& opt
 
 TEST(AmaseBridgeMismatch, TheExportedScenarioPasses) {
   const sim::SimulationConfig config = LoadConvoy();
-  std::vector<Message> messages = ConvoyInstant(config, 0, "v2", {100, 0}, false);
+  // 20 m off is within the tolerance (30 m).
+  std::vector<Message> messages = ConvoyInstant(config, 0, "v2", {20, 0}, false);
   messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 500)));
   std::vector<Message> commands;
   const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
@@ -990,7 +1036,9 @@ TEST(AmaseBridgeMismatch, FarPositionsOtherKindsAndUnknownIdsStopBeforeAnyComman
   };
   const std::vector<Case> cases = {
       {"v2", {400, 0}, false, "AMASE vehicle 1 (v2) is first reported at t = 0.00 s"},
-      {"v5", {0, -2000}, false, "AMASE vehicle 6 (v5) is first reported"},
+      {"v2", {0, 40}, false, "AMASE vehicle 1 (v2) is first reported at t = 0.00 s at (250, 1127) m, 40 AMASE m"},
+      {"v8", {0, -2000}, false, "AMASE vehicle 8 (v8) is first reported"},
+      {"v1", {-35, 0}, false, "AMASE vehicle 5 (v1) is first reported"},
       {"v3", {0, 0}, true, "AMASE vehicle 2 (v3) is reported as an entity (EntityState)"},
       {"v1", {0, 0}, true, "AMASE vehicle 5 (v1) is reported as an air vehicle"},
   };
@@ -1005,12 +1053,117 @@ TEST(AmaseBridgeMismatch, FarPositionsOtherKindsAndUnknownIdsStopBeforeAnyComman
     EXPECT_TRUE(commands.empty()) << c.vehicle;
     EXPECT_NE(summary.message.find(c.expected), std::string::npos) << summary.message;
   }
-  // The tolerance grows with what a vehicle can have flown since t = 0:
-  // 400 m off at t = 0 is another scenario, at t = 10 s it is not.
-  std::vector<Message> later = ConvoyInstant(config, 10000, "v2", {400, 0}, false);
-  later.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 10500)));
+  // A bridge that joins at t = 10 s compares with where the export's motion
+  // puts the vehicles then: v2 250 m along its heading passes (with 5 % of
+  // those 250 m more tolerance: 42 m), v2 at its start does not.
   std::vector<Message> commands;
-  EXPECT_TRUE(Feed(config, BridgeOptions{}, later, &commands).mismatches.empty());
+  for (const double off : {0.0, 40.0, 50.0, -250.0}) {
+    SCOPED_TRACE(off);
+    const Vec2 along = off * Vec2{std::cos(-2.618), std::sin(-2.618)};
+    std::vector<Message> later = ConvoyInstant(config, 10000, "v2", along, false);
+    later.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 10500)));
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, later, &commands);
+    EXPECT_EQ(summary.mismatches.empty(), off >= 0.0 && off <= 40.0) << summary.message;
+  }
+}
+
+// The live case of issue 28: AMASE runs the convoy mission moved by 150 m
+// (less than the old 300 m tolerance).  It is caught from the first
+// instant: status 3, nothing commanded, nothing written.
+TEST(AmaseBridgeMismatch, AMissionMovedBy150MetresStopsBeforeAnyCommand) {
+  const sim::SimulationConfig config = LoadConvoy();
+  Bridge ids(config, BridgeOptions{});
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) {
+    for (int k = 0; k < 4; ++k) {
+      std::string bytes = SessionFrame(SimulationStatusType::kRunning, 510 + 500 * k);
+      for (const sim::VehicleSpec& v : config.vehicles) {
+        if (v.appear_time > 0.0) continue;
+        bytes += StateFrame(GeoFrame{}, ids.AmaseId(v.id), v.controlled,
+                            ExportedPositions(config, 0.51 + 0.5 * k).at(v.id) + Vec2{150, 0},
+                            510 + 500 * k);
+      }
+      self->Send(client, bytes);
+    }
+  });
+  const std::string dir = TempDir("moved-mission");
+  BridgeOptions options = TestOptions(amase.port());
+  options.log_path = dir + "/run/log.jsonl";
+  options.summary_path = dir + "/run/summary.json";
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  const std::vector<Message>& received = amase.Join();
+  EXPECT_EQ(status, 3) << summary.message;
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+  EXPECT_TRUE(received.empty());
+  EXPECT_EQ(summary.ticks, 0);
+  EXPECT_NE(summary.message.find("no command was sent"), std::string::npos) << summary.message;
+  EXPECT_NE(summary.message.find("AMASE vehicle 1 (v2) is first reported at t = 0.51 s at (389, "
+                                 "1080) m, 150 AMASE m from where the export puts it then, (239, "
+                                 "1080) m (allowed: 30 m + 5 % of the 13 m it has moved)"),
+            std::string::npos)
+      << summary.message;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
+  std::filesystem::remove_all(dir);
+}
+
+// Vehicles the export has that AMASE does not report (another mission with
+// fewer vehicles) are caught at the end of the first instant, before any
+// command; one the export creates later, by its appear time + 1 s.  An
+// intruder AMASE reports before the export creates it is caught at once.
+TEST(AmaseBridgeMismatch, MissingAndEarlyVehiclesAreAMismatch) {
+  sim::SimulationConfig config = LoadConvoy();
+  {  // v8 (the station) missing from the first instant.
+    std::vector<Message> messages;
+    for (const Message& m : ConvoyInstant(config, 0, "", {}, false)) {
+      if (m.object.type == lmcp::kEntityStateType && As<EntityState>(m.object)->id == 8) continue;
+      messages.push_back(m);
+    }
+    messages.push_back(Decode(SessionFrame(SimulationStatusType::kRunning, 500)));
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+    EXPECT_EQ(summary.ticks, 0);
+    EXPECT_TRUE(commands.empty());
+    EXPECT_NE(summary.message.find("AMASE vehicle 8 (v8) is not reported by t = 0.00 s, though "
+                                   "the export has it from the start"),
+              std::string::npos)
+        << summary.message;
+  }
+  // v5 created at 1.5 s (instead of 40) for a short test.
+  config.vehicles[config.FindVehicle("v5")].appear_time = 1.5;
+  for (const bool early : {false, true}) {
+    SCOPED_TRACE(early);
+    Bridge ids(config, BridgeOptions{});
+    std::vector<Message> messages;
+    for (int k = 0; k <= 6; ++k) {
+      std::vector<Message> instant = ConvoyInstant(config, 500 * k, "", {}, false);
+      for (const Message& m : instant) {
+        const bool v5 = m.object.type == lmcp::kEntityStateType &&
+                        As<EntityState>(m.object)->id == ids.AmaseId("v5");
+        if (!v5) messages.push_back(m);
+      }
+      if (early && k == 0)
+        messages.push_back(Decode(StateFrame(GeoFrame{}, ids.AmaseId("v5"), false,
+                                             ExportedPositions(config, 1.5).at("v5"), 0)));
+    }
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    EXPECT_EQ(summary.stop, BridgeStop::kScenarioMismatch);
+    if (early) {
+      EXPECT_EQ(summary.ticks, 0);
+      EXPECT_NE(summary.message.find("AMASE vehicle 6 (v5) is first reported at t = 0.00 s, but "
+                                     "the export creates it at t = 1.50 s"),
+                std::string::npos)
+          << summary.message;
+    } else {
+      EXPECT_EQ(summary.ticks, 5);  // 0 .. 2 s; the 2.5 s instant (1.5 + 1) stops.
+      EXPECT_NE(summary.message.find("AMASE vehicle 6 (v5) is not reported by t = 2.50 s, though "
+                                     "the export creates it at t = 1.50 s"),
+                std::string::npos)
+          << summary.message;
+    }
+  }
 }
 
 // A GUI AMASE may send configurations: a label other than the file's id for
@@ -1091,7 +1244,7 @@ TEST(AmaseBridgeUntrusted, BadFramesAndValuesAreCountedAndSkipped) {
     bytes += good.substr(0, 25);                                         // truncated at the end
     self->SendInPieces(client, bytes, 3);
   });
-  BridgeOptions options = TestOptions(amase.port());
+  BridgeOptions options = PartialOptions(amase.port());
   options.max_frame_size = 4096;
   options.duration = 4.0;
   BridgeSummary summary;
@@ -1122,7 +1275,9 @@ TEST(AmaseBridgeUntrusted, ImpossibleJumpsAreSkipped) {
     messages.push_back(Decode(StateFrame(GeoFrame{}, 1, true, p, 500 * k)));
   }
   std::vector<Message> commands;
-  const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+  BridgeOptions options;
+  options.check_scenario = false;  // Only v2 reports.
+  const BridgeSummary summary = Feed(config, options, messages, &commands);
   EXPECT_EQ(summary.invalid, 1);
   EXPECT_EQ(summary.states, 3);
   EXPECT_EQ(summary.ticks, 4);  // t = 0 .. 1.5 s; the 1 s tick plans with the 0.5 s state
