@@ -1212,6 +1212,209 @@ TEST(AmaseBridgeMismatch, AnUnknownVehicleMidRunStops) {
   EXPECT_NE(summary.message.find("vehicle 9"), std::string::npos) << summary.message;
 }
 
+// --- (g) Stalls ---------------------------------------------------------------------
+
+// The bytes of one whole instant of the exported convoy at `time_ms`
+// (ConvoyInstant), its SessionStatus saying AMASE runs `multiple` times
+// faster than real time.
+std::string ConvoyFrames(const sim::SimulationConfig& config, int64_t time_ms,
+                         float multiple = 1.0f) {
+  std::string bytes;
+  for (const Message& m : ConvoyInstant(config, time_ms, "", {}, false)) {
+    if (m.object.type == lmcp::kSessionStatusType) {
+      SessionStatus status = *As<SessionStatus>(m.object);
+      status.real_time_multiple = multiple;
+      bytes += EncodeFrame(MakeMessage(ToObject(status)));
+    } else {
+      bytes += EncodeFrame(m);
+    }
+  }
+  return bytes;
+}
+
+// Feeds instants k = first..last (AMASE time 0.5 k s) to `bridge`, all read
+// at wall time `wall` + (k - first) * `wall_step`, checking for a stall after
+// each.
+void FeedInstants(const sim::SimulationConfig& config, Bridge* bridge, int first, int last,
+                  double wall, double wall_step, float multiple = 1.0f) {
+  std::vector<Message> commands;
+  for (int k = first; k <= last; ++k) {
+    const double w = wall + (k - first) * wall_step;
+    bridge->SetWallTime(w);
+    for (const ReadResult& r : lmcp::testing::ReadAll(ConvoyFrames(config, 500 * k, multiple)))
+      bridge->Handle(*r.message, &commands);
+    bridge->CheckStall(w);
+  }
+}
+
+// Issue 28's live case, on the wall clock the bridge is given: AMASE frozen
+// for 25 s at t = 4.5 s (SIGSTOP), then racing through the 25 s it missed
+// in no wall time (its Timer catching up): one stall, both parts measured.
+TEST(AmaseBridgeStall, AFreezeAndItsCatchUpAreOneStall) {
+  const sim::SimulationConfig config = LoadConvoy();
+  BridgeOptions options;  // stall_timeout 3 s
+  std::ostringstream said;
+  options.messages = &said;
+  Bridge bridge(config, options);
+  FeedInstants(config, &bridge, 0, 9, 0.0, 0.5);  // t = 0 .. 4.5 s in real time
+  bridge.CheckStall(4.5 + 2.9);
+  EXPECT_TRUE(bridge.summary().stalls.empty()) << "2.9 s without a state is no stall";
+  bridge.CheckStall(4.5 + 3.1);
+  ASSERT_EQ(bridge.summary().stalls.size(), 1u);
+  EXPECT_NE(said.str().find("warning: AMASE stalled at t = 4.50 s: no new state for 3.10 s of "
+                            "wall time"),
+            std::string::npos)
+      << said.str();
+  bridge.CheckStall(4.5 + 25.0);
+  EXPECT_NEAR(bridge.summary().stalls[0].still_seconds, 25.0, 1e-9);
+  // SIGCONT: t = 5 .. 30 s all at once, then real time again.
+  FeedInstants(config, &bridge, 10, 60, 29.5, 0.0);
+  FeedInstants(config, &bridge, 61, 62, 30.0, 0.5);
+  ASSERT_EQ(bridge.summary().stalls.size(), 1u) << said.str();
+  const BridgeStall& stall = bridge.summary().stalls[0];
+  EXPECT_EQ(stall.time, 4.5);
+  EXPECT_NEAR(stall.still_seconds, 25.0, 1e-9);
+  EXPECT_NEAR(stall.ahead_seconds, 25.0, 1e-9);  // 25 s of AMASE time in no wall time
+  EXPECT_NE(said.str().find("AMASE resumed at t = 5.00 s after 25.00 s of wall time"),
+            std::string::npos)
+      << said.str();
+  EXPECT_NE(said.str().find("back in step with the wall clock at t = 30.50 s"), std::string::npos)
+      << said.str();
+  EXPECT_EQ(bridge.summary().ticks, 63);  // AMASE's states did come: every grid point ticked
+  // The scenario's end after it: status 4, or 0 when stalls are allowed.
+  BridgeSummary ended = bridge.summary();
+  ended.stop = BridgeStop::kScenarioEnd;
+  EXPECT_EQ(ended.ExitStatus(), 4);
+  ended.allow_stalls = true;
+  EXPECT_EQ(ended.ExitStatus(), 0);
+  ended.stop = BridgeStop::kConnectionClosed;
+  EXPECT_EQ(ended.ExitStatus(), 1);
+  const nlohmann::json json = nlohmann::json::parse(BridgeSummaryJson(bridge.summary()));
+  EXPECT_EQ(json["stalls"], 1);
+  EXPECT_EQ(json["stop"], "running");
+  EXPECT_EQ(json["stall_list"][0]["still_seconds"], 25.0);
+  EXPECT_EQ(json["stall_list"][0]["ahead_seconds"], 25.0);
+}
+
+// AMASE's clock jumping ahead of the ticks (here by 5 s between two
+// instants half a second of wall time apart) is a stall; AMASE running four
+// times faster than real time, and saying so in its SessionStatus, is not,
+// nor is a bridge that read late.
+TEST(AmaseBridgeStall, AClockJumpIsAStallAFasterAmaseIsNot) {
+  const sim::SimulationConfig config = LoadConvoy();
+  {
+    Bridge bridge(config, BridgeOptions{});
+    FeedInstants(config, &bridge, 0, 4, 0.0, 0.5);    // t = 0 .. 2 s
+    FeedInstants(config, &bridge, 14, 20, 2.5, 0.5);  // t = 7 .. 10 s
+    ASSERT_EQ(bridge.summary().stalls.size(), 1u);
+    EXPECT_EQ(bridge.summary().stalls[0].still_seconds, 0.0);
+    EXPECT_NEAR(bridge.summary().stalls[0].ahead_seconds, 4.5, 1e-9);
+    EXPECT_EQ(bridge.summary().ticks, 5 + 7);  // 2.5 .. 6.5 s never ticked
+  }
+  {
+    Bridge bridge(config, BridgeOptions{});
+    FeedInstants(config, &bridge, 0, 80, 0.0, 0.125, 4.0f);  // 40 s in 10 s of wall time
+    EXPECT_TRUE(bridge.summary().stalls.empty());
+    FeedInstants(config, &bridge, 81, 90, 12.0, 0.125, 4.0f);  // read 2 s late: no stall
+    EXPECT_TRUE(bridge.summary().stalls.empty());
+  }
+  {  // The same without the multiple: AMASE's clock 30 s ahead of real time.
+    Bridge bridge(config, BridgeOptions{});
+    FeedInstants(config, &bridge, 0, 80, 0.0, 0.125);
+    ASSERT_EQ(bridge.summary().stalls.size(), 1u);
+    EXPECT_NEAR(bridge.summary().stalls[0].ahead_seconds, 30.0, 1e-9);
+  }
+}
+
+// On the loopback AMASE, in real time: states every 0.5 s, then none for
+// 2.5 s, then the missed ones at once.  The run reaches the scenario's end
+// with exit status 4; summary.json counts the stall.
+TEST(AmaseBridgeStall, AStallOnTheLoopbackAmaseIsExitFourAndCounted) {
+  const sim::SimulationConfig config = LoadConvoy();
+  TestAmase amase;
+  amase.Start([&](TestAmase* self, TcpStream* client) {
+    self->Send(client, ConvoyFrames(config, 0));
+    self->Hold(client, 500);
+    self->Send(client, ConvoyFrames(config, 500));
+    self->Hold(client, 2500);  // Frozen.
+    std::string burst;
+    for (int k = 2; k <= 5; ++k) burst += ConvoyFrames(config, 500 * k);
+    self->Send(client, burst);  // t = 1 .. 2.5 s at once
+    for (int k = 6; k <= 7; ++k) {
+      self->Hold(client, 500);
+      self->Send(client, ConvoyFrames(config, 500 * k));
+    }
+  });
+  const std::string dir = TempDir("stall");
+  BridgeOptions options = TestOptions(amase.port());
+  options.allow_stalls = false;
+  options.stall_timeout = 1.0;
+  options.duration = 4.0;
+  options.log_path = dir + "/log.jsonl";
+  options.summary_path = dir + "/summary.json";
+  std::ostringstream said;
+  options.messages = &said;
+  BridgeSummary summary;
+  const int status = RunBridge(config, options, &summary);
+  amase.Join();
+  EXPECT_EQ(status, 4) << summary.message << "\n" << said.str();
+  EXPECT_EQ(summary.stop, BridgeStop::kScenarioEnd) << summary.message;
+  ASSERT_EQ(summary.stalls.size(), 1u) << said.str();
+  EXPECT_EQ(summary.stalls[0].time, 0.5);
+  EXPECT_GT(summary.stalls[0].still_seconds, 1.5);
+  EXPECT_LT(summary.stalls[0].still_seconds, 10.0);
+  EXPECT_GT(summary.stalls[0].ahead_seconds, 1.0);  // 1.5 s: t = 1 .. 2.5 at once
+  EXPECT_LE(summary.stalls[0].ahead_seconds, 1.5 + 1e-9);
+  EXPECT_NE(said.str().find("warning: AMASE stalled at t = 0.50 s"), std::string::npos)
+      << said.str();
+  std::ifstream file(options.summary_path);
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_EQ(json["bridge"]["stalls"], 1);
+  EXPECT_EQ(json["bridge"]["exit_status"], 4);
+  EXPECT_EQ(json["bridge"]["stop"], "scenario end");
+  EXPECT_EQ(json["bridge"]["ticks"], summary.ticks);
+  EXPECT_TRUE(json.contains("tasks"));
+  std::filesystem::remove_all(dir);
+}
+
+// --- (h) Uncontrolled vehicles' velocities ------------------------------------------
+
+// AMASE reports the convoy (an EntityState) at Groundspeed 0; the bridge
+// gives the controller, and logs, the velocity of its positions: 12 m/s
+// east on its first leg, from its second state on.  Aircraft keep AMASE's
+// own Groundspeed.
+TEST(AmaseBridge, UncontrolledSpeedsComeFromPositionsNotFromAmase) {
+  const sim::SimulationConfig config = LoadConvoy();
+  const std::string dir = TempDir("velocity");
+  BridgeOptions options;
+  options.log_path = dir + "/log.jsonl";
+  {
+    Bridge bridge(config, options);
+    std::vector<Message> commands;
+    for (int k = 0; k <= 6; ++k)
+      for (const Message& m : ConvoyInstant(config, 500 * k, "", {}, false))
+        bridge.Handle(m, &commands);
+    bridge.Finish();
+    EXPECT_EQ(bridge.summary().ticks, 7);
+  }
+  std::ifstream log(options.log_path);
+  int tick = 0;
+  for (std::string line; std::getline(log, line); ++tick) {
+    const nlohmann::json doc = nlohmann::json::parse(line);
+    const nlohmann::json& v1 = doc["positions"]["v1"];
+    if (tick == 0) {
+      EXPECT_EQ(v1["speed"], 0.0);  // One position: no estimate yet.
+    } else {
+      EXPECT_NEAR(v1["speed"].get<double>(), 12.0, 1e-3) << tick;
+      EXPECT_NEAR(v1["heading"].get<double>(), 0.0, 1e-3) << tick;
+    }
+    EXPECT_NEAR(doc["positions"]["v2"]["speed"].get<double>(), 12.0, 1e-6);  // AMASE's
+    EXPECT_EQ(doc["positions"]["v8"]["speed"], 0.0);  // The station stands.
+  }
+  EXPECT_EQ(tick, 7);
+  std::filesystem::remove_all(dir);
+}
+
 // --- (f) Untrusted input ------------------------------------------------------------
 
 // Garbage, malformed, oversized, checksum-damaged and undecodable frames
@@ -1309,6 +1512,42 @@ TEST(AmaseRunCommand, BadBridgeOptionsAreExitTwo) {
                           "--mismatch-distance -3", "--max-frame 10"}) {
     EXPECT_EQ(RunMtmr("amase run " + kConvoy + " --no-log " + bad), 2) << bad;
   }
+}
+
+// What `prefix` mtmr `arguments` prints (stdout and stderr) and its exit
+// status.
+int RunMtmrCapturing(const std::string& prefix, const std::string& arguments,
+                     std::string* output) {
+  const std::string file = TempDir("cli-output") + "/out.txt";
+  const std::string command =
+      prefix + std::string(MTMR_BINARY) + " " + arguments + " >" + file + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  *output = text.str();
+  std::filesystem::remove_all(std::filesystem::path(file).parent_path());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A bare --wait (followed by another option) waits 60 s; a --wait whose
+// value is not a number says so (it was "Could not convert: --wait = --out").
+TEST(AmaseRunCommand, ABareWaitWaitsSixtySeconds) {
+  std::string output;
+  const std::string port = std::to_string(FreePort());
+  // Still waiting after 1 s: `timeout` stops it (status 124).
+  EXPECT_EQ(RunMtmrCapturing("timeout 1 ",
+                             "amase run " + kConvoy + " --wait --no-log --connect 127.0.0.1:" + port,
+                             &output),
+            124);
+  EXPECT_NE(output.find("waiting up to 60.00 s for AMASE at 127.0.0.1:" + port),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(RunMtmrCapturing("", "amase run " + kConvoy + " --no-log --wait soon", &output), 2);
+  EXPECT_NE(output.find("--wait: it takes a number of seconds, and 'soon' is not one (a bare "
+                        "--wait waits 60 s"),
+            std::string::npos)
+      << output;
 }
 
 // A failed connect leaves nothing in --out: not even the directory.
