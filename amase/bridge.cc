@@ -338,7 +338,7 @@ int BridgeSummary::ExitStatus() const {
 }
 
 std::string BridgeSummaryJson(const BridgeSummary& summary) {
-  nlohmann::json stalls = nlohmann::json::array();
+  nlohmann::ordered_json stalls = nlohmann::ordered_json::array();
   // Rounded to milliseconds: wall-clock figures, not for comparing bytes.
   auto ms = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
   for (const BridgeStall& stall : summary.stalls)
@@ -346,7 +346,7 @@ std::string BridgeSummaryJson(const BridgeSummary& summary) {
                       {"still_seconds", ms(stall.still_seconds)},
                       {"ahead_seconds", ms(stall.ahead_seconds)}});
   const bool ended = summary.stop != BridgeStop::kNone;
-  nlohmann::json doc = {{"stop", ended ? BridgeStopName(summary.stop) : "running"},
+  nlohmann::ordered_json doc = {{"stop", ended ? BridgeStopName(summary.stop) : "running"},
                         {"exit_status", nullptr},
                         {"ticks", summary.ticks},
                         {"commands", summary.commands.size()},
@@ -989,8 +989,9 @@ struct Bridge::Impl {
   // summary.json (sim::SummaryJson) of the ticks so far, rewritten after
   // every tick through a temporary file, so it is whole whenever the run ends.
   void WriteSummary() {
-    nlohmann::json doc = nlohmann::json::parse(sim::SummaryJson(held.tasks()));
-    doc["bridge"] = nlohmann::json::parse(BridgeSummaryJson(summary));
+    // sim::SummaryJson's "tasks" first, as `mtmr simulate` writes it.
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(sim::SummaryJson(held.tasks()));
+    doc["bridge"] = nlohmann::ordered_json::parse(BridgeSummaryJson(summary));
     std::string error;
     if (!internal::WriteFileAtomically(options.summary_path, doc.dump() + "\n", &error))
       FailLog(error);
