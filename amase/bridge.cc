@@ -664,14 +664,25 @@ struct Bridge::Impl {
     double moved = 0.0;
     const Vec2 expected = ExpectedPosition(spec, now, &moved);
     const double distance = Norm(position - expected) * options.frame.scale;
-    const double allowed =
-        options.mismatch_distance + kMismatchDrift * moved * options.frame.scale;
+    // An aircraft exported at another speed than its cruise speed may change
+    // speed on the way (the capture's aircraft 3 goes from 40 to 50 m/s):
+    // up to the difference, all along.
+    const double cruise = spec.model.kind == sim::VehicleKind::kAmase
+                              ? spec.model.nominal_speed
+                              : options.speed / options.frame.scale;
+    const double speed_change = spec.controlled ? std::fabs(cruise - spec.speed) * now : 0.0;
+    const double allowed = options.mismatch_distance +
+                           (kMismatchDrift * moved + speed_change) * options.frame.scale;
     if (distance <= allowed) return true;
     Mismatch(who + " is first reported at t = " + FormatSeconds(now) + " s at " +
              FormatPoint(position) + " m, " + FormatMetres(distance) +
              " AMASE m from where the export puts it then, " + FormatPoint(expected) +
              " m (allowed: " + FormatMetres(options.mismatch_distance) + " m + 5 % of the " +
-             FormatMetres(moved * options.frame.scale) + " m it has moved)");
+             FormatMetres(moved * options.frame.scale) + " m it has moved" +
+             (speed_change > 0.0 ? " + " + FormatMetres(speed_change * options.frame.scale) +
+                                       " m for its change to cruise speed"
+                                 : std::string()) +
+             ")");
     return false;
   }
 

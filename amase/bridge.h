@@ -160,7 +160,9 @@ struct BridgeOptions {
   // before anyone commands it (a controlled vehicle: its start, flown along
   // its file heading at its file speed, as AMASE does without a command; an
   // uncontrolled one: its route from its appear time, as AMASE moves it, or
-  // its start), plus kMismatchDrift of the distance it has moved by then.
+  // its start), plus kMismatchDrift of the distance it has moved by then
+  // (plus, for an aircraft exported at another speed than its cruise speed,
+  // that difference times the time).
   // Also the largest jump between two states of a vehicle: this plus what it
   // can fly in between (MaxAmaseSpeed).  Default 30, well under the convoy's
   // 100 m orbit radius.  > 0.
