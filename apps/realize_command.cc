@@ -34,6 +34,7 @@ nlohmann::json ToJson(const Realization& r, const RealizeSummary& summary) {
   doc["realized"] = r.realized();
   doc["reason"] = r.reason;
   doc["certificate"] = r.certificate;
+  doc["certificate_constraints"] = r.certificate_constraints;
   nlohmann::json positions = nlohmann::json::object();
   for (const auto& [id, p] : r.positions) {
     positions[id] = {Number(p.x), Number(p.y)};

@@ -40,6 +40,38 @@ struct PolygonProblem {
 // Otherwise returns false and fills *problem (never null).
 bool ValidatePolygon(const PolygonWithHoles& polygon, PolygonProblem* problem);
 
+// A closed disk.
+struct Disk {
+  Vec2 centre;
+  double radius = 0.0;
+};
+
+// The constraints of one robot's position for ObstacleMap::FeasibleRegion:
+// the point must lie in the closed box (when has_box) and in every closed
+// disk, at least `clearance` from every obstacle (when > 0), and see every
+// point of `sees` (no obstacle interior on the segment).
+struct RegionQuery {
+  bool has_box = false;
+  Vec2 box_min, box_max;
+  std::vector<Disk> disks;
+  double clearance = 0.0;
+  std::vector<Vec2> sees;
+};
+
+// The answer of ObstacleMap::FeasibleRegion: an over-approximation of the
+// points that meet a RegionQuery, as polygons with holes.
+struct Region {
+  // False when neither a box nor a disk bounds the query: nothing computed.
+  bool bounded = false;
+  // Closed polygons (doubles, rounded from the exact answer) whose union
+  // contains every point that meets the query.
+  std::vector<PolygonWithHoles> pieces;
+  // Sight points of the query left out (their visibility polygon could not
+  // be computed: the point is not in free space): indices into `sees`.
+  std::vector<int> unused_sees;
+  bool empty() const { return bounded && pieces.empty(); }
+};
+
 // A fixed set of obstacles, queried many times per solve.  Build once per
 // solve; queries are const and thread-compatible.  Holes are free space.
 class ObstacleMap {
@@ -86,6 +118,19 @@ class ObstacleMap {
   std::vector<Vec2> SeedsSeeing(Vec2 q, double range, double clearance,
                                 Vec2 near, int count, Vec2 bounds_min,
                                 Vec2 bounds_max) const;
+
+  // The region of `query` (CGAL Boolean set operations on polygons with
+  // exact constructions): the box and each disk (a circumscribed 32-gon,
+  // which contains it), minus each obstacle grown by the clearance (its
+  // Minkowski sum with an inscribed 16-gon, which the disk contains), and
+  // intersected with the visibility polygon of each sight point (as
+  // VisibilityRegion).  Every step over-approximates, so an empty answer
+  // means no point meets the query (up to the regularisation of the Boolean
+  // operations and of the visibility polygon, which drop parts of zero area:
+  // a caller that proves with it must re-verify, realize/region_verifier.h).
+  // Example: FeasibleRegion({true, {0, 0}, {10, 10}, {{{5, 5}, 1}}, 0.5, {}})
+  // is the 32-gon around (5, 5) minus the obstacles grown by 0.5.
+  Region FeasibleRegion(const RegionQuery& query) const;
 
   // Convex pieces whose union is obstacle `obstacle` (CGAL's approximate
   // convex partition, Hertel-Mehlhorn), each counter-clockwise; the obstacle

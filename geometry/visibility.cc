@@ -7,9 +7,9 @@
 #include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Triangular_expansion_visibility_2.h>
 
+#include "geometry/exact_visibility.h"
 #include "geometry/geometry.h"
 #include "geometry/kernel.h"
 #include "geometry/obstacle_map_impl.h"
@@ -18,12 +18,8 @@ namespace mtmr {
 namespace geometry {
 namespace {
 
-// Obstacle edges may cross each other and the bounding box, so the
-// arrangement needs exact constructions (see kernel.h).
-using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Traits = CGAL::Arr_segment_traits_2<ExactKernel>;
 using Arrangement = CGAL::Arrangement_2<Traits>;
-using ExactPoint = ExactKernel::Point_2;
 using ExactSegment = ExactKernel::Segment_2;
 using Visibility =
     CGAL::Triangular_expansion_visibility_2<Arrangement, CGAL::Tag_true>;
@@ -51,13 +47,14 @@ Vec2 ToVec(const ExactPoint& p) {
 
 }  // namespace
 
-Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min,
-                                                Vec2 bounds_max) const {
-  Ring region;
+std::vector<ExactPoint> ExactVisibilityPolygon(const std::vector<Obstacle>& obstacles,
+                                               const std::function<bool(Vec2)>& is_free,
+                                               Vec2 q, Vec2 bounds_min, Vec2 bounds_max) {
+  std::vector<ExactPoint> region;
   if (!(bounds_min.x < bounds_max.x && bounds_min.y < bounds_max.y)) {
     return region;
   }
-  if (!IsFree(*impl_, q, bounds_min, bounds_max)) return region;
+  if (!is_free(q)) return region;
 
   // Environment: bounding box plus every obstacle edge near the box.
   std::vector<ExactSegment> segments;
@@ -67,7 +64,7 @@ Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min,
   segments.emplace_back(c1, c2);
   segments.emplace_back(c2, c3);
   segments.emplace_back(c3, c0);
-  for (const Obstacle& o : impl_->obstacles) {
+  for (const Obstacle& o : obstacles) {
     if (o.max_x < bounds_min.x || o.min_x > bounds_max.x ||
         o.max_y < bounds_min.y || o.min_y > bounds_max.y) {
       continue;
@@ -105,7 +102,7 @@ Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min,
       const double len = Norm(dir);
       if (!(len > 0)) continue;
       const Vec2 left{-dir.y / len, dir.x / len};  // face lies to the left
-      if (IsFree(*impl_, q + eps * left, bounds_min, bounds_max)) {
+      if (is_free(q + eps * left)) {
         chosen = he;
         found = true;
         break;
@@ -132,7 +129,7 @@ Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min,
         while (sweep <= 0) sweep += 2 * kPi;
         const double mid = a_out + 0.5 * sweep;
         const Vec2 probe = q + eps * Vec2{std::cos(mid), std::sin(mid)};
-        if (IsFree(*impl_, probe, bounds_min, bounds_max)) {
+        if (is_free(probe)) {
           chosen = he;
           found = true;
           break;
@@ -150,10 +147,23 @@ Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min,
     auto ccb = f->outer_ccb();
     const auto first = ccb;
     do {
-      const Vec2 p = ToVec(ccb->source()->point());
+      const ExactPoint& p = ccb->source()->point();
       if (region.empty() || region.back() != p) region.push_back(p);
     } while (++ccb != first);
     break;
+  }
+  if (region.size() > 1 && region.front() == region.back()) region.pop_back();
+  return region;
+}
+
+Ring ObstacleMap::VisibilityRegion(Vec2 q, Vec2 bounds_min, Vec2 bounds_max) const {
+  const std::vector<ExactPoint> exact = ExactVisibilityPolygon(
+      impl_->obstacles, [&](Vec2 p) { return IsFree(*impl_, p, bounds_min, bounds_max); }, q,
+      bounds_min, bounds_max);
+  Ring region;
+  for (const ExactPoint& p : exact) {
+    const Vec2 v = ToVec(p);
+    if (region.empty() || region.back() != v) region.push_back(v);
   }
   if (region.size() > 1 && region.front() == region.back()) region.pop_back();
   return region;

@@ -502,6 +502,7 @@ py::dict RealizationDict(const Scenario& scenario, const Realization& r,
   d["realized"] = r.realized();
   d["reason"] = r.reason;
   d["certificate"] = r.certificate;
+  d["certificate_constraints"] = r.certificate_constraints;
   // In the scenario's robot order (robot_ids), not the map's string order.
   py::dict positions;
   for (const Robot& robot : scenario.robots) {

@@ -8,49 +8,20 @@
 #include <vector>
 
 #include "geometry/geometry.h"
+#include "realize/generator_util.h"
 
 namespace mtmr {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// splitmix64: a small, fully specified generator (same numbers everywhere).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(Next() >> 11) * 0x1.0p-53;
-  }
-  int Int(int lo, int hi) {  // [lo, hi]
-    return lo + static_cast<int>(Next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool Chance(double p) { return Uniform(0.0, 1.0) < p; }
-  Vec2 Direction() {
-    const double a = Uniform(0.0, 2.0 * kPi);
-    return {std::cos(a), std::sin(a)};
-  }
-
- private:
-  std::uint64_t state_;
-};
+using realize_internal::Random;
+constexpr double kPi = realize_internal::kGeneratorPi;
 
 // Coordinates are written with 4 decimals; every margin below is >= 0.02 m,
 // so the rounding (<= 7.1e-5 m per point) keeps every constraint holding.
-double Round(double v) { return std::round(v * 1e4) / 1e4; }
-Vec2 Round(Vec2 p) { return {Round(p.x), Round(p.y)}; }
-
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.4f", v);
-  return buffer;
-}
-std::string Pt(Vec2 p) { return "[" + Num(p.x) + ", " + Num(p.y) + "]"; }
+double Round(double v) { return realize_internal::Round4(v); }
+Vec2 Round(Vec2 p) { return realize_internal::Round4(p); }
+std::string Num(double v) { return realize_internal::Num4(v); }
+std::string Pt(Vec2 p) { return realize_internal::Pt4(p); }
 
 double SegmentPointDistance(Vec2 a, Vec2 b, Vec2 p) {
   const Vec2 ab = b - a;

@@ -1,5 +1,7 @@
 #include "realize/proofs.h"
 
+#include "realize/regions.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -306,7 +308,9 @@ Proof ProveInfeasible(const Model& model, const geometry::ObstacleMap& map) {
         ProveValuesConsistent(model)}) {
     if (proof.proven()) return proof;
   }
-  return {};
+  // The geometric certificates cost more: only when the cheap ones fail.
+  if (Proof proof = ProvePacking(model); proof.proven()) return proof;
+  return ProveEmptyRegions(model, map);
 }
 
 std::vector<ConvexRow> ConvexRows(const Model& model) {

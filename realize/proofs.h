@@ -20,8 +20,14 @@ namespace realize_internal {
 // A proof that no positions exist: the certificate's kind (the names of
 // Realization::certificate) and a sentence stating it.  Empty when none.
 struct Proof {
+  Proof() = default;
+  Proof(std::string kind, std::string sentence, std::vector<std::string> named = {})
+      : certificate(std::move(kind)), reason(std::move(sentence)), constraints(std::move(named)) {}
   std::string certificate;
   std::string reason;
+  // The constraints the proof rests on ("m1/range", "v1/clearance"), for
+  // the certificates that list them (empty_region, disk_packing).
+  std::vector<std::string> constraints;
   bool proven() const { return !certificate.empty(); }
 };
 
@@ -29,7 +35,9 @@ struct Proof {
 // centroid or value over fixed points only that is off; a sight line to a
 // fixed point inside an obstacle; two range disks of one robot that do not
 // meet; a range disk outside the workspace or inside obstacles; linearly
-// inconsistent values.  The first that applies, or an empty Proof.
+// inconsistent values; then the geometric certificates of realize/regions.h
+// (disk_packing, empty_region), only when none of those applies.  The first
+// that applies, or an empty Proof.
 Proof ProveInfeasible(const Model& model, const geometry::ObstacleMap& map);
 
 // The convex part of the problem (docs/realize.md, "The convex part"): every

@@ -370,6 +370,7 @@ void Classify(const Model& model, const geometry::ObstacleMap& map, Attempt best
   } else if (proof.proven()) {
     result->status = RealizeStatus::kProvenInfeasible;
     result->certificate = proof.certificate;
+    result->certificate_constraints = proof.constraints;
     result->reason = proof.reason;
   } else {
     result->status = RealizeStatus::kNotFound;
@@ -511,7 +512,8 @@ bool operator==(const Realization& a, const Realization& b) {
     if (i->first != j->first || i->second != j->second) return false;
   }
   return a.status == b.status && a.constraints == b.constraints &&
-         a.reason == b.reason && a.certificate == b.certificate && a.symbolic == b.symbolic &&
+         a.reason == b.reason && a.certificate == b.certificate &&
+         a.certificate_constraints == b.certificate_constraints && a.symbolic == b.symbolic &&
          a.cross_check == b.cross_check &&
          a.cross_check_detail == b.cross_check_detail &&
          a.error.location == b.error.location &&
@@ -526,6 +528,9 @@ std::ostream& operator<<(std::ostream& os, const Realization& r) {
     return os << "error: " << r.error.ToString() << "\n";
   }
   if (!r.certificate.empty()) os << "certificate: " << r.certificate << "\n";
+  if (!r.certificate_constraints.empty()) {
+    os << "certificate constraints: " << Join(r.certificate_constraints) << "\n";
+  }
   if (!r.reason.empty()) os << "reason: " << r.reason << "\n";
   os << "symbolic: " << (r.symbolic ? VerdictName(*r.symbolic) : "not checked")
      << " (cross-check: " << CrossCheckName(r.cross_check) << ")\n";

@@ -24,3 +24,10 @@ endif()
 add_test(NAME realize_planted_2000
   COMMAND realize_planted --count 2000 --seed ${MTMR_PROPERTY_SEED})
 set_tests_properties(realize_planted_2000 PROPERTIES TIMEOUT 3600 LABELS long COST 300)
+
+# The geometric certificates and the scenarios infeasible through geometry
+# (issue 24); the run over 2,000 planted scenarios is labelled long.
+add_executable(realize_geometric_test ${CMAKE_CURRENT_LIST_DIR}/realize_geometric_test.cc)
+target_include_directories(realize_geometric_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_geometric_test PRIVATE mtmr_realize mtmr_geometry GTest::gtest_main)
+mtmr_gtest(realize_geometric_test)

@@ -165,9 +165,16 @@ struct Realization {
   // kProvenInfeasible only: the kind of certificate, one of
   // "workspace_too_small", "fixed_constraint_off", "target_inside_obstacle",
   // "disjoint_range_disks", "range_outside_workspace",
-  // "range_inside_obstacle", "inconsistent_values", "convex_farkas"
-  // (docs/realize.md, "Certificates").  "" otherwise.
+  // "range_inside_obstacle", "inconsistent_values", "convex_farkas",
+  // "disk_packing", "empty_region" (docs/realize.md, "Certificates").  ""
+  // otherwise.
   std::string certificate;
+  // kProvenInfeasible with "empty_region" or "disk_packing": the constraints
+  // the certificate rests on, named as ViolatedConstraints names them
+  // ("m1/range", "m1/sight", "v1/clearance", "v1/workspace",
+  // "v1/separation").  Empty otherwise (the other certificates name theirs
+  // in `reason`).
+  std::vector<std::string> certificate_constraints;
   // The symbolic verdict (unset when not checked) and how it compares.
   std::optional<Verdict> symbolic;
   CrossCheck cross_check = CrossCheck::kNotChecked;

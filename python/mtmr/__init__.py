@@ -672,7 +672,10 @@ class Realization:
             proven) or "proven_infeasible" (a certificate shows that no
             positions exist).
         certificate: the kind of certificate when "proven_infeasible"
-            ("disjoint_range_disks", "convex_farkas", ...), else "".
+            ("disjoint_range_disks", "convex_farkas", "empty_region", ...), else "".
+        certificate_constraints: the constraints an "empty_region" or
+            "disk_packing" certificate rests on (["m1/range", "m1/sight",
+            "v1/clearance"]), else [].
         robot_ids: the robots, in the scenario's order.
         positions: {robot id: numpy array of shape (2,)}, in robot_ids order
             (the best attempt when not realized); the arrays are read-only
@@ -701,6 +704,7 @@ class Realization:
         self.status = document["status"]
         self.reason = document["reason"]
         self.certificate = document["certificate"]
+        self.certificate_constraints = list(document.get("certificate_constraints", []))
         positions = document["positions"]
         self.robot_ids = list(positions)
         # One read-only (n, 2) array; each robot's entry is a row of it.
@@ -736,6 +740,7 @@ class Realization:
         return {
             "status": self.status, "realized": self.realized, "reason": self.reason,
             "certificate": self.certificate,
+            "certificate_constraints": list(self.certificate_constraints),
             "positions": {k: [float(p[0]), float(p[1])] for k, p in self.positions.items()},
             "constraints": [c.to_dict() for c in self.constraints],
             "violated": list(self.violated), "symbolic": self.symbolic,

@@ -135,6 +135,7 @@ class Realization:
     status: str
     reason: str
     certificate: str
+    certificate_constraints: List[str]
     robot_ids: List[str]
     positions: Dict[str, npt.NDArray[np.float64]]
     constraints: List[ConstraintReport]

@@ -1,0 +1,271 @@
+#include "realize/regions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mtmr {
+namespace realize_internal {
+namespace {
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+
+bool IsRange(const TaskConstraint& c) {
+  return c.kind == Kind::kRange || c.kind == Kind::kRelayRange;
+}
+bool IsSight(const TaskConstraint& c) {
+  return c.kind == Kind::kSight || c.kind == Kind::kRelaySight;
+}
+
+// One robot's own constraints, as the finder sees them.
+struct Items {
+  bool workspace = false;
+  bool clearance = false;
+  std::vector<int> constraints;
+};
+
+Items RobotItems(const Model& model, const geometry::ObstacleMap& map, int robot) {
+  Items items;
+  items.workspace = model.workspace.has_value();
+  items.clearance = !map.empty() && model.radius[robot] - model.feasibility_tolerance > 0.0;
+  for (size_t k = 0; k < model.constraints.size(); ++k) {
+    const TaskConstraint& c = model.constraints[k];
+    if (c.robot == robot && !c.other.is_robot() && (IsRange(c) || IsSight(c))) {
+      items.constraints.push_back(static_cast<int>(k));
+    }
+  }
+  return items;
+}
+
+// Whether p passes the re-check of every item (the re-check's tests and
+// tolerances, realize/recheck.cc).
+bool Meets(const Model& model, const geometry::ObstacleMap& map, int robot, const Items& items,
+           Vec2 p) {
+  const double tol = model.feasibility_tolerance, r = model.radius[robot];
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  for (int k : items.constraints) {
+    const TaskConstraint& c = model.constraints[k];
+    if (IsRange(c) && c.range - Norm(p - c.other.point) < -tol) return false;
+  }
+  if (items.workspace) {
+    const Workspace& w = *model.workspace;
+    const double side = std::min(std::min(p.x - w.min.x, w.max.x - p.x),
+                                 std::min(p.y - w.min.y, w.max.y - p.y));
+    if (side - r < -tol) return false;
+  }
+  if (items.clearance && map.SignedDistance(p, nullptr, nullptr) - r < -tol) return false;
+  for (int k : items.constraints) {
+    const TaskConstraint& c = model.constraints[k];
+    if (IsSight(c) && map.SegmentBlocked(p, c.other.point, nullptr)) return false;
+  }
+  return true;
+}
+
+// Alternating projections onto the range disks and the workspace box:
+// a point of their intersection when it is not empty (convex sets).
+Vec2 Project(const Model& model, int robot, const Items& items, Vec2 p) {
+  const double r = model.radius[robot];
+  for (int round = 0; round < 30; ++round) {
+    for (int k : items.constraints) {
+      const TaskConstraint& c = model.constraints[k];
+      if (!IsRange(c)) continue;
+      const Vec2 d = p - c.other.point;
+      const double n = Norm(d);
+      if (n > c.range) p = c.other.point + (c.range / n) * d;
+    }
+    if (items.workspace) {
+      const Workspace& w = *model.workspace;
+      if (w.min.x + r <= w.max.x - r) p.x = std::clamp(p.x, w.min.x + r, w.max.x - r);
+      if (w.min.y + r <= w.max.y - r) p.y = std::clamp(p.y, w.min.y + r, w.max.y - r);
+    }
+  }
+  return p;
+}
+
+bool HasWitness(const Model& model, const geometry::ObstacleMap& map, int robot,
+                const Items& items) {
+  std::vector<Vec2> starts = {model.initial[robot], model.start[robot]};
+  for (int k : items.constraints) starts.push_back(model.constraints[k].other.point);
+  for (const Vec2& s : starts) {
+    if (Meets(model, map, robot, items, s)) return true;
+  }
+  for (const Vec2& s : starts) {
+    if (Meets(model, map, robot, items, Project(model, robot, items, s))) return true;
+  }
+  return false;
+}
+
+// The region of the items (over-approximated, geometry/regions.cc).
+geometry::Region RegionOf(const Model& model, const geometry::ObstacleMap& map, int robot,
+                          const Items& items, std::vector<int>* sight_of = nullptr) {
+  const double tol = model.feasibility_tolerance, r = model.radius[robot];
+  geometry::RegionQuery query;
+  if (items.workspace) {
+    query.has_box = true;
+    const Vec2 shrink{r - tol, r - tol};
+    query.box_min = model.workspace->min + shrink;
+    query.box_max = model.workspace->max - shrink;
+  }
+  if (items.clearance) query.clearance = r - tol;
+  for (int k : items.constraints) {
+    const TaskConstraint& c = model.constraints[k];
+    if (IsRange(c)) {
+      query.disks.push_back({c.other.point, c.range + tol});
+    } else {
+      query.sees.push_back(c.other.point);
+      if (sight_of != nullptr) sight_of->push_back(k);
+    }
+  }
+  return map.FeasibleRegion(query);
+}
+
+RegionCertificate ToCertificate(int robot, const Items& items) {
+  RegionCertificate c;
+  c.robot = robot;
+  c.workspace = items.workspace;
+  c.clearance = items.clearance;
+  c.constraints = items.constraints;
+  return c;
+}
+
+}  // namespace
+
+std::optional<RegionCertificate> FindEmptyRegion(const Model& model,
+                                                 const geometry::ObstacleMap& map, int robot,
+                                                 bool witnesses) {
+  Items items = RobotItems(model, map, robot);
+  if (items.constraints.empty()) return std::nullopt;
+  if (witnesses && HasWitness(model, map, robot, items)) return std::nullopt;
+  std::vector<int> sight_of;
+  const geometry::Region region = RegionOf(model, map, robot, items, &sight_of);
+  if (!region.empty()) return std::nullopt;
+  // Sight points the finder could not use play no part.
+  for (int s : region.unused_sees) {
+    items.constraints.erase(
+        std::find(items.constraints.begin(), items.constraints.end(), sight_of[s]));
+  }
+  // The fewest items: each dropped in turn while the region stays empty.
+  auto empty_without = [&](Items fewer) { return RegionOf(model, map, robot, fewer).empty(); };
+  if (items.workspace) {
+    Items fewer = items;
+    fewer.workspace = false;
+    if (empty_without(fewer)) items = fewer;
+  }
+  for (size_t k = 0; k < items.constraints.size();) {
+    Items fewer = items;
+    fewer.constraints.erase(fewer.constraints.begin() + k);
+    if (!fewer.constraints.empty() && empty_without(fewer)) {
+      items = fewer;
+    } else {
+      ++k;
+    }
+  }
+  if (items.clearance) {
+    Items fewer = items;
+    fewer.clearance = false;
+    if (empty_without(fewer)) items = fewer;
+  }
+  return ToCertificate(robot, items);
+}
+
+Proof ProveEmptyRegions(const Model& model, const geometry::ObstacleMap& map) {
+  for (int i = 0; i < static_cast<int>(model.ids.size()); ++i) {
+    const std::optional<RegionCertificate> found = FindEmptyRegion(model, map, i);
+    if (!found) continue;
+    std::vector<RegionCertificate> tries = {*found};
+    // The finder's fewest constraints may be harder to verify than all of
+    // them (a region kept empty only by a thin sliver): then all of them.
+    tries.push_back(ToCertificate(i, RobotItems(model, map, i)));
+    for (const RegionCertificate& certificate : tries) {
+      std::string why;
+      if (!VerifyEmptyRegion(model, certificate, &why)) continue;
+      Proof proof;
+      proof.certificate = "empty_region";
+      proof.constraints = CertificateConstraintNames(model, certificate);
+      proof.reason = "robot " + model.ids[i] + " has no position that meets " +
+                     Join(proof.constraints) +
+                     " together: its feasible region is empty (CGAL), and " + why;
+      return proof;
+    }
+  }
+  return {};
+}
+
+std::optional<PackingCertificate> FindPacking(const Model& model) {
+  const double tol = model.feasibility_tolerance;
+  // Per fixed point (first appearance order): each robot's tightest range.
+  std::vector<Vec2> points;
+  std::map<std::pair<double, double>, std::map<int, int>> tightest;  // point -> robot -> k
+  for (size_t k = 0; k < model.constraints.size(); ++k) {
+    const TaskConstraint& c = model.constraints[k];
+    if (!IsRange(c) || c.other.is_robot()) continue;
+    const std::pair<double, double> key{c.other.point.x, c.other.point.y};
+    if (!tightest.count(key)) points.push_back(c.other.point);
+    auto& of = tightest[key];
+    auto it = of.find(c.robot);
+    if (it == of.end() || c.range < model.constraints[it->second].range) {
+      of[c.robot] = static_cast<int>(k);
+    }
+  }
+  for (const Vec2& point : points) {
+    const auto& of = tightest[{point.x, point.y}];
+    if (of.size() < 2) continue;
+    std::vector<std::pair<int, int>> members(of.begin(), of.end());  // robot, k
+    std::stable_sort(members.begin(), members.end(), [&](const auto& a, const auto& b) {
+      return model.constraints[a.second].range < model.constraints[b.second].range;
+    });
+    double d = std::numeric_limits<double>::infinity();
+    for (size_t n = 2; n <= members.size(); ++n) {
+      const int added = members[n - 1].first;
+      for (size_t j = 0; j + 1 < n; ++j) {
+        d = std::min(d, model.radius[added] + model.radius[members[j].first] - tol);
+      }
+      const double big_r = model.constraints[members[n - 1].second].range + tol;
+      if (!(d > 0.0)) break;
+      // How many points pairwise d apart fit in a disk of radius big_r.
+      const double half = 0.5 * d;
+      double fit = std::floor((big_r + half) * (big_r + half) / (half * half));
+      const double spread[] = {2.0, std::sqrt(3.0), std::sqrt(2.0), 2.0 * std::sin(M_PI / 5.0),
+                               1.0, 1.0};
+      for (int m = 2; m <= 7; ++m) {
+        if (d > spread[m - 2] * big_r * (1.0 + 1e-6)) {
+          fit = std::min(fit, static_cast<double>(m - 1));
+          break;
+        }
+      }
+      if (static_cast<double>(n) > fit) {
+        PackingCertificate certificate;
+        certificate.centre = point;
+        for (size_t j = 0; j < n; ++j) {
+          certificate.robots.push_back(members[j].first);
+          certificate.constraints.push_back(members[j].second);
+        }
+        return certificate;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+Proof ProvePacking(const Model& model) {
+  const std::optional<PackingCertificate> found = FindPacking(model);
+  std::string why;
+  if (!found || !VerifyPacking(model, *found, &why)) return {};
+  Proof proof;
+  proof.certificate = "disk_packing";
+  proof.constraints = CertificateConstraintNames(model, *found);
+  proof.reason = "the robots of " + Join(proof.constraints) + " cannot all hold: " + why;
+  return proof;
+}
+
+}  // namespace realize_internal
+}  // namespace mtmr
