@@ -228,17 +228,35 @@ TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
   EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
 }
 
-TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotFound) {
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegion) {
   // The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
   Builder b;
   b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
   b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
   b.Monitor("m1", "v1", "t1", 30.0);
+  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "empty_region");
+  EXPECT_EQ(r.certificate_constraints,
+            (std::vector<std::string>{"m1/range", "m1/sight", "v1/clearance"}));
+  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+}
+
+TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
+  // v1 and v2 watch targets on either side of a wall across the workspace;
+  // v3 must see both: no positions exist, but no certificate of ours shows
+  // it (each robot alone has room): not found, and the cross-check does not
+  // claim that the environment blocks it.
+  Builder b;
+  b.Workspace({0, 0}, {20, 20});
+  b.Robot("v1", Vec2{2, 10}, 0.3).Robot("v2", Vec2{18, 10}, 0.3).Robot("v3", Vec2{10, 3}, 0.3);
+  b.Target("a", {3, 10}).Target("b", {17, 10});
+  b.Box("wall", {9, -1}, {11, 21});
+  b.Monitor("m1", "v1", "a", 2.0).Monitor("m2", "v2", "b", 2.0);
+  b.Relay("r1", "v3", "v1", "v2", 40.0);
   RealizeSummary summary;
   const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
-  // No positions exist, but none of the certificates shows it: not found,
-  // and the cross-check does not claim that the environment blocks it.
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(r.certificate, "");
   EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleNotRealized);

@@ -142,17 +142,38 @@ def test_infeasible_setting_is_reported_not_raised():
     assert r.certificate == "disjoint_range_disks" and r.violated
 
 
-def test_failed_search_is_not_found_without_a_certificate():
+def test_robot_wider_than_the_only_room_that_sees_its_target_has_an_empty_region():
     # The only places that see t1 are in a 2 m room; the robot is 3 m wide.
-    # No positions exist, but no certificate of ours shows it: not found.
     s = mtmr.Scenario.from_dict({
         "robots": [{"id": "v1", "start": [-5, 10], "radius": 1.5}],
         "targets": [{"id": "t1", "position": [10, 10]}],
         "obstacles": [{"id": "house", "polygon": [[0, 0], [20, 0], [20, 20], [0, 20]],
                        "holes": [[[9, 9], [11, 9], [11, 11], [9, 11]]]}],
-        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 30}]})
+        "tasks": [{"id": "m1", "type": "monitor", "robot": "v1", "target": "t1", "range": 30}]})
+    r = mtmr.realize(s)
+    assert r.status == "proven_infeasible" and r.certificate == "empty_region"
+    assert r.certificate_constraints == ["m1/range", "m1/sight", "v1/clearance"]
+    assert r.cross_check == "environment_blocks"
+    assert r.to_dict()["certificate_constraints"] == r.certificate_constraints
+
+
+def test_failed_search_is_not_found_without_a_certificate():
+    # v1 and v2 watch targets on either side of a wall across the workspace
+    # and v3 must see both: no positions exist, but no certificate of ours
+    # shows it (each robot alone has room): not found.
+    s = mtmr.Scenario.from_dict({
+        "workspace": {"min": [0, 0], "max": [20, 20]},
+        "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
+                   {"id": "v2", "start": [18, 10], "radius": 0.3},
+                   {"id": "v3", "start": [10, 3], "radius": 0.3}],
+        "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
+        "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
+                  {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
+                  {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]})
     r = mtmr.realize(s)
     assert r.status == "not_found" and r.certificate == "" and not r.realized
+    assert r.certificate_constraints == []
     assert r.cross_check == "compatible_not_realized" and "no proof" in r.cross_check_detail
 
 
