@@ -352,7 +352,8 @@ struct Bridge::Impl {
   };
 
   Impl(const sim::SimulationConfig& c, const BridgeOptions& o)
-      : config(c), options(o), controller(c), script(std::make_unique<sim::KinematicWorld>(c)),
+      : config(c), options(o), controller(c), held(c),
+        script(std::make_unique<sim::KinematicWorld>(c)),
         reach_speed(MaxAmaseSpeed(c, o)) {
     const std::vector<AmaseEntity> entities = AmaseEntities(SimulationScenario(c));
     for (const AmaseEntity& e : entities) {
@@ -792,7 +793,7 @@ struct Bridge::Impl {
   // every tick through a temporary file, so it is whole whenever the run ends.
   void WriteSummary() {
     std::string error;
-    if (!internal::WriteFileAtomically(options.summary_path, sim::SummaryJson(held.tasks()),
+    if (!internal::WriteFileAtomically(options.summary_path, sim::SummaryJson(held.summary()),
                                        &error))
       FailLog(error);
   }

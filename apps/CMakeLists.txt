@@ -11,6 +11,7 @@ set(MTMR_CLI_NEEDS_assign mtmr_realize)
 set(MTMR_CLI_NEEDS_amase_run mtmr_amase mtmr_sim)
 set(MTMR_CLI_NEEDS_crossval mtmr_validation)
 set(MTMR_CLI_NEEDS_experiment mtmr_experiments)
+set(MTMR_CLI_NEEDS_mission mtmr_sim)
 set(MTMR_CLI_NEEDS_realize mtmr_realize mtmr_render)
 set(MTMR_CLI_NEEDS_simulate mtmr_sim)
 

@@ -525,7 +525,7 @@ bool WriteOutputs(const SimulationConfig& config, const SimulationResult& result
   const std::string base = (std::filesystem::path(directory) / options.prefix).string();
   std::vector<std::pair<std::string, std::string>> files;  // name, text
   if (options.log) files.push_back({base + "log.jsonl", LogJsonl(result)});
-  files.push_back({base + "summary.json", SummaryJson(HeldFractions(result.ticks))});
+  files.push_back({base + "summary.json", SummaryJson(Summarize(config, result.ticks))});
   std::set<int> taken;
   for (double time : config.snapshot_times) {
     int index = static_cast<int>(std::lround(time / config.time_step));

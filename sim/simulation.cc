@@ -155,6 +155,9 @@ std::string TickToJson(const TickRecord& t) {
   doc["tasks"] = tasks;
   doc["assignments"] = assignments;
   doc["events"] = t.events;
+  nlohmann::json declined = nlohmann::json::array();
+  for (const DeclinedTask& d : t.declined) declined.push_back({{"task", d.task}, {"reason", d.reason}});
+  doc["declined"] = declined;
   doc["verdict"] = {{"compatible", t.compatible},
                     {"realize", t.realize_status},
                     {"violated", t.violated},
@@ -214,36 +217,138 @@ double TaskHeld::held_fraction() const {
 }
 
 bool operator==(const TaskHeld& a, const TaskHeld& b) {
-  return a.id == b.id && a.type == b.type && a.ticks == b.ticks && a.held == b.held;
+  return a.id == b.id && a.type == b.type && a.ticks == b.ticks && a.held == b.held &&
+         a.accepted_at == b.accepted_at;
 }
 
 std::ostream& operator<<(std::ostream& os, const TaskHeld& t) {
   return os << t.id << " (" << t.type << ") held " << t.held << "/" << t.ticks << " ticks";
 }
 
+double IntruderCoverage::coverage() const {
+  return monitorable_ticks > 0 ? static_cast<double>(monitored_ticks) / monitorable_ticks : 0.0;
+}
+
+bool operator==(const IntruderCoverage& a, const IntruderCoverage& b) {
+  return a.target == b.target && a.monitorable_ticks == b.monitorable_ticks &&
+         a.monitored_ticks == b.monitored_ticks;
+}
+
+std::ostream& operator<<(std::ostream& os, const IntruderCoverage& c) {
+  return os << c.target << " monitored " << c.monitored_ticks << "/" << c.monitorable_ticks
+            << " monitorable ticks";
+}
+
+bool operator==(const ClosestApproach& a, const ClosestApproach& b) {
+  return a.clearance == b.clearance && a.first == b.first && a.second == b.second &&
+         a.time == b.time;
+}
+
+std::ostream& operator<<(std::ostream& os, const ClosestApproach& c) {
+  return os << c.first << "-" << c.second << " " << c.clearance << " m at " << c.time << " s";
+}
+
+bool operator==(const DeclinedAt& a, const DeclinedAt& b) {
+  return a.task == b.task && a.time == b.time && a.reason == b.reason;
+}
+
+bool operator==(const RunSummary& a, const RunSummary& b) {
+  return a.tasks == b.tasks && a.intruders == b.intruders &&
+         a.closest_approach == b.closest_approach &&
+         a.closest_aircraft_approach == b.closest_aircraft_approach && a.declined == b.declined;
+}
+
+HeldCounter::HeldCounter(const SimulationConfig& config) : config_(&config) {
+  for (const TaskSpec& task : config.tasks)
+    if (task.type == TaskType::kCentroid && !task.at_entity.empty()) {
+      convoy_ = task.at_entity;
+      break;
+    }
+  for (const VehicleSpec& v : config.vehicles) aircraft_.push_back(v.controlled);
+  for (const std::string& target : config.monitoring.targets) {
+    summary_.intruders.push_back({target, 0, 0});
+    const int index = config.FindVehicle(target);
+    if (index >= 0) aircraft_[index] = true;
+  }
+}
+
+namespace {
+
+// Whether the task `status` has a coalition and every one of its
+// constraints holds in `record` (at least one).
+bool TaskHolds(const TaskStatus& status, const TickRecord& record) {
+  bool holds = !status.robots.empty();
+  bool any = false;
+  for (const ConstraintReport& r : record.holds) {
+    if (r.task != status.id) continue;
+    any = true;
+    holds = holds && r.satisfied;
+  }
+  return holds && any;
+}
+
+bool InArea(const Workspace& area, Vec2 p) {
+  return p.x >= area.min.x && p.x <= area.max.x && p.y >= area.min.y && p.y <= area.max.y;
+}
+
+}  // namespace
+
 void HeldCounter::Add(const TickRecord& record) {
+  std::vector<TaskHeld>& tasks = summary_.tasks;
   for (const TaskStatus& status : record.tasks) {
     size_t index = 0;
-    while (index < tasks_.size() && tasks_[index].id != status.id) ++index;
-    if (index == tasks_.size()) {
+    while (index < tasks.size() && tasks[index].id != status.id) ++index;
+    if (index == tasks.size()) {
       TaskHeld task;
       task.id = status.id;
       task.type = status.type;
-      tasks_.push_back(task);
+      tasks.push_back(task);
       met_.push_back(false);
     }
-    bool holds = !status.robots.empty();
-    bool any = false;
-    for (const ConstraintReport& r : record.holds) {
-      if (r.task != status.id) continue;
-      any = true;
-      holds = holds && r.satisfied;
-    }
-    holds = holds && any;
+    if (!status.robots.empty() && !tasks[index].accepted_at)
+      tasks[index].accepted_at = record.time;
+    const bool holds = TaskHolds(status, record);
     if (holds) met_[index] = true;
     if (!met_[index]) continue;
-    ++tasks_[index].ticks;
-    tasks_[index].held += holds;
+    ++tasks[index].ticks;
+    tasks[index].held += holds;
+  }
+  for (const DeclinedTask& d : record.declined)
+    summary_.declined.push_back({d.task, record.time, d.reason});
+  if (!config_) return;
+  // Coverage: within detection range of the convoy, monitored or not.
+  const EntityState* convoy = convoy_.empty() ? nullptr : record.observed.Find(convoy_);
+  for (IntruderCoverage& c : summary_.intruders) {
+    const EntityState* e = record.observed.Find(c.target);
+    if (!convoy || !convoy->present || !e || !e->present || !InArea(config_->area, e->position) ||
+        Norm(e->position - convoy->position) > config_->monitoring.detection_range)
+      continue;
+    ++c.monitorable_ticks;
+    for (const TaskStatus& status : record.tasks)
+      if (status.type == "monitor" && status.target == c.target && TaskHolds(status, record)) {
+        ++c.monitored_ticks;
+        break;
+      }
+  }
+  // The closest approach of two present vehicles (radii from the file).
+  const std::vector<EntityState>& entities = record.observed.entities;
+  for (size_t i = 0; i < entities.size(); ++i) {
+    if (!entities[i].present) continue;
+    const int vi = config_->FindVehicle(entities[i].id);
+    if (vi < 0) continue;
+    for (size_t j = i + 1; j < entities.size(); ++j) {
+      if (!entities[j].present) continue;
+      const int vj = config_->FindVehicle(entities[j].id);
+      if (vj < 0) continue;
+      const double clearance = Norm(entities[i].position - entities[j].position) -
+                               config_->vehicles[vi].radius - config_->vehicles[vj].radius;
+      const ClosestApproach here{clearance, entities[i].id, entities[j].id, record.time};
+      std::optional<ClosestApproach>& best = summary_.closest_approach;
+      if (!best || clearance < best->clearance) best = here;
+      if (!aircraft_[vi] || !aircraft_[vj]) continue;
+      std::optional<ClosestApproach>& aircraft = summary_.closest_aircraft_approach;
+      if (!aircraft || clearance < aircraft->clearance) aircraft = here;
+    }
   }
 }
 
@@ -253,17 +358,49 @@ std::vector<TaskHeld> HeldFractions(const std::vector<TickRecord>& ticks) {
   return counter.tasks();
 }
 
-std::string SummaryJson(const std::vector<TaskHeld>& tasks) {
+RunSummary Summarize(const SimulationConfig& config, const std::vector<TickRecord>& ticks) {
+  HeldCounter counter(config);
+  for (const TickRecord& t : ticks) counter.Add(t);
+  return counter.summary();
+}
+
+std::string SummaryJson(const RunSummary& summary) {
   nlohmann::json list = nlohmann::json::array();
-  for (const TaskHeld& t : tasks)
+  for (const TaskHeld& t : summary.tasks)
     list.push_back({{"id", t.id},
                     {"type", t.type},
-                    {"held_fraction", std::round(t.held_fraction() * 1e4) / 1e4},
+                    {"held_fraction", Number(t.held_fraction())},
                     {"ticks", t.ticks},
-                    {"held", t.held}});
+                    {"held", t.held},
+                    {"accepted_at", t.accepted_at ? Number(*t.accepted_at) : nullptr}});
+  nlohmann::json intruders = nlohmann::json::array();
+  for (const IntruderCoverage& c : summary.intruders)
+    intruders.push_back({{"target", c.target},
+                         {"monitorable_ticks", c.monitorable_ticks},
+                         {"monitored_ticks", c.monitored_ticks},
+                         {"coverage", Number(c.coverage())}});
+  nlohmann::json declined = nlohmann::json::array();
+  for (const DeclinedAt& d : summary.declined)
+    declined.push_back({{"task", d.task}, {"time", Number(d.time)}, {"reason", d.reason}});
   nlohmann::json doc;
   doc["tasks"] = list;
-  return doc.dump() + "\n";
+  doc["intruders"] = intruders;
+  auto approach = [](const std::optional<ClosestApproach>& c) -> nlohmann::json {
+    if (!c) return nullptr;
+    return {{"clearance", Number(c->clearance)},
+            {"between", {c->first, c->second}},
+            {"time", Number(c->time)}};
+  };
+  doc["closest_approach"] = approach(summary.closest_approach);
+  doc["closest_aircraft_approach"] = approach(summary.closest_aircraft_approach);
+  doc["declined"] = declined;
+  return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::string SummaryJson(const std::vector<TaskHeld>& tasks) {
+  RunSummary summary;
+  summary.tasks = tasks;
+  return SummaryJson(summary);
 }
 
 }  // namespace sim

@@ -514,25 +514,91 @@ struct TaskHeld {
   std::string type;  // "centroid", "relay", "monitor"
   int ticks = 0;     // 0 = never met
   int held = 0;
+  // The time of the first tick on which the task had a coalition (it was
+  // accepted); nullopt = never accepted.
+  std::optional<double> accepted_at;
   double held_fraction() const;  // held / ticks; 0 when ticks == 0
 };
 bool operator==(const TaskHeld& a, const TaskHeld& b);
 std::ostream& operator<<(std::ostream& os, const TaskHeld& task);  // "escort (centroid) held 401/401 ticks"
 
-// Accumulates TaskHeld tick by tick (the bridge counts as it goes).  Tasks
-// in order of first appearance.
+// How long one intruder (a MonitoringSpec target) was monitored while it
+// mattered (summary.json's "intruders").  monitorable_ticks: ticks on which
+// it is present, inside the area and within monitoring.detection_range of
+// the convoy (the `at` entity of the first centroid task on an entity);
+// monitored_ticks: those among them on which its monitoring task
+// ("monitor-" + target) exists, has a coalition and every constraint of it
+// holds at the observed positions.  Unlike TaskHeld::held_fraction it counts
+// from the first monitorable tick, so a late or lost task shows.
+struct IntruderCoverage {
+  std::string target;
+  int monitorable_ticks = 0;
+  int monitored_ticks = 0;
+  double coverage() const;  // monitored / monitorable; 0 when monitorable == 0
+};
+bool operator==(const IntruderCoverage& a, const IntruderCoverage& b);
+std::ostream& operator<<(std::ostream& os, const IntruderCoverage& c);  // "v5 monitored 120/134 monitorable ticks"
+
+// The closest two present vehicles came: over all ticks and pairs, the
+// smallest distance between their observed positions minus both radii.
+struct ClosestApproach {
+  double clearance = 0.0;  // metres; < 0 = they overlapped
+  std::string first, second;  // the pair, in configuration order
+  double time = 0.0;          // seconds, the first tick it happened
+};
+bool operator==(const ClosestApproach& a, const ClosestApproach& b);
+std::ostream& operator<<(std::ostream& os, const ClosestApproach& c);  // "v2-v3 12.5 m at 31 s"
+
+// A declined offer with the time of its tick (summary.json's "declined").
+struct DeclinedAt {
+  std::string task;
+  double time = 0.0;
+  std::string reason;
+};
+bool operator==(const DeclinedAt& a, const DeclinedAt& b);
+
+// Everything summary.json holds.
+struct RunSummary {
+  std::vector<TaskHeld> tasks;             // in order of first appearance
+  std::vector<IntruderCoverage> intruders;  // in MonitoringSpec::targets order
+  std::optional<ClosestApproach> closest_approach;  // nullopt: never two present
+  // The same between aircraft only: controlled vehicles and monitoring
+  // targets (not the convoy on the road, nor the ground station).
+  std::optional<ClosestApproach> closest_aircraft_approach;
+  std::vector<DeclinedAt> declined;        // in tick order
+};
+bool operator==(const RunSummary& a, const RunSummary& b);
+
+// Accumulates the summary tick by tick (the bridge counts as it goes).
+// Default-constructed it counts the tasks and the declined offers only;
+// given the configuration (which must outlive it) also the intruders'
+// coverage and the closest approach.
 class HeldCounter {
  public:
+  HeldCounter() = default;
+  explicit HeldCounter(const SimulationConfig& config);
   void Add(const TickRecord& record);
-  const std::vector<TaskHeld>& tasks() const { return tasks_; }
+  const std::vector<TaskHeld>& tasks() const { return summary_.tasks; }
+  const RunSummary& summary() const { return summary_; }
 
  private:
-  std::vector<TaskHeld> tasks_;
+  const SimulationConfig* config_ = nullptr;
+  std::string convoy_;  // the centroid task's entity, "" = none
+  std::vector<bool> aircraft_;  // by vehicle index: controlled or a monitoring target
+  RunSummary summary_;
   std::vector<bool> met_;
 };
 std::vector<TaskHeld> HeldFractions(const std::vector<TickRecord>& ticks);
-// {"tasks": [{"id", "type", "held_fraction", "ticks"}, ...]} plus "held"
-// (the count), one line, deterministic.
+// The whole summary of a run (HeldCounter over its ticks, with `config`).
+RunSummary Summarize(const SimulationConfig& config, const std::vector<TickRecord>& ticks);
+// {"tasks": [{"id", "type", "held_fraction", "ticks", "held", "accepted_at"},
+// ...], "intruders": [{"target", "monitorable_ticks", "monitored_ticks",
+// "coverage"}, ...], "closest_approach" and "closest_aircraft_approach":
+// {"clearance", "between", "time"} or null, "declined": [{"task", "time", "reason"}, ...]}, one line,
+// deterministic (docs/simulation.md "Outputs").
+std::string SummaryJson(const RunSummary& summary);
+// The same with the tasks only (empty intruders and declined, no closest
+// approach).
 std::string SummaryJson(const std::vector<TaskHeld>& tasks);
 
 struct OutputOptions {
