@@ -23,7 +23,8 @@ namespace {
 // A minimal rest of a simulation file, appended to a controller file to have
 // its keys checked (and located) by the normal parser.
 constexpr const char* kSkeleton =
-    "\nsimulation:\n  area: {min: [0, 0], max: [1, 1]}\nvehicles: []\n";
+    "\nsimulation:\n  area: {min: [0, 0], max: [1, 1]}\n"
+    "vehicles: [{id: x, controlled: false, start: [0, 0]}]\n";
 
 // Checks the override: a mapping whose only key is `controller` (a
 // mapping), whose keys the simulation parser accepts.  Returns its

@@ -25,7 +25,22 @@ goal = {"escort": 0.90, "relay": 0.90, "monitor-v5": 0.85, "monitor-v6": 0.85}
 for id, g in goal.items():
     assert tasks[id]["held_fraction"] >= g, (id, tasks[id])
 assert tasks["escort"]["type"] == "centroid" and tasks["monitor-v5"]["type"] == "monitor"
+# Issue 28: accepted_at, each intruder's coverage, the closest approaches, declined.
+for t in doc["tasks"]:
+    assert t["accepted_at"] is not None and 0 <= t["accepted_at"] <= 200, t
+intruders = {i["target"]: i for i in doc["intruders"]}
+assert set(intruders) == {"v5", "v6"}, intruders
+for i in intruders.values():
+    assert 0 < i["monitored_ticks"] <= i["monitorable_ticks"], i
+    assert abs(i["coverage"] - i["monitored_ticks"] / i["monitorable_ticks"]) < 1e-4, i
+for key in ("closest_approach", "closest_aircraft_approach"):
+    c = doc[key]
+    assert len(c["between"]) == 2 and c["clearance"] > 0 and 0 <= c["time"] <= 200, c
+assert doc["declined"] == [] or all(set(d) == {"task", "time", "reason"} for d in doc["declined"])
 PY
+# log.jsonl has the declined offers of each tick.
+head -1 "$out/log.jsonl" | grep -q '"declined":\['
+
 # The amase model (sim/world.cc) against AMASE's formulas written again in
 # Python (sim/check_amase_model.py): one-tick predictions of our own log.
 /usr/bin/python3 "$source_dir/sim/check_amase_model.py" "$out/log.jsonl" > "$out/check.txt"

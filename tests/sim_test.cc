@@ -183,7 +183,7 @@ TEST(SimulationTest, HeldFractionsMeetTheGoals) {
   }
   // summary.json says the same.
   const std::string json = SummaryJson(held);
-  EXPECT_NE(json.find("{\"tasks\":[{"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"tasks\":[{"), std::string::npos) << json;
   EXPECT_NE(json.find("\"id\":\"escort\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"held_fraction\":"), std::string::npos) << json;
 }
@@ -226,6 +226,149 @@ TEST(SimulationTest, HeldCounterStartsWhenTheTaskIsFirstMet) {
   EXPECT_EQ(held[0].ticks, 3);
   EXPECT_EQ(held[0].held, 2);
   EXPECT_NEAR(held[0].held_fraction(), 2.0 / 3.0, 1e-12);
+}
+
+// summary.json's additions (issue 28): accepted_at, each intruder's
+// monitorable and monitored ticks, the closest approaches and the declined
+// offers, from hand-made ticks.
+SimulationConfig CoverageConfig() {
+  SimulationConfig config;
+  config.area = {{0, 0}, {1000, 1000}};
+  VehicleSpec convoy;
+  convoy.id = "c";
+  convoy.controlled = false;
+  convoy.radius = 5;
+  VehicleSpec robot;
+  robot.id = "r";
+  robot.radius = 3;
+  VehicleSpec intruder;
+  intruder.id = "i";
+  intruder.controlled = false;
+  intruder.radius = 3;
+  VehicleSpec station;
+  station.id = "s";
+  station.controlled = false;
+  station.radius = 5;
+  config.vehicles = {convoy, robot, intruder, station};
+  TaskSpec escort;
+  escort.id = "escort";
+  escort.at_entity = "c";
+  config.tasks = {escort};
+  config.monitoring.targets = {"i"};
+  config.monitoring.detection_range = 600;
+  return config;
+}
+
+// One tick at `time`: the convoy at (100, 100), the robot at `robot`, the
+// intruder at `intruder` (absent when not given), the station at (100, 90);
+// the monitoring task exists when `monitor` is "assigned" or "pending" and
+// its one constraint holds when `holds`.
+TickRecord CoverageTick(double time, Vec2 robot, std::optional<Vec2> intruder,
+                        const std::string& monitor, bool holds) {
+  TickRecord t;
+  t.time = time;
+  t.observed.time = time;
+  t.observed.entities = {{"c", {100, 100}, 0, 0, true},
+                         {"r", robot, 0, 25, true},
+                         {"i", intruder.value_or(Vec2{0, 0}), 0, 15, intruder.has_value()},
+                         {"s", {100, 90}, 0, 0, true}};
+  if (monitor != "none") {
+    TaskStatus s;
+    s.id = "monitor-i";
+    s.type = "monitor";
+    s.target = "i";
+    if (monitor == "assigned") s.robots = {"r"};
+    t.tasks.push_back(s);
+    ConstraintReport r;
+    r.task = "monitor-i";
+    r.kind = "range";
+    r.satisfied = holds;
+    t.holds.push_back(r);
+  }
+  return t;
+}
+
+TEST(RunSummary, CoverageCountsFromTheFirstMonitorableTickNotFromTheFirstHeld) {
+  const SimulationConfig config = CoverageConfig();
+  std::vector<TickRecord> ticks = {
+      CoverageTick(0.0, {300, 300}, std::nullopt, "none", false),     // absent
+      CoverageTick(0.5, {300, 300}, Vec2{900, 900}, "none", false),   // 1131 m: too far
+      CoverageTick(1.0, {300, 300}, Vec2{500, 100}, "none", false),   // monitorable, no task
+      CoverageTick(1.5, {300, 300}, Vec2{500, 100}, "pending", true), // no coalition
+      CoverageTick(2.0, {300, 300}, Vec2{500, 100}, "assigned", false),
+      CoverageTick(2.5, {300, 300}, Vec2{500, 100}, "assigned", true),
+      CoverageTick(3.0, {300, 300}, Vec2{1100, 100}, "assigned", true),  // outside the area
+  };
+  const RunSummary summary = Summarize(config, ticks);
+  ASSERT_EQ(summary.intruders.size(), 1u);
+  EXPECT_EQ(summary.intruders[0].target, "i");
+  EXPECT_EQ(summary.intruders[0].monitorable_ticks, 4);
+  EXPECT_EQ(summary.intruders[0].monitored_ticks, 1);
+  EXPECT_NEAR(summary.intruders[0].coverage(), 0.25, 1e-12);
+  // held_fraction keeps its definition: from the first tick it held.
+  ASSERT_EQ(summary.tasks.size(), 1u);
+  EXPECT_EQ(summary.tasks[0].ticks, 2);
+  EXPECT_EQ(summary.tasks[0].held, 2);
+  ASSERT_TRUE(summary.tasks[0].accepted_at.has_value());
+  EXPECT_EQ(*summary.tasks[0].accepted_at, 2.0);
+}
+
+TEST(RunSummary, ClosestApproachNamesThePairAndTimeAndSkipsGroundVehiclesForAircraft) {
+  const SimulationConfig config = CoverageConfig();
+  const RunSummary summary =
+      Summarize(config, {CoverageTick(0.0, {300, 300}, Vec2{320, 300}, "none", false),
+                         CoverageTick(0.5, {300, 300}, Vec2{310, 300}, "none", false)});
+  // Any two vehicles: the convoy and the station, 10 m apart less 5 + 5.
+  ASSERT_TRUE(summary.closest_approach.has_value());
+  EXPECT_EQ(*summary.closest_approach, (ClosestApproach{0.0, "c", "s", 0.0}));
+  // Aircraft (controlled or intruders): the robot and the intruder at 0.5 s.
+  ASSERT_TRUE(summary.closest_aircraft_approach.has_value());
+  EXPECT_EQ(*summary.closest_aircraft_approach, (ClosestApproach{4.0, "r", "i", 0.5}));
+  const std::string json = SummaryJson(summary);
+  EXPECT_NE(json.find("\"closest_aircraft_approach\":{\"between\":[\"r\",\"i\"],\"clearance\":4.0,"
+                      "\"time\":0.5}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"monitorable_ticks\":2"), std::string::npos) << json;
+}
+
+TEST(RunSummary, DeclinedOffersGoToTheLogAndTheSummaryWithTheirTime) {
+  TickRecord t = CoverageTick(7.5, {300, 300}, Vec2{500, 100}, "pending", false);
+  t.declined = {{"monitor-i", "no robot can hold it with the escort"}};
+  const std::string line = TickToJson(t);
+  EXPECT_NE(line.find("\"declined\":[{\"reason\":\"no robot can hold it with the escort\","
+                      "\"task\":\"monitor-i\"}]"),
+            std::string::npos)
+      << line;
+  const RunSummary summary = Summarize(CoverageConfig(), {t});
+  ASSERT_EQ(summary.declined.size(), 1u);
+  EXPECT_EQ(summary.declined[0],
+            (DeclinedAt{"monitor-i", 7.5, "no robot can hold it with the escort"}));
+  const std::string json = SummaryJson(summary);
+  EXPECT_NE(json.find("\"declined\":[{\"reason\":\"no robot can hold it with the escort\","
+                      "\"task\":\"monitor-i\",\"time\":7.5}]"),
+            std::string::npos)
+      << json;
+  // Never accepted: accepted_at is null.
+  EXPECT_NE(json.find("\"accepted_at\":null"), std::string::npos) << json;
+}
+
+// The shipped convoy: every intruder is monitorable for a while and mostly
+// monitored; the fields are in the file.
+TEST(RunSummary, ConvoyIntrudersAreMonitoredMostOfTheTimeTheyMatter) {
+  const RunSummary summary = Summarize(Convoy(), ConvoyRun().ticks);
+  ASSERT_EQ(summary.intruders.size(), 2u);
+  for (const IntruderCoverage& c : summary.intruders) {
+    EXPECT_GT(c.monitorable_ticks, 40) << c;
+    EXPECT_LE(c.monitored_ticks, c.monitorable_ticks) << c;
+    EXPECT_GT(c.coverage(), 0.5) << c;
+  }
+  for (const TaskHeld& t : summary.tasks) EXPECT_TRUE(t.accepted_at.has_value()) << t;
+  // The closest approach is the metrics' smallest separation margin.
+  ASSERT_TRUE(summary.closest_approach.has_value());
+  EXPECT_NEAR(summary.closest_approach->clearance, ConvoyRun().metrics.min_separation_margin, 1e-9);
+  ASSERT_TRUE(summary.closest_aircraft_approach.has_value());
+  EXPECT_GE(summary.closest_aircraft_approach->clearance, summary.closest_approach->clearance);
 }
 
 // OpenAMASE's KinematicFlight: the bank follows the heading error at most
