@@ -87,14 +87,25 @@ void AddCheck(CLI::App* parent, int* status) {
   CLI::App* command = parent->add_subcommand(
       "check", "say why mission files are not plausible (docs/missions.md); exit 1 if one is not");
   auto paths = std::make_shared<std::vector<std::string>>();
+  auto margin = std::make_shared<double>(0.0);
   command->add_option("PATH", *paths, "mission files or directories of them")->required();
-  command->callback([paths, status] {
+  command->add_option("--relay-sight-margin", *margin,
+                      "the relay's sight lines keep this far from obstacles (metres)")
+      ->capture_default_str();
+  command->callback([paths, margin, status] {
     std::vector<std::string> files;
     if (!CollectFiles(*paths, &files)) {
       *status = 2;
       return;
     }
-    const sim::MissionGeneratorOptions options;
+    sim::MissionGeneratorOptions options;
+    options.relay_sight_margin = *margin;
+    std::string message;
+    if (!options.IsValid(&message)) {
+      std::cerr << "mtmr mission check: " << message << "\n";
+      *status = 2;
+      return;
+    }
     int implausible = 0;
     for (const std::string& file : files) {
       Error error;

@@ -1,7 +1,9 @@
 // One tick of the convoy simulation (controller: tasks, assignment, realize,
 // goals; plus the world's integration), measured over the whole run: each
 // iteration is the next tick, wrapping around at the end.  Also the whole
-// default run.  docs/simulation.md, "Performance".
+// default run.  docs/simulation.md, "Performance".  And one generated mission
+// (issue 28: under 5 s of CPU each, docs/missions.md "Cost"): its generation
+// and its whole run, by seed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include <vector>
 #include <memory>
 
+#include "mtmr/mission.h"
 #include "mtmr/simulation.h"
 
 namespace {
@@ -64,6 +67,39 @@ void BM_ConvoyRun(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ConvoyRun)->Unit(benchmark::kMillisecond);
+
+mtmr::sim::SimulationConfig Mission(uint64_t seed) {
+  std::string message;
+  const auto mission = mtmr::sim::GenerateMission(seed, {}, &message);
+  mtmr::Error error;
+  const auto config = mission ? mtmr::sim::ParseSimulationConfig(mission->yaml, mission->name, &error)
+                              : std::nullopt;
+  if (!config) {
+    std::cerr << message << error << "\n";
+    std::exit(2);
+  }
+  return *config;
+}
+
+void BM_GenerateMission(benchmark::State& state) {
+  uint64_t seed = 1;
+  for (auto _ : state) {
+    std::string error;
+    benchmark::DoNotOptimize(mtmr::sim::GenerateMission(seed++, {}, &error));
+  }
+}
+BENCHMARK(BM_GenerateMission)->Unit(benchmark::kMillisecond);
+
+// The whole run of the mission of seed state.range(0) (the tuning set's
+// first, its slowest of seeds 1-24 and one of the evaluation set).
+void BM_GeneratedMissionRun(benchmark::State& state) {
+  const mtmr::sim::SimulationConfig config = Mission(state.range(0));
+  for (auto _ : state) {
+    mtmr::sim::SimulationResult result = mtmr::sim::RunSimulation(config, {});
+    benchmark::DoNotOptimize(result.metrics);
+  }
+}
+BENCHMARK(BM_GeneratedMissionRun)->Arg(1)->Arg(1001)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

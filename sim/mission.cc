@@ -10,7 +10,6 @@
 #include <random>
 #include <sstream>
 
-#include "geometry/geometry.h"
 #include "mtmr/mission.h"
 
 namespace mtmr {
@@ -136,28 +135,25 @@ double PlannedReach(double range, const ControllerOptions& controller) {
          (controller.motion == Motion::kOrbit ? controller.orbit_radius : 0.0);
 }
 
-// Whether some point within `reach` of both ends, inside the area and
-// outside every obstacle, sees both (a grid across the lens between them).
+// Whether some point within `reach` of both ends, inside the area, sees
+// both with every sight line and the point itself at least `margin` from
+// every obstacle (the controller plans around obstacles grown by
+// obstacle_plan_margin): a grid across the lens between the ends.
 bool RelayPointExists(Vec2 a, Vec2 b, double reach, const Workspace& area,
-                      const geometry::ObstacleMap& obstacles) {
+                      const std::vector<std::vector<Vec2>>& obstacles, double margin) {
   const Vec2 across = Left(Unit(b - a));
+  auto clear = [&](const std::vector<Vec2>& line) {
+    for (const auto& polygon : obstacles)
+      if (PolylinePolygonDistance(line, polygon) < std::max(margin, 1e-6)) return false;
+    return true;
+  };
   for (int i = 1; i <= 9; ++i)
     for (int j = -8; j <= 8; ++j) {
       const Vec2 p = a + (i / 10.0) * (b - a) + (50.0 * j) * across;
       if (Norm(p - a) > reach || Norm(p - b) > reach || !InArea(area, p)) continue;
-      if (!obstacles.empty() && obstacles.SignedDistance(p, nullptr, nullptr) <= 0.0) continue;
-      if (!obstacles.empty() && (obstacles.SegmentBlocked(p, a, nullptr) ||
-                                 obstacles.SegmentBlocked(p, b, nullptr)))
-        continue;
-      return true;
+      if (clear({p, a}) && clear({p, b})) return true;
     }
   return false;
-}
-
-geometry::ObstacleMap MakeObstacleMap(const std::vector<std::vector<Vec2>>& polygons) {
-  std::vector<geometry::PolygonWithHoles> list;
-  for (const auto& p : polygons) list.push_back({p, {}});
-  return geometry::ObstacleMap(list);
 }
 
 std::string F(double v, int decimals = 1) {
@@ -387,17 +383,21 @@ bool DrawObstacles(Rng& rng, const MissionGeneratorOptions& o, Draw* d) {
   return true;
 }
 
-bool DrawRelayStart(Rng& rng, const MissionGeneratorOptions& o, const geometry::ObstacleMap& map,
-                    Draw* d) {
+bool DrawRelayStart(Rng& rng, const MissionGeneratorOptions& o, Draw* d) {
   const double reach = PlannedReach(d->relay_range, o.controller);
   const Vec2 c0 = d->convoy.route.waypoints.front(), s = d->station;
   const double radius = o.controller.orbit_radius;
+  const double margin = std::max(o.relay_sight_margin, 1e-6);
   for (int attempt = 0; attempt < 300; ++attempt) {
-    const Vec2 p = s + rng.Uniform(0.3, 0.7) * (c0 - s) + rng.Uniform(-200.0, 200.0) * Left(Unit(c0 - s));
+    const Vec2 p =
+        s + rng.Uniform(0.3, 0.7) * (c0 - s) + rng.Uniform(-200.0, 200.0) * Left(Unit(c0 - s));
     if (Norm(p - s) > reach || Norm(p - c0) > reach || !InArea(o.area, p, radius)) continue;
-    if (!map.empty() && (map.SignedDistance(p, nullptr, nullptr) < radius + 30.0 ||
-                         map.SegmentBlocked(p, s, nullptr) || map.SegmentBlocked(p, c0, nullptr)))
-      continue;
+    bool clear = true;
+    for (const auto& polygon : d->obstacles)
+      clear = clear && PolylinePolygonDistance({p}, polygon) >= radius + 30.0 &&
+              PolylinePolygonDistance({p, s}, polygon) >= margin &&
+              PolylinePolygonDistance({p, c0}, polygon) >= margin;
+    if (!clear) continue;
     const double phase = rng.Uniform(0.0, 2 * kPi);
     d->relay = {p + radius * Direction(phase), std::remainder(phase + kPi / 2, 2 * kPi)};
     return true;
@@ -491,7 +491,6 @@ std::optional<Draw> DrawMission(Rng& rng, const MissionGeneratorOptions& o) {
   if (!DrawConvoy(rng, o, &d.convoy)) return std::nullopt;
   if (!DrawStation(rng, o, d, &d.station)) return std::nullopt;
   if (!DrawObstacles(rng, o, &d)) return std::nullopt;
-  const geometry::ObstacleMap map = MakeObstacleMap(d.obstacles);
   const Vec2 c0 = d.convoy.route.waypoints.front();
   const double phase = rng.Uniform(0.0, 2 * kPi);
   for (int k = 0; k < 3; ++k) {
@@ -499,7 +498,7 @@ std::optional<Draw> DrawMission(Rng& rng, const MissionGeneratorOptions& o) {
     d.escorts.push_back({c0 + o.controller.orbit_radius * Direction(angle),
                          std::remainder(angle + kPi / 2, 2 * kPi)});
   }
-  if (!DrawRelayStart(rng, o, map, &d)) return std::nullopt;
+  if (!DrawRelayStart(rng, o, &d)) return std::nullopt;
   const int count = rng.Integer(o.min_intruders, o.max_intruders);
   for (int k = 0; k < count; ++k) {
     Track intruder;
@@ -586,7 +585,8 @@ bool MissionGeneratorOptions::IsValid(std::string* error) const {
   if (!(detection_range > 0.0) || !(monitor_range > 0.0))
     return fail("detection_range and monitor_range must be positive");
   if (!range(min_relay_range, max_relay_range)) return fail("relay ranges: 0 < min <= max");
-  if (!(station_clearance >= 0.0) || !(obstacle_clearance >= 0.0))
+  if (!(station_clearance >= 0.0) || !(obstacle_clearance >= 0.0) ||
+      !(relay_sight_margin >= 0.0))
     return fail("clearances must not be negative");
   if (obstacles < 0 || !range(min_obstacle, max_obstacle))
     return fail("obstacles >= 0 and 0 < min_obstacle <= max_obstacle");
@@ -709,7 +709,6 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
       if (!v.route && InsidePolygon(v.start, obstacle.polygon))
         reasons.push_back("obstacle " + obstacle.id + ": " + v.id + " starts inside it");
   }
-  const geometry::ObstacleMap map = MakeObstacleMap(polygons);
 
   // The relay: the station within reach of the convoy all along, and some
   // point within the planned range of both that sees both.
@@ -747,10 +746,10 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
                                    t, distance, reach));
           break;
         }
-        if (!RelayPointExists(c, station, reach, config.area, map)) {
+        if (!RelayPointExists(c, station, reach, config.area, polygons, o.relay_sight_margin)) {
           reasons.push_back(Reason("relay: at %.0f s no point within %.0f m of the convoy and the "
-                                   "station sees both",
-                                   t, reach));
+                                   "station sees both, %.0f m clear of the obstacles",
+                                   t, reach, o.relay_sight_margin));
           break;
         }
       }

@@ -89,6 +89,13 @@ struct MissionGeneratorOptions {
   double min_relay_range = 950.0;
   double max_relay_range = 1100.0;
   double station_clearance = 300.0;
+  // At every 2 s of the convoy's route some point within the planned reach
+  // of both ends (range * range_plan_fraction - orbit_radius) must see both
+  // with its sight lines (and itself) this far from every obstacle.
+  // Default 0: clear sight.  (The controller plans with obstacles grown by
+  // obstacle_plan_margin, 90 m: with 90, 36 of the 100 evaluation missions
+  // and convoy.yaml itself, at 186 s, fail; docs/missions.md.)  >= 0.
+  double relay_sight_margin = 0.0;
 
   // Obstacles: `obstacles` (3) rectangles or triangles of [min_obstacle,
   // max_obstacle] (150 to 300) across, at least obstacle_clearance (150)
