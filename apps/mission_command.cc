@@ -55,6 +55,7 @@ void AddGenerate(CLI::App* parent, int* status) {
     }
     const sim::MissionGeneratorOptions options;
     std::vector<std::pair<std::string, std::string>> files;
+    std::vector<int> attempts;  // the draw that was plausible
     for (int i = 0; i < arguments->count; ++i) {
       const uint64_t seed = arguments->seed + static_cast<uint64_t>(i);
       std::string error;
@@ -69,6 +70,7 @@ void AddGenerate(CLI::App* parent, int* status) {
       std::snprintf(name, sizeof name, "mission-%04llu.yaml",
                     static_cast<unsigned long long>(seed));
       files.push_back({(std::filesystem::path(arguments->out) / name).string(), mission->yaml});
+      attempts.push_back(mission->attempts);
     }
     std::error_code ec;
     std::filesystem::create_directories(arguments->out, ec);
@@ -78,7 +80,8 @@ void AddGenerate(CLI::App* parent, int* status) {
       *status = 1;
       return;
     }
-    for (const auto& file : files) std::cout << "wrote " << file.first << "\n";
+    for (size_t i = 0; i < files.size(); ++i)
+      std::cout << "wrote " << files[i].first << " (draw " << attempts[i] << ")\n";
     *status = 0;
   });
 }

@@ -91,7 +91,7 @@ void BM_GenerateMission(benchmark::State& state) {
 BENCHMARK(BM_GenerateMission)->Unit(benchmark::kMillisecond);
 
 // The whole run of the mission of seed state.range(0) (the tuning set's
-// first, its slowest of seeds 1-24 and one of the evaluation set).
+// first, its slowest (seed 5) and the evaluation set's first).
 void BM_GeneratedMissionRun(benchmark::State& state) {
   const mtmr::sim::SimulationConfig config = Mission(state.range(0));
   for (auto _ : state) {
@@ -99,7 +99,7 @@ void BM_GeneratedMissionRun(benchmark::State& state) {
     benchmark::DoNotOptimize(result.metrics);
   }
 }
-BENCHMARK(BM_GeneratedMissionRun)->Arg(1)->Arg(1001)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeneratedMissionRun)->Arg(1)->Arg(5)->Arg(1001)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
