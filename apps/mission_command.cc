@@ -5,7 +5,6 @@
 //   mtmr mission run PATH... [--controller FILE] [--jobs J] [--csv FILE]
 //                            [--missions-csv FILE] [--out DIR] [--seconds T]
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -44,7 +43,8 @@ void AddGenerate(CLI::App* parent, int* status) {
     std::string out;
   };
   auto arguments = std::make_shared<Arguments>();
-  command->add_option("--seed", arguments->seed, "seed of the first mission")->capture_default_str();
+  command->add_option("--seed", arguments->seed, "seed of the first mission")
+      ->capture_default_str();
   command->add_option("--count", arguments->count, "missions")->capture_default_str();
   command->add_option("--out", arguments->out, "output directory (created)")->required();
   command->callback([arguments, status] {
@@ -92,8 +92,9 @@ void AddCheck(CLI::App* parent, int* status) {
   auto paths = std::make_shared<std::vector<std::string>>();
   auto margin = std::make_shared<double>(0.0);
   command->add_option("PATH", *paths, "mission files or directories of them")->required();
-  command->add_option("--relay-sight-margin", *margin,
-                      "the relay's sight lines keep this far from obstacles (metres)")
+  command
+      ->add_option("--relay-sight-margin", *margin,
+                   "the relay's sight lines keep this far from obstacles (metres)")
       ->capture_default_str();
   command->callback([paths, margin, status] {
     std::vector<std::string> files;

@@ -72,8 +72,9 @@ mtmr::sim::SimulationConfig Mission(uint64_t seed) {
   std::string message;
   const auto mission = mtmr::sim::GenerateMission(seed, {}, &message);
   mtmr::Error error;
-  const auto config = mission ? mtmr::sim::ParseSimulationConfig(mission->yaml, mission->name, &error)
-                              : std::nullopt;
+  const auto config =
+      mission ? mtmr::sim::ParseSimulationConfig(mission->yaml, mission->name, &error)
+              : std::nullopt;
   if (!config) {
     std::cerr << message << error << "\n";
     std::exit(2);

@@ -30,7 +30,8 @@ constexpr const char* kSkeleton =
 // mapping), whose keys the simulation parser accepts.  Returns its
 // controller node, or nullopt and *error.
 std::optional<YAML::Node> ControllerOverride(const BatchOptions& options, Error* error) {
-  const std::string& file = options.controller_file.empty() ? "controller" : options.controller_file;
+  const std::string& file =
+      options.controller_file.empty() ? "controller" : options.controller_file;
   try {
     const internal::YamlReader reader(file);
     const YAML::Node root = reader.Parse(options.controller_yaml);
@@ -111,6 +112,10 @@ bool operator==(const MissionRun& a, const MissionRun& b) {
   return a.file == b.file && a.name == b.name && a.summary == b.summary;
 }
 
+std::ostream& operator<<(std::ostream& os, const MissionRun& run) {
+  return os << run.name << "\n" << run.summary;
+}
+
 std::optional<SimulationConfig> LoadMission(const std::string& path, const BatchOptions& options,
                                             Error* error) {
   assert(error != nullptr);
@@ -144,7 +149,8 @@ std::vector<std::string> MissionFiles(const std::string& directory, std::string*
   if (fs::is_regular_file(directory, ec)) return {directory};
   std::vector<std::string> files;
   for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".yaml" && it->is_regular_file()) files.push_back(it->path().string());
+    if (it->path().extension() == ".yaml" && it->is_regular_file())
+      files.push_back(it->path().string());
   if (ec) {
     *error = "cannot read " + directory + ": " + ec.message();
     return {};

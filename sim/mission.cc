@@ -1,5 +1,7 @@
 // The mission generator of the convoy family and its plausibility check
 // (include/mtmr/mission.h, docs/missions.md).
+#include "mtmr/mission.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <limits>
 #include <random>
 #include <sstream>
-
-#include "mtmr/mission.h"
 
 namespace mtmr {
 namespace sim {
@@ -160,7 +160,8 @@ std::string F(double v, int decimals = 1) {
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   std::string text = buffer;
-  if (text.find_first_not_of("-0.") == std::string::npos) return decimals ? "0." + std::string(decimals, '0') : "0";
+  if (text.find_first_not_of("-0.") == std::string::npos)
+    return decimals ? "0." + std::string(decimals, '0') : "0";
   return text;
 }
 
@@ -266,8 +267,8 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
   os << "tasks:\n"
      << "  - {id: escort, type: centroid, size: 3, at: v1, tolerance: " << G(o.escort_tolerance)
      << "}\n"
-     << "  - {id: relay, type: relay, between: [v1, " << station
-     << "], range: " << F(d.relay_range) << ", line_of_sight: true}\n"
+     << "  - {id: relay, type: relay, between: [v1, " << station << "], range: " << F(d.relay_range)
+     << ", line_of_sight: true}\n"
      << "monitoring:\n"
      << "  targets: [";
   for (size_t i = 0; i < targets.size(); ++i) os << (i ? ", " : "") << targets[i];
@@ -364,16 +365,19 @@ bool DrawObstacles(Rng& rng, const MissionGeneratorOptions& o, Draw* d) {
         centre = d->station + rng.Uniform(0.35, 0.65) * (c - d->station) +
                  rng.Uniform(-150.0, 150.0) * Left(Unit(c - d->station));
       } else {
-        centre = c + rng.Sign() * rng.Uniform(o.obstacle_clearance + o.max_obstacle / 2, 650.0) *
-                         Left(direction) +
+        centre = c +
+                 rng.Sign() * rng.Uniform(o.obstacle_clearance + o.max_obstacle / 2, 650.0) *
+                     Left(direction) +
                  rng.Uniform(-150.0, 150.0) * direction;
       }
       const std::vector<Vec2> polygon = Shape(rng, centre, o);
       bool ok = true;
       for (const Vec2& p : polygon) ok = ok && InArea(o.area, p, 20.0);
-      ok = ok && PolylinePolygonDistance(d->convoy.route.waypoints, polygon) >= o.obstacle_clearance;
+      ok =
+          ok && PolylinePolygonDistance(d->convoy.route.waypoints, polygon) >= o.obstacle_clearance;
       ok = ok && PolylinePolygonDistance({d->station}, polygon) >= o.obstacle_clearance;
-      for (const auto& other : d->obstacles) ok = ok && PolygonPolygonDistance(polygon, other) >= 60.0;
+      for (const auto& other : d->obstacles)
+        ok = ok && PolygonPolygonDistance(polygon, other) >= 60.0;
       if (!ok) continue;
       d->obstacles.push_back(polygon);
       placed = true;
@@ -470,9 +474,11 @@ bool DrawIntruder(Rng& rng, const MissionGeneratorOptions& o, const Draw& d, Tra
     if (track.appear < 0.0 || track.appear > o.duration - o.min_detected_seconds) continue;
     bool clear = true;
     for (const auto& polygon : d.obstacles)
-      clear = clear && PolylinePolygonDistance(track.route.waypoints, polygon) >= o.intruder_clearance;
+      clear =
+          clear && PolylinePolygonDistance(track.route.waypoints, polygon) >= o.intruder_clearance;
     for (const Track& other : d.intruders)
-      clear = clear && TrackSeparation(track, other, o.duration, o.time_step) >= o.intruder_separation;
+      clear =
+          clear && TrackSeparation(track, other, o.duration, o.time_step) >= o.intruder_separation;
     if (!clear) continue;
     double closest, detected;
     Encounter(track, d.convoy, o, o.time_step, &closest, &detected);
@@ -520,8 +526,10 @@ std::string Reason(const char* format, ...) {
 
 Track TrackOf(const VehicleSpec& v) {
   Track track;
-  if (v.route) track.route = *v.route;
-  else track.route = {1.0, {v.start}};
+  if (v.route)
+    track.route = *v.route;
+  else
+    track.route = {1.0, {v.start}};
   track.appear = v.appear_time;
   track.vanish = v.vanish_at_end;
   return track;
@@ -576,17 +584,18 @@ bool MissionGeneratorOptions::IsValid(std::string* error) const {
   if (!(route_margin >= 0.0)) return fail("route_margin must not be negative");
   if (min_intruders < 0 || max_intruders < min_intruders)
     return fail("intruders: 0 <= min_intruders <= max_intruders");
-  if (!range(intruder_min_speed, intruder_max_speed)) return fail("intruder speeds: 0 < min <= max");
+  if (!range(intruder_min_speed, intruder_max_speed))
+    return fail("intruder speeds: 0 < min <= max");
   if (!range(min_pass, max_pass)) return fail("passes: 0 < min_pass <= max_pass");
   if (!(min_detected_seconds >= 0.0) || !(intruder_clearance >= 0.0) ||
       !(intruder_separation >= 0.0))
-    return fail("min_detected_seconds, intruder_clearance and intruder_separation must not be "
-                "negative");
+    return fail(
+        "min_detected_seconds, intruder_clearance and intruder_separation must not be "
+        "negative");
   if (!(detection_range > 0.0) || !(monitor_range > 0.0))
     return fail("detection_range and monitor_range must be positive");
   if (!range(min_relay_range, max_relay_range)) return fail("relay ranges: 0 < min <= max");
-  if (!(station_clearance >= 0.0) || !(obstacle_clearance >= 0.0) ||
-      !(relay_sight_margin >= 0.0))
+  if (!(station_clearance >= 0.0) || !(obstacle_clearance >= 0.0) || !(relay_sight_margin >= 0.0))
     return fail("clearances must not be negative");
   if (obstacles < 0 || !range(min_obstacle, max_obstacle))
     return fail("obstacles >= 0 and 0 < min_obstacle <= max_obstacle");
@@ -600,6 +609,10 @@ bool MissionGeneratorOptions::IsValid(std::string* error) const {
 
 bool operator==(const GeneratedMission& a, const GeneratedMission& b) {
   return a.seed == b.seed && a.name == b.name && a.yaml == b.yaml && a.attempts == b.attempts;
+}
+
+std::ostream& operator<<(std::ostream& os, const GeneratedMission& m) {
+  return os << m.name << " (draw " << m.attempts << ", " << m.yaml.size() << " bytes)";
 }
 
 std::optional<GeneratedMission> GenerateMission(uint64_t seed,
@@ -657,21 +670,23 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
   const double duration = config.duration;
 
   // The convoy.
-  if (convoy.route.speed < o.convoy_min_speed - 1e-6 || convoy.route.speed > o.convoy_max_speed + 1e-6)
+  if (convoy.route.speed < o.convoy_min_speed - 1e-6 ||
+      convoy.route.speed > o.convoy_max_speed + 1e-6)
     reasons.push_back(Reason("convoy: speed %.2f m/s outside [%.2f, %.2f]", convoy.route.speed,
                              o.convoy_min_speed, o.convoy_max_speed));
   for (const Vec2& p : route)
     if (!InArea(config.area, p, o.route_margin - 1.0)) {
-      reasons.push_back(Reason("convoy: waypoint (%.1f, %.1f) closer than %.0f m to the area's edge",
-                               p.x, p.y, o.route_margin));
+      reasons.push_back(
+          Reason("convoy: waypoint (%.1f, %.1f) closer than %.0f m to the area's edge", p.x, p.y,
+                 o.route_margin));
       break;
     }
   int turns = 0;
   for (size_t i = 1; i + 1 < route.size(); ++i) {
-    const double turn = std::abs(std::remainder(
-        std::atan2(route[i + 1].y - route[i].y, route[i + 1].x - route[i].x) -
-            std::atan2(route[i].y - route[i - 1].y, route[i].x - route[i - 1].x),
-        2 * kPi));
+    const double turn = std::abs(
+        std::remainder(std::atan2(route[i + 1].y - route[i].y, route[i + 1].x - route[i].x) -
+                           std::atan2(route[i].y - route[i - 1].y, route[i].x - route[i - 1].x),
+                       2 * kPi));
     if (turn >= o.min_turn - 1e-3) ++turns;
     if (turn > o.max_turn + 1e-3)
       reasons.push_back(Reason("convoy: a turn of %.2f rad at waypoint %zu, more than %.2f", turn,
@@ -687,9 +702,10 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
   for (const VehicleSpec& v : config.vehicles)
     if (v.controlled && std::abs(Norm(v.start - route.front()) - radius) <= 1.0) ++on_orbit;
   if (on_orbit < escort->coalition_size)
-    reasons.push_back(Reason("escort: %d aircraft start on the %.0f m orbit around the convoy, "
-                             "fewer than %d",
-                             on_orbit, radius, escort->coalition_size));
+    reasons.push_back(
+        Reason("escort: %d aircraft start on the %.0f m orbit around the convoy, "
+               "fewer than %d",
+               on_orbit, radius, escort->coalition_size));
 
   // Obstacles: inside the area, clear of the road and the station; no
   // vehicle starts inside one.
@@ -729,8 +745,8 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
         reasons.push_back(Reason("relay: range %.1f m outside [%.0f, %.0f]", relay->range,
                                  o.min_relay_range, o.max_relay_range));
       if (PolylinePolygonDistance(route, {station}) < o.station_clearance - 1e-6)
-        reasons.push_back(Reason("station: closer than %.0f m to the convoy's route",
-                                 o.station_clearance));
+        reasons.push_back(
+            Reason("station: closer than %.0f m to the convoy's route", o.station_clearance));
       for (const Obstacle& obstacle : config.obstacles)
         if (PolylinePolygonDistance({station}, obstacle.polygon) < o.obstacle_clearance - 1e-6)
           reasons.push_back(Reason("obstacle %s: closer than %.0f m to the station",
@@ -741,15 +757,17 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
         convoy.At(t, &c);
         const double distance = Norm(c - station);
         if (distance > 2.0 * reach) {
-          reasons.push_back(Reason("relay: at %.0f s the convoy is %.0f m from the station, beyond "
-                                   "twice the planned reach (%.0f m)",
-                                   t, distance, reach));
+          reasons.push_back(
+              Reason("relay: at %.0f s the convoy is %.0f m from the station, beyond "
+                     "twice the planned reach (%.0f m)",
+                     t, distance, reach));
           break;
         }
         if (!RelayPointExists(c, station, reach, config.area, polygons, o.relay_sight_margin)) {
-          reasons.push_back(Reason("relay: at %.0f s no point within %.0f m of the convoy and the "
-                                   "station sees both, %.0f m clear of the obstacles",
-                                   t, reach, o.relay_sight_margin));
+          reasons.push_back(
+              Reason("relay: at %.0f s no point within %.0f m of the convoy and the "
+                     "station sees both, %.0f m clear of the obstacles",
+                     t, reach, o.relay_sight_margin));
           break;
         }
       }
@@ -760,8 +778,8 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
   std::vector<std::pair<std::string, Track>> tracks;
   const int count = static_cast<int>(config.monitoring.targets.size());
   if (count < o.min_intruders || count > o.max_intruders)
-    reasons.push_back(Reason("%d intruders, not in [%d, %d]", count, o.min_intruders,
-                             o.max_intruders));
+    reasons.push_back(
+        Reason("%d intruders, not in [%d, %d]", count, o.min_intruders, o.max_intruders));
   for (const std::string& id : config.monitoring.targets) {
     const int index = config.FindVehicle(id);
     if (index < 0 || config.vehicles[index].controlled || !config.vehicles[index].route) {
@@ -772,8 +790,8 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
     for (const auto& [other, track] : tracks) {
       const double separation = TrackSeparation(intruder, track, duration, config.time_step);
       if (separation < o.intruder_separation - 1e-6)
-        reasons.push_back(Reason("intruders %s and %s: %.1f m apart, less than %.0f",
-                                 other.c_str(), id.c_str(), separation, o.intruder_separation));
+        reasons.push_back(Reason("intruders %s and %s: %.1f m apart, less than %.0f", other.c_str(),
+                                 id.c_str(), separation, o.intruder_separation));
     }
     tracks.push_back({id, intruder});
     if (intruder.route.speed < o.intruder_min_speed - 1e-6 ||
@@ -783,9 +801,10 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
     for (const Obstacle& obstacle : config.obstacles) {
       const double clearance = PolylinePolygonDistance(intruder.route.waypoints, obstacle.polygon);
       if (clearance < o.intruder_clearance - 1e-6)
-        reasons.push_back(Reason("intruder %s: its route passes %.1f m from obstacle %s, less "
-                                 "than %.0f",
-                                 id.c_str(), clearance, obstacle.id.c_str(), o.intruder_clearance));
+        reasons.push_back(
+            Reason("intruder %s: its route passes %.1f m from obstacle %s, less "
+                   "than %.0f",
+                   id.c_str(), clearance, obstacle.id.c_str(), o.intruder_clearance));
     }
     MissionGeneratorOptions in_file = o;
     in_file.area = config.area;
@@ -793,9 +812,10 @@ std::vector<std::string> CheckMission(const SimulationConfig& config,
     double closest, detected;
     Encounter(intruder, convoy, in_file, config.time_step, &closest, &detected);
     if (closest < o.min_pass - 1e-6 || closest > o.max_pass + 1e-6)
-      reasons.push_back(Reason("intruder %s: closest approach %.1f m to the convoy, not in "
-                               "[%.0f, %.0f]",
-                               id.c_str(), closest, o.min_pass, o.max_pass));
+      reasons.push_back(
+          Reason("intruder %s: closest approach %.1f m to the convoy, not in "
+                 "[%.0f, %.0f]",
+                 id.c_str(), closest, o.min_pass, o.max_pass));
     if (detected < o.min_detected_seconds - 1e-6)
       reasons.push_back(Reason("intruder %s: %.1f s within %.0f m of the convoy, less than %.0f",
                                id.c_str(), detected, o.detection_range, o.min_detected_seconds));

@@ -156,7 +156,8 @@ std::string TickToJson(const TickRecord& t) {
   doc["assignments"] = assignments;
   doc["events"] = t.events;
   nlohmann::json declined = nlohmann::json::array();
-  for (const DeclinedTask& d : t.declined) declined.push_back({{"task", d.task}, {"reason", d.reason}});
+  for (const DeclinedTask& d : t.declined)
+    declined.push_back({{"task", d.task}, {"reason", d.reason}});
   doc["declined"] = declined;
   doc["verdict"] = {{"compatible", t.compatible},
                     {"realize", t.realize_status},
@@ -250,6 +251,19 @@ std::ostream& operator<<(std::ostream& os, const ClosestApproach& c) {
 
 bool operator==(const DeclinedAt& a, const DeclinedAt& b) {
   return a.task == b.task && a.time == b.time && a.reason == b.reason;
+}
+
+std::ostream& operator<<(std::ostream& os, const DeclinedAt& d) {
+  return os << d.task << " at " << d.time << " s: " << d.reason;
+}
+
+std::ostream& operator<<(std::ostream& os, const RunSummary& s) {
+  for (const TaskHeld& t : s.tasks) os << t << "\n";
+  for (const IntruderCoverage& c : s.intruders) os << c << "\n";
+  if (s.closest_approach) os << "closest approach " << *s.closest_approach << "\n";
+  if (s.closest_aircraft_approach)
+    os << "closest aircraft approach " << *s.closest_aircraft_approach << "\n";
+  return os << s.declined.size() << " declined offers";
 }
 
 bool operator==(const RunSummary& a, const RunSummary& b) {

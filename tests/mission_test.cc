@@ -1,5 +1,7 @@
 // The mission generator, its plausibility check and the batch runner
 // (include/mtmr/mission.h, docs/missions.md).
+#include "mtmr/mission.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,8 +9,6 @@
 #include <fstream>
 #include <limits>
 #include <string>
-
-#include "mtmr/mission.h"
 
 namespace mtmr {
 namespace sim {
@@ -77,8 +77,7 @@ TEST(MissionGenerator, EveryGeneratedMissionLoadsAndIsPlausible) {
     const Route& road = *config.vehicles[0].route;
     const Vec2 d = road.waypoints[1] - road.waypoints[0];
     for (const std::string& id : config.monitoring.targets) {
-      const Vec2 p = Vehicle(config, id).route->waypoints[1] -
-                     road.waypoints[0];
+      const Vec2 p = Vehicle(config, id).route->waypoints[1] - road.waypoints[0];
       (d.x * p.y - d.y * p.x > 0 ? north : south) += 1;
     }
   }
@@ -300,7 +299,7 @@ TEST(MissionBatch, BadControllerFileIsLocatedInThatFile) {
 }
 
 MissionRun FakeRun(double escort, double relay, std::vector<std::pair<double, bool>> monitors,
-               int monitorable, int monitored, double closest) {
+                   int monitorable, int monitored, double closest) {
   MissionRun run;
   auto task = [](const std::string& id, const std::string& type, double fraction, bool accepted) {
     TaskHeld t;
@@ -311,7 +310,8 @@ MissionRun FakeRun(double escort, double relay, std::vector<std::pair<double, bo
     if (accepted) t.accepted_at = 1.0;
     return t;
   };
-  run.summary.tasks = {task("escort", "centroid", escort, true), task("relay", "relay", relay, true)};
+  run.summary.tasks = {task("escort", "centroid", escort, true),
+                       task("relay", "relay", relay, true)};
   for (size_t i = 0; i < monitors.size(); ++i)
     run.summary.tasks.push_back(
         task("monitor-" + std::to_string(i), "monitor", monitors[i].first, monitors[i].second));

@@ -125,11 +125,13 @@ struct MissionGeneratorOptions {
 // One generated mission.
 struct GeneratedMission {
   uint64_t seed = 0;
-  std::string name;   // "mission-<seed>", the file's `name:`
-  std::string yaml;   // the simulation file
-  int attempts = 0;   // draws it took (1 = the first was plausible)
+  std::string name;  // "mission-<seed>", the file's `name:`
+  std::string yaml;  // the simulation file
+  int attempts = 0;  // draws it took (1 = the first was plausible)
 };
 bool operator==(const GeneratedMission& a, const GeneratedMission& b);
+std::ostream& operator<<(std::ostream& os,
+                         const GeneratedMission& m);  // "mission-7 (draw 1, 2874 bytes)"
 
 // Draws a plausible mission from `seed` (std::mt19937_64, so the same bytes
 // on every platform).  Returns nullopt and sets *error (never null) when
@@ -163,10 +165,11 @@ struct BatchOptions {
 // One mission's run.
 struct MissionRun {
   std::string file;
-  std::string name;     // the file name without directory and extension
-  RunSummary summary;   // summary.json's content
+  std::string name;    // the file name without directory and extension
+  RunSummary summary;  // summary.json's content
 };
 bool operator==(const MissionRun& a, const MissionRun& b);
+std::ostream& operator<<(std::ostream& os, const MissionRun& run);  // name, then the summary
 
 // Reads a mission file with options.controller_yaml merged in.  Bad input
 // (in either file): nullopt and *error (never null), FILE:LINE:COL.

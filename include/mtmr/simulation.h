@@ -537,7 +537,8 @@ struct IntruderCoverage {
   double coverage() const;  // monitored / monitorable; 0 when monitorable == 0
 };
 bool operator==(const IntruderCoverage& a, const IntruderCoverage& b);
-std::ostream& operator<<(std::ostream& os, const IntruderCoverage& c);  // "v5 monitored 120/134 monitorable ticks"
+// "v5 monitored 120/134 monitorable ticks"
+std::ostream& operator<<(std::ostream& os, const IntruderCoverage& c);
 
 // The closest two present vehicles came: over all ticks and pairs, the
 // smallest distance between their observed positions minus both radii.
@@ -556,6 +557,7 @@ struct DeclinedAt {
   std::string reason;
 };
 bool operator==(const DeclinedAt& a, const DeclinedAt& b);
+std::ostream& operator<<(std::ostream& os, const DeclinedAt& d);  // "monitor-v5 at 40 s: reason"
 
 // Everything summary.json holds.
 struct RunSummary {
@@ -568,6 +570,9 @@ struct RunSummary {
   std::vector<DeclinedAt> declined;        // in tick order
 };
 bool operator==(const RunSummary& a, const RunSummary& b);
+// One line per task and intruder, then the closest approaches and the
+// number of declined offers.
+std::ostream& operator<<(std::ostream& os, const RunSummary& summary);
 
 // Accumulates the summary tick by tick (the bridge counts as it goes).
 // Default-constructed it counts the tasks and the declined offers only;
@@ -594,8 +599,9 @@ RunSummary Summarize(const SimulationConfig& config, const std::vector<TickRecor
 // {"tasks": [{"id", "type", "held_fraction", "ticks", "held", "accepted_at"},
 // ...], "intruders": [{"target", "monitorable_ticks", "monitored_ticks",
 // "coverage"}, ...], "closest_approach" and "closest_aircraft_approach":
-// {"clearance", "between", "time"} or null, "declined": [{"task", "time", "reason"}, ...]}, one line,
-// deterministic (docs/simulation.md "Outputs").
+// {"clearance", "between", "time"} or null, "declined": [{"task", "time",
+// "reason"}, ...]}, keys sorted, one line, deterministic (docs/simulation.md
+// "Outputs").
 std::string SummaryJson(const RunSummary& summary);
 // The same with the tasks only (empty intruders and declined, no closest
 // approach).
