@@ -2,8 +2,10 @@
 # The batch gate (tests/mission_tests.cmake, docs/missions.md "The CI gate"):
 # generates COUNT missions from SEED, checks that generating them again gives
 # the same bytes and that every one is plausible, runs them (two jobs, the
-# same table as one: checked on the first three) and checks the table's
-# counts against the thresholds.
+# same table as one: checked on the first three), checks bad input (a
+# controller file with a typo: located, exit 2, nothing written) and
+# `mission check` on convoy.yaml (exit 1), and checks the table's counts
+# against the thresholds.
 set -euo pipefail
 mtmr=$1 seed=$2 count=$3 escort=$4 relay=$5 monitors=$6 coverage=$7 close=$8
 out=$(mktemp -d)
@@ -24,6 +26,21 @@ cp "$out"/a/mission-*.yaml "$out/few/" && ls "$out"/few/*.yaml | tail -n +4 | xa
 "$mtmr" mission run "$out/few" --seconds 60 --jobs 1 --missions-csv "$out/one.csv" > /dev/null
 "$mtmr" mission run "$out/few" --seconds 60 --jobs 2 --missions-csv "$out/two.csv" > /dev/null
 cmp "$out/one.csv" "$out/two.csv"
+# Bad input: a controller file with a typo is located in that file, exit 2,
+# nothing written; an implausible file makes `check` exit 1.
+printf 'controller:\n  goal_rat: 4\n' > "$out/bad.yaml"
+status=0
+"$mtmr" mission run "$out/few" --controller "$out/bad.yaml" --csv "$out/bad.csv" \
+  2> "$out/bad.txt" > /dev/null || status=$?
+test "$status" -eq 2
+grep -q "^$out/bad.yaml:2:3: " "$out/bad.txt"
+test ! -e "$out/bad.csv"
+printf 'controller:\n  goal_rate: 4\n' > "$out/slow.yaml"
+"$mtmr" mission run "$out/few" --seconds 20 --controller "$out/slow.yaml" > /dev/null
+status=0
+"$mtmr" mission check "$(dirname "$0")/../data/scenarios/convoy.yaml" > "$out/convoy.txt" || status=$?
+test "$status" -eq 1
+grep -q "intruder v6: closest approach 516.7 m" "$out/convoy.txt"
 /usr/bin/python3 - "$out/table.csv" "$out/summaries" "$escort" "$relay" "$monitors" "$coverage" "$close" <<'PY'
 import csv, glob, json, sys
 row = next(csv.DictReader(open(sys.argv[1])))
