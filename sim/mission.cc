@@ -239,6 +239,7 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
   os << "vehicles:\n"
      << "  - id: v1              # the convoy\n"
      << "    controlled: false\n"
+     << "    ground: true        # flown over: no separation from it\n"
      << "    radius: 5\n"
      << "    route: {speed: " << F(d.convoy.route.speed, 2)
      << ", waypoints: " << PointsText(d.convoy.route.waypoints) << "}\n";
@@ -258,7 +259,8 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
   const std::string relay = "v" + std::to_string(next++);
   const std::string station = "v" + std::to_string(next++);
   aircraft(relay, d.relay);
-  os << "  - {id: " << station << ", controlled: false, start: " << PointText(d.station)
+  os << "  - {id: " << station
+     << ", controlled: false, ground: true, start: " << PointText(d.station)
      << ", radius: 5}   # ground station\n";
   os << "obstacles:\n";
   for (size_t i = 0; i < d.obstacles.size(); ++i)

@@ -278,12 +278,9 @@ HeldCounter::HeldCounter(const SimulationConfig& config) : config_(&config) {
       convoy_ = task.at_entity;
       break;
     }
-  for (const VehicleSpec& v : config.vehicles) aircraft_.push_back(v.controlled);
-  for (const std::string& target : config.monitoring.targets) {
+  for (const VehicleSpec& v : config.vehicles) aircraft_.push_back(!v.ground);
+  for (const std::string& target : config.monitoring.targets)
     summary_.intruders.push_back({target, 0, 0});
-    const int index = config.FindVehicle(target);
-    if (index >= 0) aircraft_[index] = true;
-  }
 }
 
 namespace {
@@ -379,32 +376,36 @@ RunSummary Summarize(const SimulationConfig& config, const std::vector<TickRecor
 }
 
 std::string SummaryJson(const RunSummary& summary) {
-  nlohmann::json list = nlohmann::json::array();
+  // "tasks" first (the bridge appends its "bridge" object); inside each
+  // object the keys in alphabetical order.
+  using Ordered = nlohmann::ordered_json;
+  auto number = [](double v) { return Ordered(Number(v)); };
+  Ordered list = Ordered::array();
   for (const TaskHeld& t : summary.tasks)
-    list.push_back({{"id", t.id},
-                    {"type", t.type},
-                    {"held_fraction", Number(t.held_fraction())},
-                    {"ticks", t.ticks},
+    list.push_back({{"accepted_at", t.accepted_at ? number(*t.accepted_at) : Ordered(nullptr)},
                     {"held", t.held},
-                    {"accepted_at", t.accepted_at ? Number(*t.accepted_at) : nullptr}});
-  nlohmann::json intruders = nlohmann::json::array();
+                    {"held_fraction", number(t.held_fraction())},
+                    {"id", t.id},
+                    {"ticks", t.ticks},
+                    {"type", t.type}});
+  Ordered intruders = Ordered::array();
   for (const IntruderCoverage& c : summary.intruders)
-    intruders.push_back({{"target", c.target},
+    intruders.push_back({{"coverage", number(c.coverage())},
                          {"monitorable_ticks", c.monitorable_ticks},
                          {"monitored_ticks", c.monitored_ticks},
-                         {"coverage", Number(c.coverage())}});
-  nlohmann::json declined = nlohmann::json::array();
+                         {"target", c.target}});
+  auto approach = [&](const std::optional<ClosestApproach>& c) -> Ordered {
+    if (!c) return nullptr;
+    return {{"between", {c->first, c->second}},
+            {"clearance", number(c->clearance)},
+            {"time", number(c->time)}};
+  };
+  Ordered declined = Ordered::array();
   for (const DeclinedAt& d : summary.declined)
-    declined.push_back({{"task", d.task}, {"time", Number(d.time)}, {"reason", d.reason}});
-  nlohmann::json doc;
+    declined.push_back({{"reason", d.reason}, {"task", d.task}, {"time", number(d.time)}});
+  Ordered doc;
   doc["tasks"] = list;
   doc["intruders"] = intruders;
-  auto approach = [](const std::optional<ClosestApproach>& c) -> nlohmann::json {
-    if (!c) return nullptr;
-    return {{"clearance", Number(c->clearance)},
-            {"between", {c->first, c->second}},
-            {"time", Number(c->time)}};
-  };
   doc["closest_approach"] = approach(summary.closest_approach);
   doc["closest_aircraft_approach"] = approach(summary.closest_aircraft_approach);
   doc["declined"] = declined;

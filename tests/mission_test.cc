@@ -105,6 +105,13 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.obstacle_plan_margin, b.obstacle_plan_margin);
   EXPECT_EQ(a.goal_rate, b.goal_rate);
   EXPECT_EQ(a.goal_speed_fraction, b.goal_speed_fraction);
+  // Not written (convoy.yaml does not set them): the defaults on both sides.
+  EXPECT_EQ(a.adaptive_circling, b.adaptive_circling);
+  EXPECT_EQ(a.prediction_horizon, b.prediction_horizon);
+  EXPECT_EQ(a.prediction_step, b.prediction_step);
+  EXPECT_EQ(a.prediction_centre_speed, b.prediction_centre_speed);
+  EXPECT_TRUE(mission.vehicles[0].ground);
+  EXPECT_EQ(mission.vehicles.back().ground, convoy->vehicles.back().ground);
   EXPECT_EQ(mission.vehicles[1].model, convoy->vehicles[1].model);
   EXPECT_EQ(mission.monitoring.detection_range, convoy->monitoring.detection_range);
   EXPECT_EQ(mission.monitoring.range, convoy->monitoring.range);

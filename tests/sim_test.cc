@@ -245,9 +245,11 @@ SimulationConfig CoverageConfig() {
   intruder.id = "i";
   intruder.controlled = false;
   intruder.radius = 3;
+  convoy.ground = true;
   VehicleSpec station;
   station.id = "s";
   station.controlled = false;
+  station.ground = true;
   station.radius = 5;
   config.vehicles = {convoy, robot, intruder, station};
   TaskSpec escort;
@@ -321,7 +323,7 @@ TEST(RunSummary, ClosestApproachNamesThePairAndTimeAndSkipsGroundVehiclesForAirc
   // Any two vehicles: the convoy and the station, 10 m apart less 5 + 5.
   ASSERT_TRUE(summary.closest_approach.has_value());
   EXPECT_EQ(*summary.closest_approach, (ClosestApproach{0.0, "c", "s", 0.0}));
-  // Aircraft (controlled or intruders): the robot and the intruder at 0.5 s.
+  // Aircraft (not `ground`): the robot and the intruder at 0.5 s.
   ASSERT_TRUE(summary.closest_aircraft_approach.has_value());
   EXPECT_EQ(*summary.closest_aircraft_approach, (ClosestApproach{4.0, "r", "i", 0.5}));
   const std::string json = SummaryJson(summary);
@@ -364,10 +366,12 @@ TEST(RunSummary, ConvoyIntrudersAreMonitoredMostOfTheTimeTheyMatter) {
     EXPECT_GT(c.coverage(), 0.5) << c;
   }
   for (const TaskHeld& t : summary.tasks) EXPECT_TRUE(t.accepted_at.has_value()) << t;
-  // The closest approach is the metrics' smallest separation margin.
-  ASSERT_TRUE(summary.closest_approach.has_value());
-  EXPECT_NEAR(summary.closest_approach->clearance, ConvoyRun().metrics.min_separation_margin, 1e-9);
+  // The closest approach of aircraft is the metrics' smallest separation
+  // margin (the convoy and the station are `ground`).
   ASSERT_TRUE(summary.closest_aircraft_approach.has_value());
+  EXPECT_NEAR(summary.closest_aircraft_approach->clearance,
+              ConvoyRun().metrics.min_separation_margin, 1e-9);
+  ASSERT_TRUE(summary.closest_approach.has_value());
   EXPECT_GE(summary.closest_aircraft_approach->clearance, summary.closest_approach->clearance);
 }
 
@@ -525,6 +529,88 @@ TEST(Orbits, TransitGoesRoundObstacles) {
   EXPECT_EQ(TransitWaypoint(map, corners, next, {300, 50}), (Vec2{300, 50}));
   // From inside the obstacle there is no way round: straight.
   EXPECT_EQ(TransitWaypoint(map, corners, {0, 0}, {300, 50}), (Vec2{300, 50}));
+}
+
+// Accept only what can be held (issue 28): with the prediction on and a
+// centre speed limit the monitoring escort cannot meet, the monitoring
+// tasks are declined with a reason naming the robot and the speed, the
+// decline is in the tick's record (log.jsonl, summary.json), and the task
+// is offered again reoffer_period later.
+TEST(SimulationTest, DeclinesAMonitoringTaskThatCannotBeHeldWithItsReason) {
+  SimulationConfig config = Convoy();
+  config.controller.prediction_horizon = 40.0;
+  config.controller.prediction_centre_speed = 10.0;
+  SimulationOptions options;
+  options.seconds = 120.0;
+  const SimulationResult result = RunSimulation(config, options);
+  std::vector<std::pair<double, DeclinedTask>> declined;
+  for (const TickRecord& tick : result.ticks)
+    for (const DeclinedTask& d : tick.declined) declined.emplace_back(tick.time, d);
+  ASSERT_GE(declined.size(), 2u);
+  EXPECT_EQ(declined[0].second.task, "monitor-v5");
+  EXPECT_NE(declined[0].second.reason.find("would move at"), std::string::npos)
+      << declined[0].second.reason;
+  EXPECT_NE(declined[0].second.reason.find("limit 10.0"), std::string::npos);
+  // Offered again, reoffer_period later.
+  for (size_t i = 1; i < declined.size(); ++i) {
+    if (declined[i].second.task != declined[0].second.task) continue;
+    EXPECT_NEAR(declined[i].first - declined[0].first, config.controller.reoffer_period, 1e-9);
+    break;
+  }
+  // Without the prediction the same task is accepted at once.
+  const SimulationResult plain = RunSimulation(Convoy(), options);
+  for (const TickRecord& tick : plain.ticks) EXPECT_TRUE(tick.declined.empty()) << tick.time;
+}
+
+// A centre moving at 60 % of the maximum airspeed (24 m/s, straight, then
+// turning) is tracked (issue 28): with CirclingSpeed's relative speed the
+// orbit reference stays inside the airspeed band and TrackOrbit holds an
+// AMASE aircraft, started 300 m off, within 25 m of its reference after
+// 60 s of convergence.  At the constant orbit_speed (25 m/s relative: up
+// to 49 m/s over ground) it falls behind.
+TEST(Orbits, TracksACentreMovingAtSixtyPercentOfMaxSpeed) {
+  VehicleModel model;
+  model.kind = VehicleKind::kAmase;
+  model.min_speed = 15.0;
+  model.nominal_speed = 25.0;
+  model.max_speed = 40.0;
+  const double w = 0.6 * model.max_speed;
+  auto worst_error = [&](double relative_speed, double turn) {
+    EntityState state;
+    state.id = "v2";
+    state.position = {-300.0, 0.0};
+    state.speed = 25.0;
+    AmaseFlight flight;
+    OrbitReference reference;
+    reference.radius = 100.0;
+    reference.omega = relative_speed / reference.radius;
+    double course = 0.5, worst = 0.0;
+    const double tick = 0.5;
+    for (int k = 0; k < 480; ++k) {
+      const double t = k * tick;
+      reference.centre_velocity = {w * std::cos(course), w * std::sin(course)};
+      const FlightCommand command =
+          TrackOrbit(state, model, reference, t, tick, 0.25, 25.0);
+      flight.command_heading = command.heading;
+      flight.command_speed = command.speed;
+      flight.initialized = true;
+      for (int f = 0; f < 15; ++f) state = AmaseFrame(state, model, &flight, tick / 15.0);
+      // The centre moves on; the reference is re-anchored every tick.
+      reference.centre = reference.centre + tick * reference.centre_velocity;
+      reference.time = t + tick;
+      course += turn * tick;
+      if (t + tick >= 60.0)
+        worst = std::max(worst, Norm(state.position - reference.Position(t + tick)));
+    }
+    return worst;
+  };
+  const double adaptive = CirclingSpeed(w, model, 25.0, 2.0);
+  EXPECT_GT(adaptive, 0.0);
+  EXPECT_LT(adaptive, w - model.min_speed);
+  for (const double turn : {0.0, 0.01}) {  // rad/s of the centre's course
+    EXPECT_LT(worst_error(adaptive, turn), 25.0) << "turn " << turn;
+    EXPECT_GT(worst_error(25.0, turn), 100.0) << "turn " << turn;
+  }
 }
 
 void ExpectError(const std::string& text, const std::string& expected) {

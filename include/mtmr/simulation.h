@@ -136,6 +136,10 @@ struct VehicleSpec {
   std::optional<Route> route;
   double appear_time = 0.0;
   bool vanish_at_end = false;
+  // Uncontrolled only: a ground entity (the convoy, the station), which the
+  // aircraft fly over: the "separation" reports (and summary.json's closest
+  // approach) are between aircraft only.  Default false.
+  bool ground = false;
   Location location;
 };
 bool operator==(const VehicleSpec& a, const VehicleSpec& b);
@@ -205,6 +209,14 @@ struct ControllerOptions {
   // the orbit.  Defaults 100 m, 26 m/s.  Positive.
   double orbit_radius = 100.0;
   double orbit_speed = 26.0;
+  // kOrbit: the speed of each orbit relative to its centre adapts to the
+  // centre's speed w (sim/orbit.h CirclingSpeed, docs/simulation.md
+  // "Moving centres"): orbit_speed while the airspeed band allows it, at
+  // most max_speed - 2 - w, and a slow drift round a centre faster than
+  // min_speed + 2, which the aircraft flies along with; the radii of a
+  // phase-locked coalition then differ and their slots are chosen so that
+  // their offsets cancel.  Default false: orbit_speed always.
+  bool adaptive_circling = false;
   // kOrbit: position gain of the tracking law, 1/s (desired velocity = the
   // reference's + gain x position error, the correction capped at
   // orbit_speed).  Default 0.25.  Positive.
@@ -237,6 +249,19 @@ struct ControllerOptions {
   // Besides the symbolic test (IncrementalChecker), a candidate coalition
   // must be realizable at the current positions.  Default true.
   bool numeric_offer_test = true;
+  // Accept only what can be held (docs/simulation.md, "Acceptance"): a
+  // candidate coalition that passes the numeric offer test must also be
+  // realizable, with the standing tasks of equal or higher priority, at
+  // every prediction_step over the next prediction_horizon seconds, the
+  // uncontrolled entities extrapolated from their observed positions
+  // (VelocityEstimator: never their routes) and each plan warm-started from
+  // the one before; and no robot's planned centre may move faster than
+  // prediction_centre_speed between two of those plans (an orbit cannot
+  // follow a faster centre).  0 = off (the instant test only).  Default 0;
+  // the convoy files set it.
+  double prediction_horizon = 0.0;
+  double prediction_step = 5.0;           // s, > 0
+  double prediction_centre_speed = 14.0;  // m/s, > 0
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible).  max_seconds stays 10: it only bounds pathological solves
@@ -564,8 +589,8 @@ struct RunSummary {
   std::vector<TaskHeld> tasks;             // in order of first appearance
   std::vector<IntruderCoverage> intruders;  // in MonitoringSpec::targets order
   std::optional<ClosestApproach> closest_approach;  // nullopt: never two present
-  // The same between aircraft only: controlled vehicles and monitoring
-  // targets (not the convoy on the road, nor the ground station).
+  // The same between aircraft only: vehicles not marked `ground` (the
+  // convoy on the road and the station are), as the "separation" reports.
   std::optional<ClosestApproach> closest_aircraft_approach;
   std::vector<DeclinedAt> declined;        // in tick order
 };
@@ -589,7 +614,7 @@ class HeldCounter {
  private:
   const SimulationConfig* config_ = nullptr;
   std::string convoy_;  // the centroid task's entity, "" = none
-  std::vector<bool> aircraft_;  // by vehicle index: controlled or a monitoring target
+  std::vector<bool> aircraft_;  // by vehicle index: not VehicleSpec::ground
   RunSummary summary_;
   std::vector<bool> met_;
 };
