@@ -393,7 +393,8 @@ struct Bridge::Impl {
   };
 
   Impl(const sim::SimulationConfig& c, const BridgeOptions& o)
-      : config(c), options(o), controller(c), script(std::make_unique<sim::KinematicWorld>(c)),
+      : config(c), options(o), controller(c), held(c),
+        script(std::make_unique<sim::KinematicWorld>(c)),
         reach_speed(MaxAmaseSpeed(c, o)) {
     summary.allow_stalls = o.allow_stalls;
     const std::vector<AmaseEntity> entities = AmaseEntities(SimulationScenario(c));
@@ -1001,7 +1002,7 @@ struct Bridge::Impl {
   // every tick through a temporary file, so it is whole whenever the run ends.
   void WriteSummary() {
     // sim::SummaryJson's "tasks" first, as `mtmr simulate` writes it.
-    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(sim::SummaryJson(held.tasks()));
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(sim::SummaryJson(held.summary()));
     doc["bridge"] = nlohmann::ordered_json::parse(BridgeSummaryJson(summary));
     std::string error;
     if (!internal::WriteFileAtomically(options.summary_path, doc.dump() + "\n", &error))
