@@ -143,6 +143,7 @@ void PlaceStarts(const Scenario& scenario, const RealizeOptions& options,
     }
     m->start.push_back(start);
     auto it = options.initial_positions.find(robot.id);
+    m->warm = m->warm || it != options.initial_positions.end();
     m->initial.push_back(it != options.initial_positions.end() ? it->second : start);
   }
 }

@@ -53,6 +53,7 @@ struct Model {
   std::vector<std::string> ids;
   std::vector<Vec2> start;    // Movement reference (given or default).
   std::vector<Vec2> initial;  // First initial guess.
+  bool warm = false;          // initial_positions named at least one robot.
   std::vector<double> radius;
   std::vector<TaskConstraint> constraints;
   std::optional<Workspace> workspace;

@@ -217,9 +217,29 @@ class Search {
     return attempt;
   }
 
+  // The repair of a warm start that fails the re-check (docs/realize.md,
+  // "Warm starts"): from `guess`, with no movement phase (it would pull the
+  // guess back to the starts), the convex part; then the whole problem from
+  // there; then the sides and the whole problem again.  Each step is judged
+  // and the first that passes the re-check returned; else the best.
+  Attempt Repair(const std::vector<Vec2>& guess) {
+    ++stats_.starts_tried;
+    const std::vector<Vec2> convex = SolveConvex(guess, /*movement=*/false, nullptr);
+    Attempt best = Judge(convex);
+    if (best.violated == 0) return best;
+    for (int step = 0; step < 2; ++step) {
+      Attempt next = SolveAll(step == 0 ? convex : SolveSides(convex));
+      if (Better(next, best)) best = std::move(next);
+      if (best.violated == 0) break;
+    }
+    return best;
+  }
+
   // The starts (steps 1 to 4), until one passes the re-check, a proof is
-  // found, or nothing changes; the best attempt.  `elapsed` gives the
-  // seconds since Realize began (for max_seconds).
+  // found, or nothing changes; the best attempt.  A warm start
+  // (Model::warm) is repaired first; when that fails the cold starts follow,
+  // from the robots' starts.  `elapsed` gives the seconds since Realize began
+  // (for max_seconds).
   template <typename Clock>
   Attempt Run(const Clock& elapsed, Proof* proof) {
     std::vector<Vec2> guess = model_.initial;
@@ -228,7 +248,20 @@ class Search {
     const int n = static_cast<int>(model_.ids.size());
     const int max_starts =
         !proof->proven() ? options_.max_starts : options_.solve_when_proven ? 1 : 0;
-    if (max_starts == 0) return Judge(guess);
+    if (model_.warm) {
+      stats_.warm_start = "abandoned";  // Unless repaired below.
+      if (!proof->proven() && n > 0) {
+        best = Repair(guess);
+        if (best.violated == 0) {
+          stats_.warm_start = "repaired";
+          return best;
+        }
+        have_best = true;
+        if (elapsed() > options_.max_seconds) return best;
+      }
+      guess = model_.start;  // Cold from here on.
+    }
+    if (max_starts == 0) return have_best ? best : Judge(guess);
     if (n > 0 && n <= realize_internal::kDenseFarkasRobots && !proof->proven()) {
       // A Farkas certificate straight from the guess (cheap at this size):
       // a clearly infeasible convex part needs no Ceres solve at all.
@@ -547,6 +580,7 @@ std::string RealizeSummary::BriefReport() const {
   if (!linear_solver.empty()) os << ", " << linear_solver;
   os << ", " << residual_blocks << " residual blocks, " << separation_pairs
      << " separation pairs";
+  if (!warm_start.empty()) os << "; warm start " << warm_start;
   if (!termination_message.empty()) os << "; ceres: " << termination_message;
   return os.str();
 }
@@ -575,6 +609,20 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
     return result;
   }
   const geometry::ObstacleMap map(model.polygons);
+  {
+    // The initial guesses as they are: when they pass the re-check there is
+    // nothing to solve (and no proof can exist); they are the answer.
+    Attempt initial = Score(model.initial, realize_internal::Recheck(
+                                               model, map, model.initial, /*details=*/false));
+    if (initial.violated == 0) {
+      if (model.warm) stats.warm_start = "accepted as is";
+      Realization result;
+      Classify(model, map, std::move(initial), Proof(), 0, &result);
+      if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
+      stats.seconds = elapsed();
+      return result;
+    }
+  }
   Proof proof = realize_internal::ProveInfeasible(model, map);
 
   Search search(model, map, options, &stats);

@@ -17,6 +17,7 @@
 #include "apps/realize_command.h"
 #include "mtmr/check.h"
 #include "mtmr/scenario.h"
+#include "realize/planted.h"
 #include "render/svg.h"
 
 namespace mtmr {
@@ -395,6 +396,130 @@ TEST(Realize, WarmStartResolvesAfterTargetsMove) {
   ASSERT_TRUE(second) << second;
   EXPECT_EQ(summary.starts_tried, 1);
   EXPECT_LE(Norm(second.positions.at("v1") - first.positions.at("v1")), 2.0);
+}
+
+// A robot behind a long wall from where it must watch (issue 24): the
+// planner's guess on the far side already watches the target.
+Builder FarSideOfAWall() {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {20, 0});
+  b.Box("wall", {8, -30}, {10, 30});
+  b.Monitor("m1", "v1", "t1", 5.0);
+  return b;
+}
+
+TEST(Realize, WarmStartThatAlreadyHoldsIsReturnedUnchangedWithoutIterations) {
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;  // Strong pull to the start: it must not matter.
+  options.initial_positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{17, 2}));
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.solves, 0);
+  EXPECT_EQ(summary.starts_tried, 0);
+  EXPECT_EQ(summary.warm_start, "accepted as is");
+  EXPECT_NE(summary.BriefReport().find("warm start accepted as is"), std::string::npos);
+  // Without a warm start there is none to report.
+  RealizeSummary cold;
+  Realize(b.scenario(), RealizeOptions{}, &cold);
+  EXPECT_EQ(cold.warm_start, "");
+}
+
+TEST(Realize, FeasiblePlantedGuessFarFromTheStartsIsNotPulledBackToThem) {
+  // The issue's bug: with the movement term the solve from a feasible guess
+  // went back toward the starts (and could end not_found).  Every planted
+  // solution, given as the guess, is the answer as it is.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const PlantedScenario p = GeneratePlanted({/*robots=*/24, /*obstacles=*/6, seed});
+    for (double weight : {1e-3, 1.0}) {
+      RealizeOptions options;
+      options.movement_weight = weight;
+      options.symbolic_cross_check = false;
+      options.initial_positions = p.positions;
+      RealizeSummary summary;
+      const Realization r = Realize(p.scenario, options, &summary);
+      ASSERT_TRUE(r) << "seed " << seed << "\n" << r;
+      EXPECT_EQ(r.positions, p.positions) << "seed " << seed;
+      EXPECT_EQ(summary.iterations, 0) << "seed " << seed;
+      EXPECT_EQ(summary.warm_start, "accepted as is") << "seed " << seed;
+    }
+  }
+}
+
+TEST(Realize, WarmStartFromAPreviousRealizationFollowsTheSameRule) {
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;
+  Realization previous;
+  previous.positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, previous, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{17, 2}));
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.warm_start, "accepted as is");
+  // A previous answer that no longer holds (the target moved) is repaired
+  // from where it was, not from the start behind the wall.
+  Builder moved = FarSideOfAWall();
+  moved.mutable_scenario().targets[0].position = Vec2{22, 1};  // 5.10 m away.
+  const Realization again = Realize(moved.scenario(), options, r, &summary);
+  ASSERT_TRUE(again) << again;
+  EXPECT_EQ(summary.warm_start, "repaired");
+  EXPECT_LE(Norm(again.positions.at("v1") - Vec2{17, 2}), 0.3) << again;
+}
+
+TEST(Realize, NearlyFeasibleWarmStartIsRepairedNearTheGuess) {
+  // The guess misses the range by about 6 cm; the repair moves it onto the
+  // range circle next to the guess (about 7 cm), although the start, which
+  // the movement term measures from, is behind the wall 16 m away.
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.initial_positions = {{"v1", Vec2{16, 3.1}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "repaired");
+  EXPECT_EQ(summary.starts_tried, 1);
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_LE(Norm(r.positions.at("v1") - Vec2{16, 3.1}), 0.2) << r;
+  EXPECT_LE(Norm(r.positions.at("v1") - Vec2{20, 0}), 5.0);
+}
+
+TEST(Realize, PlantedAnswerAfterOneTargetMovedIsRepairedOrKept) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PlantedScenario p = GeneratePlanted({/*robots=*/24, /*obstacles=*/6, seed});
+    ASSERT_FALSE(p.scenario.targets.empty());
+    Vec2& target = *p.scenario.targets[0].position;
+    target = target + Vec2{1.0, 0.0};
+    RealizeOptions options;
+    options.symbolic_cross_check = false;
+    options.initial_positions = p.positions;
+    RealizeSummary summary;
+    const Realization r = Realize(p.scenario, options, &summary);
+    if (!r.realized()) continue;  // The move may have made it infeasible.
+    EXPECT_NE(summary.warm_start, "abandoned") << "seed " << seed;
+    EXPECT_EQ(summary.starts_tried, summary.warm_start == "repaired" ? 1 : 0);
+  }
+}
+
+TEST(Realize, WarmStartThatCannotBeRepairedIsAbandonedForTheColdStarts) {
+  // The guess is in range but shut in a walled room: no local repair sees
+  // out.  The cold start, outside, is realized.
+  Builder b;
+  b.Robot("v1", Vec2{30, 0}).Target("t1", {12, 0});
+  b.Box("ring", {-10, -10}, {10, 10}, {{{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}});
+  b.Monitor("m1", "v1", "t1", 15.0);
+  RealizeOptions options;
+  options.initial_positions = {{"v1", Vec2{0, 0}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "abandoned");
+  EXPECT_GE(summary.starts_tried, 2);
+  EXPECT_GT(r.positions.at("v1").x, 10.0) << r;
 }
 
 TEST(Realize, FarkasReasonNamesOnlyTheRowsWithNonZeroMultipliers) {

@@ -48,8 +48,10 @@ struct RealizeOptions {
   // Must be > 0.
   double default_centroid_tolerance = 1e-3;
   // Number of starts tried before giving up (the first from the robots'
-  // starts or initial_positions, the others from sight seeds of monitored
-  // targets).  Default 4.  Must be >= 1.
+  // starts, the others from sight seeds of monitored targets).  A warm start
+  // (initial_positions) that is not accepted as is is tried first, from the
+  // guess and without the movement phase (RealizeSummary::warm_start); when it
+  // is abandoned these starts follow.  Default 4.  Must be >= 1.
   int max_starts = 4;
   // Ceres iterations of the first phase (movement term on): it only chooses
   // where among the feasible positions to go, so it stops early.  Default 30.
@@ -91,8 +93,13 @@ struct RealizeOptions {
   bool solve_when_proven = true;
   // Run mtmr::Check(scenario, {}) and report the cross-check.  Default true.
   bool symbolic_cross_check = true;
-  // Warm start: initial guesses by robot id, used instead of the start (the
-  // movement term still measures from the start).  Default empty.  Ids that
+  // Warm start: initial guesses by robot id (robots not named begin at their
+  // start).  The movement term always measures from each robot's start (where
+  // it is now), never from the guess.  A guess that passes the exact re-check
+  // is returned as it is (no solver iteration); otherwise the search first
+  // repairs it (solves from the guess, without the movement phase, which would
+  // pull it back to the starts), and only if that fails goes on with the cold
+  // starts (RealizeSummary::warm_start says which).  Default empty.  Ids that
   // name no robot are ignored.
   std::map<std::string, Vec2> initial_positions;
 
@@ -196,6 +203,14 @@ struct RealizeSummary {
   double seconds = 0.0;      // Wall time of the whole call.
   std::string linear_solver;        // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY".
   std::string termination_message;  // Ceres' message of the last solve.
+  // What became of the warm start (RealizeOptions::initial_positions naming
+  // at least one robot, or the previous Realization): "accepted as is" (the
+  // guess passed the re-check and is returned unchanged, 0 iterations),
+  // "repaired" (the solve from the guess realized the scenario), "abandoned"
+  // (it did not; the cold starts followed).  Default "": no warm start.  (A
+  // cold call whose starts already pass the re-check also returns them
+  // unchanged, with 0 iterations.)
+  std::string warm_start;
 
   // One line: status-independent statistics.
   std::string BriefReport() const;
@@ -207,8 +222,11 @@ struct RealizeSummary {
 Realization Realize(const Scenario& scenario, const RealizeOptions& options,
                     RealizeSummary* summary);
 
-// Warm start for re-solving after small changes (the simulation): the
-// previous positions are the initial guesses.
+// Warm start for re-solving after small changes (the simulation, a
+// planner): the previous positions are the initial guesses (entries of
+// options.initial_positions win), with the same rule as initial_positions:
+// returned as they are when they still pass the re-check, else repaired
+// first.  The movement term measures from the robots' starts.
 Realization Realize(const Scenario& scenario, const RealizeOptions& options,
                     const Realization& previous, RealizeSummary* summary);
 
