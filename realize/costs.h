@@ -58,17 +58,19 @@ class ScalarShifted : public Shifted {
   double shift_ = 0.0;
 };
 
-// sqrt(weight) * (p - start); the weight is read through a pointer so that
-// one problem serves both phases (weight > 0, then 0).
+// sqrt(weight) * (p - anchor), the anchor being the start (the movement
+// term) or, while a warm start is repaired, the guess (Solver::SetAnchors);
+// both are read through pointers so that one problem serves every phase
+// (weight > 0, then 0).
 class MovementCost : public ceres::SizedCostFunction<2, 2> {
  public:
-  MovementCost(Vec2 start, const double* sqrt_weight)
-      : start_(start), sqrt_weight_(sqrt_weight) {}
+  MovementCost(const Vec2* anchor, const double* sqrt_weight)
+      : anchor_(anchor), sqrt_weight_(sqrt_weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double w = *sqrt_weight_;
-    residuals[0] = w * (parameters[0][0] - start_.x);
-    residuals[1] = w * (parameters[0][1] - start_.y);
+    residuals[0] = w * (parameters[0][0] - anchor_->x);
+    residuals[1] = w * (parameters[0][1] - anchor_->y);
     if (jacobians != nullptr && jacobians[0] != nullptr) {
       jacobians[0][0] = w;
       jacobians[0][1] = 0.0;
@@ -79,7 +81,7 @@ class MovementCost : public ceres::SizedCostFunction<2, 2> {
   }
 
  private:
-  Vec2 start_;
+  const Vec2* anchor_;
   const double* sqrt_weight_;
 };
 

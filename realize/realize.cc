@@ -218,20 +218,27 @@ class Search {
   }
 
   // The repair of a warm start that fails the re-check (docs/realize.md,
-  // "Warm starts"): from `guess`, with no movement phase (it would pull the
-  // guess back to the starts), the convex part; then the whole problem from
-  // there; then the sides and the whole problem again.  Each step is judged
-  // and the first that passes the re-check returned; else the best.
+  // "Warm starts"): steps 1 to 3 of a start from `guess`, each step judged:
+  // the convex part, then the sides, then the whole problem.  The first that
+  // passes the re-check is returned; else the best.  The convex part's first
+  // phase measures from the guess, not from the starts: a proximal term that
+  // keeps the repair near the guess (the movement phase would pull it back
+  // to the starts) and lets Gauss-Newton see every row the change makes
+  // binding at once (from a guess on the rows' margins the hinges alone
+  // crawl: hundreds of iterations at 50 robots).
   Attempt Repair(const std::vector<Vec2>& guess) {
     ++stats_.starts_tried;
-    const std::vector<Vec2> convex = SolveConvex(guess, /*movement=*/false, nullptr);
+    convex_.SetAnchors(guess);
+    const std::vector<Vec2> convex = SolveConvex(guess, /*movement=*/true, nullptr);
+    convex_.SetAnchors(model_.start);
     Attempt best = Judge(convex);
     if (best.violated == 0) return best;
-    for (int step = 0; step < 2; ++step) {
-      Attempt next = SolveAll(step == 0 ? convex : SolveSides(convex));
-      if (Better(next, best)) best = std::move(next);
-      if (best.violated == 0) break;
-    }
+    std::vector<Vec2> sides = SolveSides(convex);
+    Attempt next = Judge(sides);
+    if (Better(next, best)) best = std::move(next);
+    if (best.violated == 0) return best;
+    next = SolveAll(sides);
+    if (Better(next, best)) best = std::move(next);
     return best;
   }
 

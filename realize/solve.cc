@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -15,6 +16,7 @@ Solver::Solver(const Model& model, const geometry::ObstacleMap& map,
     : model_(model), map_(map), options_(options), problem_(ProblemOptions()) {
   const int n = static_cast<int>(model.ids.size());
   x_.assign(2 * n, 0.0);
+  anchors_ = model.start;  // Never resized: the movement costs point into it.
   for (int i = 0; i < n; ++i) {
     problem_.AddParameterBlock(&x_[2 * i], 2);
     if (model.workspace) {
@@ -27,7 +29,7 @@ Solver::Solver(const Model& model, const geometry::ObstacleMap& map,
         problem_.SetParameterUpperBound(&x_[2 * i], 1, w.max.y - r);
       }
     }
-    Add(std::make_unique<MovementCost>(model.start[i], &sqrt_weight_), {i}, nullptr);
+    Add(std::make_unique<MovementCost>(&anchors_[i], &sqrt_weight_), {i}, nullptr);
   }
   AddConstraints(part);
 }
@@ -89,6 +91,11 @@ void Solver::AddConstraints(Part part) {
       Add(std::move(cost), {i}, s);
     }
   }
+}
+
+void Solver::SetAnchors(const std::vector<Vec2>& anchors) {
+  assert(anchors.size() == anchors_.size());
+  std::copy(anchors.begin(), anchors.end(), anchors_.begin());
 }
 
 void Solver::SetPositions(const std::vector<Vec2>& positions) {

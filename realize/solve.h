@@ -33,6 +33,10 @@ class Solver {
          const RealizeOptions& options, Part part);
 
   void SetPositions(const std::vector<Vec2>& positions);
+  // Where the movement term measures from: the robots' starts (the default)
+  // or, while a warm start is repaired, the guess (a proximal term that keeps
+  // the repair near it).  One entry per robot.
+  void SetAnchors(const std::vector<Vec2>& anchors);
   std::vector<Vec2> Positions() const;
 
   // Adds separation residuals for pairs near the current positions (kAll
@@ -75,6 +79,7 @@ class Solver {
   const geometry::ObstacleMap& map_;
   const RealizeOptions& options_;
   std::vector<double> x_;
+  std::vector<Vec2> anchors_;  // Of the movement costs (SetAnchors).
   double sqrt_weight_ = 0.0;
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::vector<Block> blocks_;

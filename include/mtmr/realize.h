@@ -49,9 +49,9 @@ struct RealizeOptions {
   double default_centroid_tolerance = 1e-3;
   // Number of starts tried before giving up (the first from the robots'
   // starts, the others from sight seeds of monitored targets).  A warm start
-  // (initial_positions) that is not accepted as is is tried first, from the
-  // guess and without the movement phase (RealizeSummary::warm_start); when it
-  // is abandoned these starts follow.  Default 4.  Must be >= 1.
+  // (initial_positions) that is not accepted as is is tried first, as one
+  // more start from the guess (RealizeSummary::warm_start); when it is
+  // abandoned these starts follow.  Default 4.  Must be >= 1.
   int max_starts = 4;
   // Ceres iterations of the first phase (movement term on): it only chooses
   // where among the feasible positions to go, so it stops early.  Default 30.
@@ -97,10 +97,10 @@ struct RealizeOptions {
   // start).  The movement term always measures from each robot's start (where
   // it is now), never from the guess.  A guess that passes the exact re-check
   // is returned as it is (no solver iteration); otherwise the search first
-  // repairs it (solves from the guess, without the movement phase, which would
-  // pull it back to the starts), and only if that fails goes on with the cold
-  // starts (RealizeSummary::warm_start says which).  Default empty.  Ids that
-  // name no robot are ignored.
+  // repairs it (solves from the guess, its first phase measuring from the
+  // guess instead of the starts, which would pull it back), and only if that
+  // fails goes on with the cold starts (RealizeSummary::warm_start says
+  // which).  Default empty.  Ids that name no robot are ignored.
   std::map<std::string, Vec2> initial_positions;
 
   // True when every field is within its documented range; otherwise false
