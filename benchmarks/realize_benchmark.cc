@@ -2,6 +2,10 @@
 //   BM_Realize/100/50/20      100 robots, 50 tasks, 20 obstacles: target 50 ms median
 //   BM_Realize/1000/500/100   1,000 robots, 500 tasks, 100 obstacles: target 1 s
 //   BM_RealizeWarmStart       10 robots re-solved after the targets move: 5 ms
+//   BM_RealizeResolve/change/warm   a 50-robot planted scenario re-solved after
+//     one small change (change 0: one target moved 1 m; 1: one monitor task
+//     added), from the previous answer (warm 1) or cold (warm 0); issue 24's
+//     goal: warm >= 5x faster than cold (docs/performance.md, "Warm starts").
 // Scenarios are generated deterministically (fixed seed): obstacles are boxes
 // on a jittered grid, starts and targets in free space, tasks a mix of
 // monitors (60%), centroids of 2 or 3 (25%) and relays (15%), each robot in at
@@ -17,6 +21,7 @@
 #include "mtmr/check.h"
 #include "mtmr/realize.h"
 #include "mtmr/scenario.h"
+#include "realize/planted.h"
 
 namespace mtmr {
 namespace {
@@ -190,6 +195,88 @@ BENCHMARK(BM_RealizeWarmStart)
     ->ArgNames({"symbolic"})
     ->Arg(1)
     ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The previous answer of a 50-robot planted scenario and the scenario after
+// one small change that the answer no longer meets (so the warm start has to
+// repair it, not merely accept it).  Change 0: the first target (in order)
+// whose move by 1 m (+x, -x, +y or -y) breaks the answer; change 1: a new
+// monitor task (range 4, no sight line) of a new target 4.5 m east of the
+// first robot's answer.  The robots' starts stay where they were.
+struct Resolve {
+  Scenario changed;
+  Realization previous;
+  std::string change;
+};
+
+Resolve MakeResolve(int change, const RealizeOptions& options) {
+  const PlantedScenario p = GeneratePlanted({/*robots=*/50, /*obstacles=*/8, /*seed=*/3});
+  Resolve out;
+  out.previous = Realize(p.scenario, options, nullptr);
+  if (change == 1) {
+    out.changed = p.scenario;
+    const Robot& robot = out.changed.robots.front();
+    Target t;
+    t.id = "t_added";
+    t.position = out.previous.positions.at(robot.id) + Vec2{4.5, 0.0};
+    out.changed.targets.push_back(t);
+    Task task;
+    task.id = "k_added";
+    task.type = TaskType::kMonitor;
+    task.robots = {robot.id};
+    task.target = t.id;
+    task.range = 4.0;
+    task.line_of_sight = false;
+    task.constraints = {{Parse("G(" + t.id + ")"), std::nullopt, {}},
+                        {Parse("R(" + robot.id + ", " + t.id + ")"), std::nullopt, {}}};
+    out.changed.tasks.push_back(task);
+    out.change = "task " + task.id + " added";
+    return out;
+  }
+  for (size_t k = 0; k < p.scenario.targets.size(); ++k) {
+    for (Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}}) {
+      Scenario s = p.scenario;
+      s.targets[k].position = *s.targets[k].position + d;
+      RealizeSummary summary;
+      Realize(s, options, out.previous, &summary);
+      if (summary.warm_start != "accepted as is") {
+        out.changed = std::move(s);
+        out.change = "target " + p.scenario.targets[k].id + " moved 1 m";
+        return out;
+      }
+    }
+  }
+  out.changed = p.scenario;  // No move breaks the answer (not expected).
+  out.change = "none";
+  return out;
+}
+
+void BM_RealizeResolve(benchmark::State& state) {
+  RealizeOptions options;
+  options.symbolic_cross_check = false;  // Only the numeric stage is timed.
+  const Resolve resolve = MakeResolve(static_cast<int>(state.range(0)), options);
+  const bool warm = state.range(1) != 0;
+  RealizeSummary summary;
+  Realization r;
+  for (auto _ : state) {
+    r = warm ? Realize(resolve.changed, options, resolve.previous, &summary)
+             : Realize(resolve.changed, options, &summary);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetLabel(resolve.change + (warm ? ", warm start " + summary.warm_start : ", cold"));
+  state.counters["previous_realized"] = resolve.previous.realized();
+  state.counters["realized"] = r.realized();
+  state.counters["starts"] = summary.starts_tried;
+  state.counters["iterations"] = summary.iterations;
+  state.counters["solves"] = summary.solves;
+}
+BENCHMARK(BM_RealizeResolve)
+    ->ArgNames({"change", "warm"})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

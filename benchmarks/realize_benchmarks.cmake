@@ -1,5 +1,6 @@
 # The numeric stage (issue 3): docs/realize.md, "Performance".
 add_executable(realize_benchmark ${CMAKE_CURRENT_LIST_DIR}/realize_benchmark.cc)
+target_include_directories(realize_benchmark PRIVATE ${PROJECT_SOURCE_DIR})  # realize/planted.h
 target_link_libraries(realize_benchmark PRIVATE mtmr_realize benchmark::benchmark_main)
 
 # The planted-feasible run (docs/realize.md, "Planted-feasible scenarios").
