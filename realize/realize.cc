@@ -218,7 +218,7 @@ class Search {
   }
 
   // The repair of a warm start that fails the re-check (docs/realize.md,
-  // "Warm starts"): steps 1 to 3 of a start from `guess`, each step judged:
+  // "Warm starts"): steps 1, 1b and 3 of a start from `guess`, each judged:
   // the convex part, then the sides, then the whole problem.  The first that
   // passes the re-check is returned; else the best.  The convex part's first
   // phase measures from the guess, not from the starts: a proximal term that
@@ -266,9 +266,9 @@ class Search {
         have_best = true;
         if (elapsed() > options_.max_seconds) return best;
       }
-      guess = model_.start;  // Cold from here on.
     }
-    if (max_starts == 0) return have_best ? best : Judge(guess);
+    if (max_starts == 0) return have_best ? best : Judge(guess);  // At the guesses.
+    if (model_.warm) guess = model_.start;  // Cold from here on.
     if (n > 0 && n <= realize_internal::kDenseFarkasRobots && !proof->proven()) {
       // A Farkas certificate straight from the guess (cheap at this size):
       // a clearly infeasible convex part needs no Ceres solve at all.
