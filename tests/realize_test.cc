@@ -489,6 +489,7 @@ TEST(Realize, NearlyFeasibleWarmStartIsRepairedNearTheGuess) {
 }
 
 TEST(Realize, PlantedAnswerAfterOneTargetMovedIsRepairedOrKept) {
+  int realized = 0, repaired = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     PlantedScenario p = GeneratePlanted({/*robots=*/24, /*obstacles=*/6, seed});
     ASSERT_FALSE(p.scenario.targets.empty());
@@ -500,9 +501,13 @@ TEST(Realize, PlantedAnswerAfterOneTargetMovedIsRepairedOrKept) {
     RealizeSummary summary;
     const Realization r = Realize(p.scenario, options, &summary);
     if (!r.realized()) continue;  // The move may have made it infeasible.
+    ++realized;
     EXPECT_NE(summary.warm_start, "abandoned") << "seed " << seed;
     EXPECT_EQ(summary.starts_tried, summary.warm_start == "repaired" ? 1 : 0);
+    repaired += summary.warm_start == "repaired";
   }
+  EXPECT_GE(realized, 3);
+  EXPECT_GE(repaired, 1);  // Not only moves that every answer survives.
 }
 
 TEST(Realize, WarmStartThatCannotBeRepairedIsAbandonedForTheColdStarts) {
