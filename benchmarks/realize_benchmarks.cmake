@@ -10,3 +10,8 @@ if(NOT TARGET realize_planted)
   target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(realize_planted PRIVATE mtmr_realize)
 endif()
+
+# Warm starts over planted scenarios (docs/performance.md, "Warm starts").
+add_executable(realize_warm ${CMAKE_CURRENT_LIST_DIR}/realize_warm.cc)
+target_include_directories(realize_warm PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_warm PRIVATE mtmr_realize)

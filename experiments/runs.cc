@@ -103,7 +103,10 @@ CustomSettingTest NumericTest(const ExperimentOptions& options) {
   realize.symbolic_cross_check = false;
   realize.max_starts = options.numeric_max_starts;
   realize.max_iterations = options.numeric_max_iterations;
-  realize.max_seconds = 1e9;
+  realize.time_limit = 1e9;
+  // The guess is only the first iterate (as before warm starts held): the
+  // documented runs' numbers stay those of docs/experiments.md.
+  realize.hold_warm_start = false;
   realize.solve_when_proven = false;  // Only the status counts here,
   realize.movement_weight = 0.0;      // not where the robots go,
   realize.max_al_rounds = 2;          // and a decline costs a few rounds only.

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.movement_iterations = 5;
   options.max_iterations = 15;
   options.max_pair_rounds = 2;
-  options.max_seconds = 0.5;
+  options.time_limit = 0.5;
   const mtmr::Realization r = mtmr::Realize(*scenario, options, nullptr);
   if (r.status == mtmr::RealizeStatus::kInvalidInput) {
     if (r.error.message.empty()) Fail("invalid input without a message", text);

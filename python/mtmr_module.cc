@@ -455,9 +455,10 @@ RealizeOptions MakeRealizeOptions(const py::dict& fields) {
     else if (name == "max_side_rounds") o.max_side_rounds = value.cast<int>();
     else if (name == "dense_robot_limit") o.dense_robot_limit = value.cast<int>();
     else if (name == "num_threads") o.num_threads = value.cast<int>();
-    else if (name == "max_seconds") o.max_seconds = value.cast<double>();
+    else if (name == "time_limit") o.time_limit = value.cast<double>();
     else if (name == "solve_when_proven") o.solve_when_proven = value.cast<bool>();
     else if (name == "symbolic_cross_check") o.symbolic_cross_check = value.cast<bool>();
+    else if (name == "hold_warm_start") o.hold_warm_start = value.cast<bool>();
     else if (name == "initial_positions") {
       if (!value.is_none()) {
         o.initial_positions =
@@ -489,9 +490,10 @@ py::dict RealizeOptionDefaults() {
   d["max_side_rounds"] = o.max_side_rounds;
   d["dense_robot_limit"] = o.dense_robot_limit;
   d["num_threads"] = o.num_threads;
-  d["max_seconds"] = o.max_seconds;
+  d["time_limit"] = o.time_limit;
   d["solve_when_proven"] = o.solve_when_proven;
   d["symbolic_cross_check"] = o.symbolic_cross_check;
+  d["hold_warm_start"] = o.hold_warm_start;
   return d;
 }
 
@@ -524,6 +526,9 @@ py::dict RealizationDict(const Scenario& scenario, const Realization& r,
   s["seconds"] = summary.seconds;
   s["linear_solver"] = summary.linear_solver;
   s["termination_message"] = summary.termination_message;
+  s["warm_start"] = summary.warm_start;
+  s["starts_by_origin"] = summary.starts_by_origin;
+  s["stopped_by"] = summary.stopped_by;
   d["summary"] = s;
   return d;
 }

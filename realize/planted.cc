@@ -8,37 +8,14 @@
 #include <vector>
 
 #include "geometry/geometry.h"
+#include "realize/random.h"
 
 namespace mtmr {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// splitmix64: a small, fully specified generator (same numbers everywhere).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(Next() >> 11) * 0x1.0p-53;
-  }
-  int Int(int lo, int hi) {  // [lo, hi]
-    return lo + static_cast<int>(Next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool Chance(double p) { return Uniform(0.0, 1.0) < p; }
-  Vec2 Direction() {
-    const double a = Uniform(0.0, 2.0 * kPi);
-    return {std::cos(a), std::sin(a)};
-  }
-
- private:
-  std::uint64_t state_;
-};
+using realize_internal::Random;
 
 // Coordinates are written with 4 decimals; every margin below is >= 0.02 m,
 // so the rounding (<= 7.1e-5 m per point) keeps every constraint holding.
@@ -116,10 +93,10 @@ struct Sight {  // A sight line that must stay clear.
 }  // namespace
 
 PlantedOptions PlantedMix(std::uint64_t seed, int index, int max_robots,
-                          int max_obstacles) {
+                          int max_obstacles, int min_robots) {
   Random rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index) * 7919u + 17u);
   PlantedOptions o;
-  o.robots = rng.Int(4, std::max(4, max_robots));
+  o.robots = rng.Int(min_robots, std::max(min_robots, max_robots));
   o.obstacles = rng.Int(0, std::max(0, max_obstacles));
   o.seed = rng.Next();
   return o;

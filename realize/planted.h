@@ -38,11 +38,13 @@ struct PlantedScenario {
 // (asserts) if the generated text does not parse: that is a bug here.
 PlantedScenario GeneratePlanted(const PlantedOptions& options);
 
-// The options of scenario `index` of the documented mixed run: robots drawn
-// from 4..max_robots, obstacles from 0..max_obstacles, seed derived from
-// (seed, index).
+// The options of scenario `index` of the documented mixed runs: robots drawn
+// from min_robots..max_robots, obstacles from 0..max_obstacles, seed derived
+// from (seed, index).  The defaults are the run of 2,000 up to 30 robots; the
+// large run is (31, 100, 16).  With min_robots 4 the draws are those of
+// before min_robots existed.
 PlantedOptions PlantedMix(std::uint64_t seed, int index, int max_robots = 30,
-                          int max_obstacles = 10);
+                          int max_obstacles = 10, int min_robots = 4);
 
 }  // namespace mtmr
 

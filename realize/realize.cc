@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -15,6 +17,7 @@
 #include "geometry/geometry.h"
 #include "realize/model.h"
 #include "realize/proofs.h"
+#include "realize/random.h"
 #include "realize/recheck.h"
 #include "realize/sides.h"
 #include "realize/solve.h"
@@ -73,6 +76,10 @@ std::string ConstraintName(const ConstraintReport& r) {
   if (!r.task.empty()) return r.task + "/" + r.kind;
   return r.detail.substr(0, r.detail.find(':')) + "/" + r.kind;
 }
+
+// Starts 1 to kSeedStarts come from sight seeds and the next sides
+// (Search::NextGuess), the later ones are random (Search::RandomGuess).
+constexpr int kSeedStarts = 3;
 
 // The search (docs/realize.md, "How it solves"), step by step.
 class Search {
@@ -243,40 +250,52 @@ class Search {
   }
 
   // The starts (steps 1 to 4), until one passes the re-check, a proof is
-  // found, or nothing changes; the best attempt.  A warm start
-  // (Model::warm) is repaired first; when that fails the cold starts follow,
-  // from the robots' starts.  `elapsed` gives the seconds since Realize began
-  // (for max_seconds).
+  // found, max_starts starts were tried or time_limit is reached; the best
+  // attempt.  A held warm start (Model::warm with hold_warm_start) is
+  // repaired first; when that fails the cold starts follow, from the robots'
+  // starts.  `elapsed` gives the seconds since Realize began.
   template <typename Clock>
   Attempt Run(const Clock& elapsed, Proof* proof) {
     std::vector<Vec2> guess = model_.initial;
     Attempt best;
     bool have_best = false;
     const int n = static_cast<int>(model_.ids.size());
-    const int max_starts =
-        !proof->proven() ? options_.max_starts : options_.solve_when_proven ? 1 : 0;
-    if (model_.warm) {
+    const bool hold = model_.warm && options_.hold_warm_start;
+    const int max_starts = proof->proven() ? (options_.solve_when_proven ? 1 : 0)
+                           : options_.max_starts > 0 ? options_.max_starts
+                                                     : std::numeric_limits<int>::max();
+    if (hold) {
       stats_.warm_start = "abandoned";  // Unless repaired below.
       if (!proof->proven() && n > 0) {
         best = Repair(guess);
+        Tried("warm repair");
         if (best.violated == 0) {
           stats_.warm_start = "repaired";
+          stats_.stopped_by = "realized";
           return best;
         }
         have_best = true;
-        if (elapsed() > options_.max_seconds) return best;
+        if (elapsed() > options_.time_limit) {
+          stats_.stopped_by = "time_limit";
+          return best;
+        }
       }
     }
     if (max_starts == 0) return have_best ? best : Judge(guess);  // At the guesses.
-    if (model_.warm) guess = model_.start;  // Cold from here on.
+    if (hold) guess = model_.start;  // Cold from here on.
     if (n > 0 && n <= realize_internal::kDenseFarkasRobots && !proof->proven()) {
       // A Farkas certificate straight from the guess (cheap at this size):
       // a clearly infeasible convex part needs no Ceres solve at all.
       *proof = ProveConvexInfeasible(guess);
-      if (proof->proven() && !options_.solve_when_proven) return Judge(guess);
+      if (proof->proven() && !options_.solve_when_proven) {
+        stats_.stopped_by = "proven";
+        return Judge(guess);
+      }
     }
+    const char* origin = "starts";
     for (int start = 0; start < max_starts; ++start) {
       ++stats_.starts_tried;
+      Tried(origin);
       std::vector<Vec2> convex = guess;
       if (n > 0) {
         const bool prove = start == 0 && !proof->proven();
@@ -284,19 +303,53 @@ class Search {
         if (prove && !proof->proven() && !ConvexHolds(convex)) {
           *proof = ProveConvexInfeasible(convex);
         }
-        if (prove && proof->proven() && !options_.solve_when_proven) return Judge(convex);
+        if (prove && proof->proven() && !options_.solve_when_proven) {
+          stats_.stopped_by = "proven";
+          return Judge(convex);
+        }
       }
       Attempt attempt = n > 0 ? SolveAll(SolveSides(convex)) : Judge(convex);
       if (!have_best || Better(attempt, best)) {
         best = std::move(attempt);
         have_best = true;
       }
-      if (best.violated == 0 || proof->proven() || start + 1 >= options_.max_starts ||
-          elapsed() > options_.max_seconds || !NextGuess(best, start, &guess)) {
+      if (best.violated == 0) {
+        stats_.stopped_by = "realized";
         break;
+      }
+      if (proof->proven()) {
+        stats_.stopped_by = "proven";
+        break;
+      }
+      if (start + 1 >= max_starts) {
+        stats_.stopped_by = "max_starts";
+        break;
+      }
+      if (elapsed() > options_.time_limit) {
+        stats_.stopped_by = "time_limit";
+        break;
+      }
+      if (start < kSeedStarts && NextGuess(best, start, &guess)) {
+        origin = "seeds";
+      } else {
+        RandomGuess(best, start, &guess);
+        origin = "random";
       }
     }
     return best;
+  }
+
+  // Counts one start of `origin` in RealizeSummary::starts_by_origin.
+  void Tried(const char* origin) {
+    static constexpr const char* kOrigins[] = {"warm repair", "starts", "seeds", "random"};
+    std::string report;
+    for (int k = 0; k < 4; ++k) {
+      if (std::string(origin) == kOrigins[k]) ++tried_[k];
+      if (tried_[k] == 0) continue;
+      if (!report.empty()) report += ", ";
+      report += std::string(kOrigins[k]) + " " + std::to_string(tried_[k]);
+    }
+    stats_.starts_by_origin = report;
   }
 
   Attempt Judge(std::vector<Vec2> positions) const {
@@ -331,7 +384,78 @@ class Search {
     return moved;
   }
 
+  // Step 4, once the seeds are used up (or changed nothing): a random start,
+  // deterministic in `start` (realize/random.h).  From `best`, the robots of
+  // the violated constraints move, on every second start also every robot
+  // sharing a constraint with them, on every fourth all robots: a robot with
+  // ranges to fixed points to a random point within one of them (the best of
+  // a few draws against its other ranges), any other by a random offset of up
+  // to three times the spread; each moved robot takes a random rank of sides.
+  void RandomGuess(const Attempt& best, int start, std::vector<Vec2>* guess) {
+    const int n = static_cast<int>(model_.ids.size());
+    if (anchors_.empty()) ComputeAnchors();
+    realize_internal::Random rng(0x6D746D72ull + 0x9E3779B97F4A7C15ull *
+                                                     static_cast<std::uint64_t>(start));
+    const int k = start - kSeedStarts;
+    std::vector<bool> move(n, k % 4 == 3);
+    for (const CheckedConstraint& c : best.checks) {
+      if (c.report.satisfied) continue;
+      for (int robot : c.robots) {
+        if (robot >= 0) move[robot] = true;
+      }
+    }
+    if (k % 2 == 1) {
+      const std::vector<bool> violated = move;
+      for (const std::vector<int>& robots : constraint_robots_) {
+        bool touches = false;
+        for (int robot : robots) touches = touches || violated[robot];
+        if (!touches) continue;
+        for (int robot : robots) move[robot] = true;
+      }
+    }
+    *guess = best.positions;
+    rank_.assign(n, 0);
+    const double spread = std::max(4.0 * model_.max_radius, 0.05 * model_.extent);
+    for (int i = 0; i < n; ++i) {
+      if (!move[i]) continue;
+      rank_[i] = rng.Int(0, 7);
+      const std::vector<std::pair<Vec2, double>>& disks = anchors_[i];
+      if (disks.empty()) {
+        (*guess)[i] = best.positions[i] + rng.InDisk({0.0, 0.0}, spread * rng.Uniform(1.0, 3.0));
+        continue;
+      }
+      double least = std::numeric_limits<double>::infinity();
+      for (int draw = 0; draw < 8 && least > 0.0; ++draw) {
+        const auto& [centre, range] = disks[rng.Int(0, static_cast<int>(disks.size()) - 1)];
+        const Vec2 p = rng.InDisk(centre, range);
+        double excess = 0.0;
+        for (const auto& [other, r] : disks) excess += std::max(0.0, Norm(p - other) - r);
+        if (excess < least) {
+          least = excess;
+          (*guess)[i] = p;
+        }
+      }
+    }
+  }
+
  private:
+  // Per robot, the disks (fixed point, range) of its ranges to fixed points,
+  // and per constraint the robots it involves (RandomGuess).
+  void ComputeAnchors() {
+    anchors_.assign(model_.ids.size(), {});
+    for (const TaskConstraint& c : model_.constraints) {
+      std::vector<int> robots;
+      if (c.robot >= 0) robots.push_back(c.robot);
+      if (c.other.is_robot()) robots.push_back(c.other.robot);
+      for (const auto& [robot, coefficient] : c.terms) robots.push_back(robot);
+      if (robots.size() > 1) constraint_robots_.push_back(robots);
+      if ((c.kind == Kind::kRange || c.kind == Kind::kRelayRange) && !c.other.is_robot() &&
+          c.robot >= 0) {
+        anchors_[c.robot].push_back({c.other.point, c.range});
+      }
+    }
+  }
+
   // Per robot, points that see the fixed point of its first sight constraint:
   // ObstacleMap::SeedsSeeing, plus the point nearest the start of the
   // obstacle-free disk of radius sd(q) - clearance around q (it sees q and
@@ -348,11 +472,11 @@ class Search {
         }
         const double clearance = model_.radius[i] + model_.solve_margin;
         seeds_[i] = map_.SeedsSeeing(c.other.point, c.range, clearance, model_.start[i],
-                                     options_.max_starts - 1, model_.bounds_min,
+                                     kSeedStarts, model_.bounds_min,
                                      model_.bounds_max);
         const double sd = map_.SignedDistance(c.other.point, nullptr, nullptr);
         const double reach = std::min(c.range, sd - clearance);
-        if (reach >= 0.0 && static_cast<int>(seeds_[i].size()) < options_.max_starts - 1) {
+        if (reach >= 0.0 && static_cast<int>(seeds_[i].size()) < kSeedStarts) {
           const Vec2 away = model_.start[i] - c.other.point;
           const double norm = Norm(away);
           seeds_[i].push_back(norm > reach ? c.other.point + (reach / norm) * away
@@ -374,6 +498,9 @@ class Search {
   bool seeds_ready_ = false;
   std::vector<std::vector<Vec2>> seeds_;
   std::vector<int> rank_;  // Side ranks per robot (empty: all 0).
+  std::vector<std::vector<std::pair<Vec2, double>>> anchors_;  // ComputeAnchors.
+  std::vector<std::vector<int>> constraint_robots_;            // ComputeAnchors.
+  int tried_[4] = {0, 0, 0, 0};  // Starts by origin (Tried).
 };
 
 // The Realization of invalid input: the error and the known positions.
@@ -396,7 +523,7 @@ Realization InvalidInput(const Scenario& scenario, const RealizeOptions& options
 // Status, reason and certificate from the best attempt and the proof; its
 // reports re-checked once more, now with their sentences.
 void Classify(const Model& model, const geometry::ObstacleMap& map, Attempt best,
-              const Proof& proof, int starts, Realization* result) {
+              const Proof& proof, const RealizeSummary& stats, Realization* result) {
   for (size_t i = 0; i < model.ids.size(); ++i) {
     result->positions[model.ids[i]] = best.positions[i];
   }
@@ -413,9 +540,15 @@ void Classify(const Model& model, const geometry::ObstacleMap& map, Attempt best
     result->reason = proof.reason;
   } else {
     result->status = RealizeStatus::kNotFound;
+    const int starts = stats.starts_tried;
     result->reason = "no positions found after " + std::to_string(starts) +
-                     (starts == 1 ? " start" : " starts") +
-                     " (nothing proven); still violated: " + Join(violated);
+                     (starts == 1 ? " start" : " starts");
+    if (!stats.starts_by_origin.empty()) {
+      result->reason += " (" + stats.starts_by_origin;
+      if (!stats.stopped_by.empty()) result->reason += "; stopped by " + stats.stopped_by;
+      result->reason += ")";
+    }
+    result->reason += " (nothing proven); still violated: " + Join(violated);
   }
 }
 
@@ -472,7 +605,7 @@ bool RealizeOptions::IsValid(std::string* error) const {
   if (!(std::isfinite(default_centroid_tolerance) && default_centroid_tolerance > 0.0)) {
     return fail("default_centroid_tolerance must be > 0");
   }
-  if (max_starts < 1) return fail("max_starts must be >= 1");
+  if (max_starts < 0) return fail("max_starts must be >= 0");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (movement_iterations < 1) return fail("movement_iterations must be >= 1");
   if (!(separation_cutoff < 0.0 || std::isfinite(separation_cutoff))) {
@@ -483,7 +616,7 @@ bool RealizeOptions::IsValid(std::string* error) const {
   if (max_side_rounds < 0) return fail("max_side_rounds must be >= 0");
   if (dense_robot_limit < 0) return fail("dense_robot_limit must be >= 0");
   if (num_threads < 1) return fail("num_threads must be >= 1");
-  if (!(max_seconds > 0.0)) return fail("max_seconds must be > 0");
+  if (!(time_limit > 0.0)) return fail("time_limit must be > 0");
   for (const auto& [id, p] : initial_positions) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       return fail("initial_positions[" + id + "] is not finite");
@@ -588,6 +721,8 @@ std::string RealizeSummary::BriefReport() const {
   os << ", " << residual_blocks << " residual blocks, " << separation_pairs
      << " separation pairs";
   if (!warm_start.empty()) os << "; warm start " << warm_start;
+  if (!starts_by_origin.empty()) os << "; tried " << starts_by_origin;
+  if (!stopped_by.empty()) os << "; stopped by " << stopped_by;
   if (!termination_message.empty()) os << "; ceres: " << termination_message;
   return os.str();
 }
@@ -621,10 +756,11 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
     // nothing to solve (and no proof can exist); they are the answer.
     Attempt initial = Score(model.initial, realize_internal::Recheck(
                                                model, map, model.initial, /*details=*/false));
-    if (initial.violated == 0) {
+    // (A warm start that does not hold is only the first iterate.)
+    if (initial.violated == 0 && (!model.warm || options.hold_warm_start)) {
       if (model.warm) stats.warm_start = "accepted as is";
       Realization result;
-      Classify(model, map, std::move(initial), Proof(), 0, &result);
+      Classify(model, map, std::move(initial), Proof(), stats, &result);
       if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
       stats.seconds = elapsed();
       return result;
@@ -636,7 +772,7 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
   Attempt best = search.Run(elapsed, &proof);
 
   Realization result;
-  Classify(model, map, std::move(best), proof, stats.starts_tried, &result);
+  Classify(model, map, std::move(best), proof, stats, &result);
   if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
   stats.seconds = elapsed();
   return result;

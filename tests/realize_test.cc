@@ -282,9 +282,14 @@ TEST(Realize, InvalidOptionsAreRejected) {
   RealizeOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error));
-  options.max_starts = 0;
+  options.max_starts = -1;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("max_starts"), std::string::npos);
+  options.max_starts = 0;  // No count: until time_limit.
+  EXPECT_TRUE(options.IsValid(&error));
+  options.time_limit = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("time_limit"), std::string::npos);
   Builder b;
   b.Robot("v1", Vec2{0, 0});
   EXPECT_EQ(Realize(b.scenario(), options, nullptr).status,

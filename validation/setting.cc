@@ -278,7 +278,7 @@ RealizeOptions NumericJudgeOptions() {
   RealizeOptions options;
   options.symbolic_cross_check = false;
   options.max_starts = 2;
-  options.max_seconds = 2.0;
+  options.time_limit = 2.0;
   return options;
 }
 

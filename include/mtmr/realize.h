@@ -47,12 +47,13 @@ struct RealizeOptions {
   // Tolerance of a centroid task that gives none, relative.  Default 1e-3.
   // Must be > 0.
   double default_centroid_tolerance = 1e-3;
-  // Number of starts tried before giving up (the first from the robots'
-  // starts, the others from sight seeds of monitored targets).  A warm start
-  // (initial_positions) that is not accepted as is is tried first, as one
-  // more start from the guess (RealizeSummary::warm_start); when it is
-  // abandoned these starts follow.  Default 4.  Must be >= 1.
-  int max_starts = 4;
+  // At most this many starts (the first from the robots' starts, the others
+  // from sight seeds, other sides, then deterministic random points; see
+  // docs/realize.md, "Several starts"); a warm start that is not accepted as
+  // is counts as one more, tried first.  Default 0: no count, the starts go
+  // on until one is realized, a proof is found or time_limit is reached.  Set
+  // it for a result that cannot depend on the machine's speed.  Must be >= 0.
+  int max_starts = 0;
   // Ceres iterations of the first phase (movement term on): it only chooses
   // where among the feasible positions to go, so it stops early.  Default 30.
   // Must be >= 1.
@@ -83,8 +84,11 @@ struct RealizeOptions {
   int dense_robot_limit = 64;
   // Ceres threads.  Default 1 (results do not depend on it).  Must be >= 1.
   int num_threads = 1;
-  // Stop trying further starts after this many seconds.  Default 10.
-  double max_seconds = 10.0;
+  // The time budget in seconds: no further start begins after it (a start
+  // under way is finished).  Only a search that is still failing is cut by
+  // it; a realized answer found before it is the same on any machine.
+  // Default 1.  Must be > 0.
+  double time_limit = 1.0;
   // When a proof is found before the search (a cheap proof, or up to 64
   // robots a Farkas certificate at the initial guesses), still solve once so
   // that the report and the picture show the best attempt.  false: return the
@@ -94,14 +98,23 @@ struct RealizeOptions {
   // Run mtmr::Check(scenario, {}) and report the cross-check.  Default true.
   bool symbolic_cross_check = true;
   // Warm start: initial guesses by robot id (robots not named begin at their
-  // start).  The movement term always measures from each robot's start (where
-  // it is now), never from the guess.  A guess that passes the exact re-check
-  // is returned as it is (no solver iteration); otherwise the search first
-  // repairs it (solves from the guess, its first phase measuring from the
-  // guess instead of the starts, which would pull it back), and only if that
-  // fails goes on with the cold starts (RealizeSummary::warm_start says
-  // which).  Default empty.  Ids that name no robot are ignored.
+  // start), where the solve begins.  The movement term always measures from
+  // each robot's start (where it is now), never from the guess.  With
+  // hold_warm_start, a guess that passes the exact re-check is returned as it
+  // is (no solver iteration), one that fails is first repaired near the guess,
+  // and only if that fails do the cold starts follow
+  // (RealizeSummary::warm_start says which).  Default empty.  Ids that name
+  // no robot are ignored.
   std::map<std::string, Vec2> initial_positions;
+  // How a warm start is used.  true: it holds (see initial_positions): a
+  // planner re-solving after a small change keeps its previous answer where
+  // it still holds and gets it repaired where not.  false: the guess is only
+  // the first iterate of the first start, whose movement phase pulls it to
+  // the positions nearest the starts, as a cold start does: for callers whose
+  // starts move toward the last answer every call and whose answer should
+  // follow the starts (sim/controller.cc plans from the orbit centres).
+  // Default true.
+  bool hold_warm_start = true;
 
   // True when every field is within its documented range; otherwise false
   // and *error (if not null) says which field.
@@ -204,13 +217,21 @@ struct RealizeSummary {
   std::string linear_solver;        // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY".
   std::string termination_message;  // Ceres' message of the last solve.
   // What became of the warm start (RealizeOptions::initial_positions naming
-  // at least one robot, or the previous Realization): "accepted as is" (the
-  // guess passed the re-check and is returned unchanged, 0 iterations),
-  // "repaired" (the solve from the guess realized the scenario), "abandoned"
-  // (it did not; the cold starts followed).  Default "": no warm start.  (A
-  // cold call whose starts already pass the re-check also returns them
-  // unchanged, with 0 iterations.)
+  // at least one robot, or the previous Realization, with hold_warm_start):
+  // "accepted as is" (the guess passed the re-check and is returned
+  // unchanged, 0 iterations), "repaired" (the solve from the guess realized
+  // the scenario), "abandoned" (it did not; the cold starts followed).
+  // Default "": no warm start held.  (A cold call whose starts already pass
+  // the re-check also returns them unchanged, with 0 iterations.)
   std::string warm_start;
+  // What was tried: starts by origin ("warm repair", "starts" (the robots'
+  // starts or the guess), "seeds" (sight seeds and the next sides of the
+  // violated robots), "random" (deterministic random points and sides), in
+  // that order) with their counts, e.g. "starts 1, seeds 3, random 12".
+  std::string starts_by_origin;
+  // Why the search stopped: "realized", "proven", "time_limit",
+  // "max_starts" or "" (no search: invalid input, or the guess accepted).
+  std::string stopped_by;
 
   // One line: status-independent statistics.
   std::string BriefReport() const;
@@ -218,7 +239,9 @@ struct RealizeSummary {
 
 // Finds positions of the scenario's robots satisfying every task constraint
 // (see docs/realize.md).  `summary` may be null.  Deterministic: the same
-// scenario and options give an equal Realization.
+// scenario and options give an equal Realization, unless time_limit cut a
+// failing search (then the best attempt depends on how far it got; set
+// max_starts for a machine-independent result).
 Realization Realize(const Scenario& scenario, const RealizeOptions& options,
                     RealizeSummary* summary);
 

@@ -686,7 +686,8 @@ class Realization:
         cross_check_detail: a sentence on it.
         summary: solver statistics (starts_tried, solves, iterations,
             residual_blocks, separation_pairs, initial_cost, final_cost,
-            seconds, linear_solver, termination_message).
+            seconds, linear_solver, termination_message, warm_start,
+            starts_by_origin, stopped_by: mtmr::RealizeSummary's fields).
 
     A value: == compares to_dict() (which leaves out the wall time); it
     pickles as its plain values (JSON-serialisable), so it comes back from
@@ -769,7 +770,7 @@ class Realization:
 
 _REALIZE_INTS = ("max_starts", "movement_iterations", "max_iterations", "max_pair_rounds",
                  "max_al_rounds", "max_side_rounds", "dense_robot_limit", "num_threads")
-_REALIZE_BOOLS = ("solve_when_proven", "symbolic_cross_check")
+_REALIZE_BOOLS = ("solve_when_proven", "symbolic_cross_check", "hold_warm_start")
 
 
 def realize(scenario: Scenario, *,
@@ -788,9 +789,10 @@ def realize(scenario: Scenario, *,
             max_side_rounds: int = _REALIZE_DEFAULTS["max_side_rounds"],
             dense_robot_limit: int = _REALIZE_DEFAULTS["dense_robot_limit"],
             num_threads: int = _REALIZE_DEFAULTS["num_threads"],
-            max_seconds: float = _REALIZE_DEFAULTS["max_seconds"],
+            time_limit: float = _REALIZE_DEFAULTS["time_limit"],
             solve_when_proven: bool = _REALIZE_DEFAULTS["solve_when_proven"],
-            symbolic_cross_check: bool = _REALIZE_DEFAULTS["symbolic_cross_check"]) -> Realization:
+            symbolic_cross_check: bool = _REALIZE_DEFAULTS["symbolic_cross_check"],
+            hold_warm_start: bool = _REALIZE_DEFAULTS["hold_warm_start"]) -> Realization:
     """Robot positions meeting every task among the obstacles (mtmr::Realize).
 
     The keyword options are mtmr::RealizeOptions' fields with its defaults
@@ -801,7 +803,9 @@ def realize(scenario: Scenario, *,
     shape) ValueError, each naming the parameter; input Realize cannot use
     (a target without a position, ...) raises ScenarioError.  A numerical
     failure is not an error: see .status and .violated.  Releases the GIL.
-    Deterministic: the same scenario and options give the same result.
+    Deterministic: the same scenario and options give the same result, unless
+    time_limit cut a failing search (set max_starts for a result that cannot
+    depend on the machine's speed).
     """
     where = "realize()"
     scenario = _scenario_arg(where, scenario)
@@ -812,8 +816,9 @@ def realize(scenario: Scenario, *,
         movement_iterations=movement_iterations, max_iterations=max_iterations,
         separation_cutoff=separation_cutoff, max_pair_rounds=max_pair_rounds,
         max_al_rounds=max_al_rounds, max_side_rounds=max_side_rounds,
-        dense_robot_limit=dense_robot_limit, num_threads=num_threads, max_seconds=max_seconds,
-        solve_when_proven=solve_when_proven, symbolic_cross_check=symbolic_cross_check)
+        dense_robot_limit=dense_robot_limit, num_threads=num_threads, time_limit=time_limit,
+        solve_when_proven=solve_when_proven, symbolic_cross_check=symbolic_cross_check,
+        hold_warm_start=hold_warm_start)
     options = {}
     for name, value in values.items():
         if name in _REALIZE_INTS:

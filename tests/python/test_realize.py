@@ -82,7 +82,9 @@ def test_realize_defaults_are_the_cpp_defaults_in_code_and_stubs():
 def test_realize_rejects_out_of_range_options():
     s = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1.yaml")
     with pytest.raises(ValueError, match="max_starts"):
-        mtmr.realize(s, max_starts=0)
+        mtmr.realize(s, max_starts=-1)
+    with pytest.raises(ValueError, match="time_limit"):
+        mtmr.realize(s, time_limit=-1.0)
     with pytest.raises(ValueError):
         mtmr.realize(s, movement_weight=-1.0)
     with pytest.raises(TypeError):
