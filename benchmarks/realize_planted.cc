@@ -2,7 +2,7 @@
 // "Planted-feasible scenarios"):
 //
 //   build/benchmarks/realize_planted [--count 2000] [--seed 1] [--min-robots 4]
-//       [--max-robots 30] [--max-obstacles 10] [--write DIR]
+//       [--max-robots 30] [--max-obstacles 10] [--write DIR] [--only I]
 //
 // (The large run: --count 500 --min-robots 31 --max-robots 100
 // --max-obstacles 16.)  Scenario i has PlantedMix(seed, i, max_robots,
@@ -46,7 +46,7 @@ double Quantile(std::vector<double> v, double q) {
 int Usage(const char* argv0) {
   std::fprintf(stderr,
                "usage: %s [--count N] [--seed S] [--min-robots N] [--max-robots N] "
-               "[--max-obstacles N] [--write DIR]\n",
+               "[--max-obstacles N] [--write DIR] [--only I]\n",
                argv0);
   return 2;
 }
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   int count = 2000, min_robots = 4, max_robots = 30, max_obstacles = 10;
   unsigned long long seed = 1;
   std::string write_dir;
+  int only = -1;  // --only I: scenario I alone (to look at one miss).
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) return Usage(argv[0]);
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
     else if (arg == "--max-robots") max_robots = std::atoi(value.c_str());
     else if (arg == "--max-obstacles") max_obstacles = std::atoi(value.c_str());
     else if (arg == "--write") write_dir = value;
+    else if (arg == "--only") only = std::atoi(value.c_str());
     else return Usage(argv[0]);
   }
   if (count < 1 || min_robots < 2 || max_robots < min_robots || max_obstacles < 0) {
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
   Band all;
   double worst = 0.0;
   int worst_index = -1;
-  for (int i = 0; i < count; ++i) {
+  for (int i = only >= 0 ? only : 0; i < (only >= 0 ? only + 1 : count); ++i) {
     const mtmr::PlantedOptions options = mtmr::PlantedMix(seed, i, max_robots, max_obstacles, min_robots);
     const mtmr::PlantedScenario planted = mtmr::GeneratePlanted(options);
     const auto t0 = std::chrono::steady_clock::now();

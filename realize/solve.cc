@@ -383,28 +383,48 @@ void MinimizeViolationInBox(const std::vector<ConvexRow>& rows, const Eigen::Vec
   }
 }
 
+// The re-check's workspace box of every coordinate (each robot's radius less
+// `slack` from the sides; unbounded without a workspace or when it does not
+// fit) and `start` projected into it.
+void WorkspaceBox(const Model& model, const std::vector<Vec2>& start, double slack,
+                  Eigen::VectorXd* lo, Eigen::VectorXd* hi, Eigen::VectorXd* x) {
+  const int n = static_cast<int>(model.ids.size());
+  *lo = Eigen::VectorXd::Constant(2 * n, -std::numeric_limits<double>::infinity());
+  *hi = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
+  x->resize(2 * n);
+  for (int i = 0; i < n; ++i) {
+    (*x)[2 * i] = start[i].x;
+    (*x)[2 * i + 1] = start[i].y;
+    if (!model.workspace) continue;
+    const double r = model.radius[i] - slack;
+    const Workspace& w = *model.workspace;
+    if (w.min.x + r <= w.max.x - r && w.min.y + r <= w.max.y - r) {
+      lo->segment<2>(2 * i) << w.min.x + r, w.min.y + r;
+      hi->segment<2>(2 * i) << w.max.x - r, w.max.y - r;
+    }
+  }
+  *x = x->cwiseMax(*lo).cwiseMin(*hi);
+}
+
 }  // namespace
+
+std::vector<Vec2> MinimizeConvexViolation(const Model& model, const std::vector<ConvexRow>& rows,
+                                          double margin, const std::vector<Vec2>& start) {
+  std::vector<ConvexRow> shrunk = rows;
+  for (ConvexRow& row : shrunk) row.radius -= std::min(margin, 0.5 * row.radius);
+  Eigen::VectorXd lo, hi, x;
+  WorkspaceBox(model, start, 0.0, &lo, &hi, &x);
+  MinimizeViolationInBox(shrunk, lo, hi, 200, &x, [](const Eigen::VectorXd&) { return false; });
+  return PositionsOf(std::vector<double>(x.data(), x.data() + x.size()));
+}
 
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept) {
   const int n = static_cast<int>(model.ids.size());
   if (n <= kDenseFarkasRobots) {
-    Eigen::VectorXd lo = Eigen::VectorXd::Constant(2 * n, -std::numeric_limits<double>::infinity());
-    Eigen::VectorXd hi = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
-    Eigen::VectorXd x(2 * n);
-    for (int i = 0; i < n; ++i) {
-      x[2 * i] = start[i].x;
-      x[2 * i + 1] = start[i].y;
-      if (!model.workspace) continue;
-      const double r = model.radius[i] - model.feasibility_tolerance;
-      const Workspace& w = *model.workspace;
-      if (w.min.x + r <= w.max.x - r && w.min.y + r <= w.max.y - r) {
-        lo.segment<2>(2 * i) << w.min.x + r, w.min.y + r;
-        hi.segment<2>(2 * i) << w.max.x - r, w.max.y - r;
-      }
-    }
-    x = x.cwiseMax(lo).cwiseMin(hi);
+    Eigen::VectorXd lo, hi, x;
+    WorkspaceBox(model, start, model.feasibility_tolerance, &lo, &hi, &x);
     auto positions = [n](const Eigen::VectorXd& v) {
       std::vector<Vec2> out(n);
       for (int i = 0; i < n; ++i) out[i] = {v[2 * i], v[2 * i + 1]};

@@ -113,6 +113,18 @@ FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows,
 // steps (exact Hessian, active bounds held); above, by Ceres.
 constexpr int kDenseFarkasRobots = 64;
 
+// Up to this many robots Search::SolveConvex falls back on
+// MinimizeConvexViolation when Ceres' convex solve leaves rows violated.
+constexpr int kDenseConvexRobots = 128;
+
+// Positions near `start` meeting every row with `margin` to spare where the
+// rows allow it (each row's radius shrunk by min(margin, radius / 2)), inside
+// the workspace by each robot's radius: the dense projected Newton
+// minimiser of SearchFarkas on the shrunk rows.  For small teams (dense
+// matrices, 2 n x 2 n); the caller judges the result (ConvexHolds).
+std::vector<Vec2> MinimizeConvexViolation(const Model& model, const std::vector<ConvexRow>& rows,
+                                          double margin, const std::vector<Vec2>& start);
+
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept);

@@ -229,14 +229,20 @@ TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
   EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
 }
 
-TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotFound) {
-  // The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
+// The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide:
+// no positions exist and no certificate shows it, so the search never
+// succeeds.
+Builder TooWideForTheRoom() {
   Builder b;
   b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
   b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
   b.Monitor("m1", "v1", "t1", 30.0);
+  return b;
+}
+
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotFound) {
   RealizeSummary summary;
-  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
+  const Realization r = Realize(TooWideForTheRoom().scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
   // No positions exist, but none of the certificates shows it: not found,
   // and the cross-check does not claim that the environment blocks it.
@@ -530,6 +536,93 @@ TEST(Realize, WarmStartThatCannotBeRepairedIsAbandonedForTheColdStarts) {
   EXPECT_EQ(summary.warm_start, "abandoned");
   EXPECT_GE(summary.starts_tried, 2);
   EXPECT_GT(r.positions.at("v1").x, 10.0) << r;
+}
+
+TEST(Realize, WarmStartThatDoesNotHoldIsOnlyTheFirstIterate) {
+  // hold_warm_start = false (the simulation's way): the feasible guess is
+  // where the first start begins, and its movement phase pulls it toward the
+  // start behind the wall, as a cold start's would.
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;
+  options.hold_warm_start = false;
+  options.initial_positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "");
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_EQ(summary.starts_by_origin, "starts 1");
+  EXPECT_LT(Norm(r.positions.at("v1")), Norm(Vec2{17, 2}) - 1.0) << r;
+}
+
+TEST(Realize, FailingSearchGoesOnUntilTheTimeLimitAndReportsWhatItTried) {
+  RealizeOptions options;
+  options.time_limit = 0.2;
+  options.symbolic_cross_check = false;
+  RealizeSummary summary;
+  const Realization r = Realize(TooWideForTheRoom().scenario(), options, &summary);
+  EXPECT_EQ(r.status, RealizeStatus::kNotFound) << r;
+  EXPECT_EQ(summary.stopped_by, "time_limit");
+  EXPECT_GE(summary.seconds, 0.2);
+  EXPECT_GT(summary.starts_tried, 4);  // More than the old fixed count.
+  EXPECT_NE(summary.starts_by_origin.find("starts 1, "), std::string::npos)
+      << summary.starts_by_origin;
+  EXPECT_NE(summary.starts_by_origin.find("random "), std::string::npos)
+      << summary.starts_by_origin;
+  EXPECT_NE(r.reason.find(summary.starts_by_origin + "; stopped by time_limit"),
+            std::string::npos)
+      << r.reason;
+  EXPECT_NE(summary.BriefReport().find("stopped by time_limit"), std::string::npos);
+}
+
+TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
+  RealizeOptions options;
+  options.max_starts = 7;
+  options.time_limit = 1e9;  // Only the count stops it.
+  options.symbolic_cross_check = false;
+  RealizeSummary summary;
+  const Realization r = Realize(TooWideForTheRoom().scenario(), options, &summary);
+  EXPECT_EQ(r.status, RealizeStatus::kNotFound);
+  EXPECT_EQ(summary.starts_tried, 7);
+  EXPECT_EQ(summary.stopped_by, "max_starts");
+  EXPECT_NE(r.reason.find("after 7 starts"), std::string::npos) << r.reason;
+  EXPECT_NE(summary.starts_by_origin.find("random"), std::string::npos)
+      << summary.starts_by_origin;
+  RealizeSummary again_summary;
+  EXPECT_EQ(Realize(TooWideForTheRoom().scenario(), options, &again_summary), r);
+  EXPECT_EQ(again_summary.starts_by_origin, summary.starts_by_origin);
+}
+
+TEST(Realize, RealizedAnswerDoesNotDependOnTheTimeLimit) {
+  // The narrow robot gets in on its second start: any budget that lets the
+  // search reach it gives the same answer.
+  Builder b;
+  b.Robot("v1", Vec2{-5, 10}, 0.5).Target("t1", {10, 10});
+  b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
+  b.Monitor("m1", "v1", "t1", 30.0);
+  RealizeOptions options;
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.stopped_by, "realized");
+  EXPECT_EQ(summary.starts_by_origin, "starts 1, seeds 1");
+  options.time_limit = 100.0;
+  EXPECT_EQ(Realize(b.scenario(), options, nullptr), r);
+}
+
+TEST(Realize, LargePlantedConvexPartIsSolvedWhereTheHingesCrawl) {
+  // 58 robots, one obstacle (the planted run's #84 of 31-100 robots): Gauss-
+  // Newton on the convex part's hinges stalled with 34 rows violated after
+  // 1,766 iterations; the projected Newton fallback solves it, and the
+  // scenario is realized in its first start.
+  const PlantedScenario p = GeneratePlanted(PlantedMix(1, 84, 100, 16, 31));
+  ASSERT_EQ(p.scenario.robots.size(), 58u);
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  options.max_starts = 1;
+  const Realization r = Realize(p.scenario, options, nullptr);
+  EXPECT_TRUE(r) << r.reason;
 }
 
 TEST(Realize, FarkasReasonNamesOnlyTheRowsWithNonZeroMultipliers) {
