@@ -158,10 +158,12 @@ class Search {
 
   // Step 1b: the non-convex constraints near `p` restricted to a chosen side
   // each (realize/sides.h), the convex problem with them solved, and the
-  // sides chosen again where the robots moved; up to max_side_rounds, stopping when
-  // the re-check passes (`max_side_rounds`).  A side of a sight line between two robots that
-  // cannot be met is released (its line is left to the whole problem; the
-  // other way past, the line through both robots, is not linear).
+  // sides chosen again where the robots moved; up to max_side_rounds,
+  // stopping when the re-check passes, or before a round whose sides leave
+  // the convex part violated where it held.  A side of a sight line between
+  // two robots that cannot be met is released (its line is left to the whole
+  // problem; the other way past, the line through both robots, is not
+  // linear).
   std::vector<Vec2> SolveSides(std::vector<Vec2> p) {
     for (int round = 0; round < options_.max_side_rounds; ++round) {
       std::vector<realize_internal::Side> sides =
@@ -183,7 +185,11 @@ class Search {
         if (kept.size() == sides.size()) break;
         sides = std::move(kept);
       }
-      p = convex_.Positions();
+      std::vector<Vec2> q = convex_.Positions();
+      // Sides that the convex part cannot meet with (its rows left violated)
+      // are a wrong choice: the whole problem does better from before them.
+      if (!ConvexHolds(q) && ConvexHolds(p)) break;
+      p = std::move(q);
       if (Judge(p).violated == 0) break;
     }
     convex_.ClearSides();
