@@ -64,7 +64,9 @@ nlohmann::json ToJson(const Realization& r, const RealizeSummary& summary) {
                     {"solves", summary.solves},
                     {"iterations", summary.iterations},
                     {"final_cost", Number(summary.final_cost)},
-                    {"linear_solver", summary.linear_solver}};
+                    {"linear_solver", summary.linear_solver},
+                    {"starts_by_origin", summary.starts_by_origin},
+                    {"stopped_by", summary.stopped_by}};
   return doc;
 }
 

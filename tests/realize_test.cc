@@ -611,6 +611,25 @@ TEST(Realize, RealizedAnswerDoesNotDependOnTheTimeLimit) {
   EXPECT_EQ(Realize(b.scenario(), options, nullptr), r);
 }
 
+TEST(Realize, RandomStartsRealizeWhatTheFourOldStartsMiss) {
+  // Planted #1449 of the documented run (4 robots, 4 obstacles): the old
+  // fixed count (the starts and three seed starts) ends not_found; the
+  // search that goes on is realized by its second random start.
+  const PlantedScenario p = GeneratePlanted(PlantedMix(1, 1449));
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  options.max_starts = 4;
+  RealizeSummary four;
+  EXPECT_EQ(Realize(p.scenario, options, &four).status, RealizeStatus::kNotFound);
+  EXPECT_EQ(four.starts_by_origin, "starts 1, seeds 3");
+  options.max_starts = 0;
+  RealizeSummary summary;
+  const Realization r = Realize(p.scenario, options, &summary);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_EQ(summary.starts_by_origin, "starts 1, seeds 3, random 2");
+  EXPECT_EQ(summary.stopped_by, "realized");
+}
+
 TEST(Realize, LargePlantedConvexPartIsSolvedWhereTheHingesCrawl) {
   // 58 robots, one obstacle (the planted run's #84 of 31-100 robots): Gauss-
   // Newton on the convex part's hinges stalled with 34 rows violated after
@@ -812,6 +831,9 @@ TEST(RealizeCommand, PrintsJsonAndWritesTheSvgWhenAsked) {
                 c.contains("satisfied") && c.contains("margin"));
   }
   EXPECT_EQ(doc["symbolic"]["cross_check"], "compatible_realized");
+  EXPECT_EQ(doc["summary"]["stopped_by"], "realized");
+  EXPECT_NE(doc["summary"]["starts_by_origin"].get<std::string>().find("starts 1"),
+            std::string::npos);
   std::ifstream file(svg);
   std::stringstream text;
   text << file.rdbuf();

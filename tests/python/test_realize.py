@@ -133,6 +133,39 @@ def test_warm_start_from_the_last_positions_stays_realized_and_close():
     assert mtmr.realize(moved, initial_positions=first.positions).to_dict() == second.to_dict()
 
 
+def test_warm_start_options_and_time_budget_reach_the_cpp_options():
+    # A robot behind a wall whose guess on the far side already watches its
+    # target: held, it is returned as it is (no iteration); not held, the
+    # movement phase pulls it toward the start behind the wall.
+    s = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [0, 0]}],
+        "targets": [{"id": "t1", "position": [20, 0]}],
+        "obstacles": [{"id": "wall", "polygon": [[8, -30], [10, -30], [10, 30], [8, 30]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 5}]})
+    held = mtmr.realize(s, initial_positions={"v1": (17, 2)}, movement_weight=1.0)
+    assert held.realized and tuple(held.positions["v1"]) == (17.0, 2.0)
+    assert held.summary["warm_start"] == "accepted as is" and held.summary["iterations"] == 0
+    free = mtmr.realize(s, initial_positions={"v1": (17, 2)}, movement_weight=1.0,
+                        hold_warm_start=False)
+    assert free.realized and free.summary["warm_start"] == "" and free.summary["iterations"] > 0
+    assert np.linalg.norm(free.positions["v1"]) < np.linalg.norm((17, 2)) - 1.0
+    # A robot too wide for the only room that sees its target: the search
+    # goes on until time_limit, or max_starts, and says what it tried.
+    room = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [-5, 10], "radius": 1.5}],
+        "targets": [{"id": "t1", "position": [10, 10]}],
+        "obstacles": [{"id": "house", "polygon": [[0, 0], [20, 0], [20, 20], [0, 20]],
+                       "holes": [[[9, 9], [11, 9], [11, 11], [9, 11]]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 30}]})
+    timed = mtmr.realize(room, time_limit=0.1, symbolic_cross_check=False)
+    assert timed.status == "not_found" and timed.summary["stopped_by"] == "time_limit"
+    assert timed.summary["starts_tried"] > 4 and "random" in timed.summary["starts_by_origin"]
+    counted = mtmr.realize(room, max_starts=5, time_limit=1e9, symbolic_cross_check=False)
+    assert counted.summary["starts_tried"] == 5 and counted.summary["stopped_by"] == "max_starts"
+    assert "after 5 starts" in counted.reason
+    assert mtmr.realize(room, max_starts=5, time_limit=1e9, symbolic_cross_check=False) == counted
+
+
 def test_infeasible_setting_is_reported_not_raised():
     s = mtmr.Scenario.from_dict({
         "robots": [{"id": "v1", "start": [0, 0]}],
