@@ -3,6 +3,7 @@
 //
 //   build/benchmarks/realize_planted [--count 2000] [--seed 1] [--min-robots 4]
 //       [--max-robots 30] [--max-obstacles 10] [--write DIR] [--only I]
+//       [--min-realized PERCENT]
 //
 // (The large run: --count 500 --min-robots 31 --max-robots 100
 // --max-obstacles 16.)  Scenario i has PlantedMix(seed, i, max_robots,
@@ -15,7 +16,8 @@
 // each listed on stderr).  --write DIR also writes every scenario as
 // DIR/planted_NNNN.yaml and the results as DIR/mtmr.csv, the input of
 // benchmarks/python/realize_vs_scipy.py --planted DIR.  Exit status 1 when
-// any scenario is proven infeasible.
+// any scenario is proven infeasible, or fewer than --min-realized percent
+// are realized.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -46,7 +48,7 @@ double Quantile(std::vector<double> v, double q) {
 int Usage(const char* argv0) {
   std::fprintf(stderr,
                "usage: %s [--count N] [--seed S] [--min-robots N] [--max-robots N] "
-               "[--max-obstacles N] [--write DIR] [--only I]\n",
+               "[--max-obstacles N] [--write DIR] [--only I] [--min-realized PERCENT]\n",
                argv0);
   return 2;
 }
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
   unsigned long long seed = 1;
   std::string write_dir;
   int only = -1;  // --only I: scenario I alone (to look at one miss).
+  double min_realized = 0.0;  // --min-realized P: exit 1 below P % realized.
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) return Usage(argv[0]);
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     else if (arg == "--max-obstacles") max_obstacles = std::atoi(value.c_str());
     else if (arg == "--write") write_dir = value;
     else if (arg == "--only") only = std::atoi(value.c_str());
+    else if (arg == "--min-realized") min_realized = std::atof(value.c_str());
     else return Usage(argv[0]);
   }
   if (count < 1 || min_robots < 2 || max_robots < min_robots || max_obstacles < 0) {
@@ -151,5 +155,7 @@ int main(int argc, char** argv) {
   }
   row("all", all);
   std::printf("\nslowest: #%d, %.4f s\n", worst_index, worst);
-  return all.proven > 0 ? 1 : 0;
+  const bool too_few = 100.0 * all.realized < min_realized * all.count;
+  if (too_few) std::printf("realized below --min-realized %.2f %%\n", min_realized);
+  return all.proven > 0 || too_few ? 1 : 0;
 }

@@ -98,9 +98,10 @@ class Search {
 
   // Step 1: the convex part from `guess`: the movement phase (first start
   // only: later starts come from seeds, which it would pull back to the
-  // starts), then the hinges alone, then augmented-Lagrangian rounds until
-  // every convex row holds (else, up to kDenseConvexRobots robots, projected
-  // Newton steps on the squared violations).  With `proof`, the hinges run
+  // starts), then the hinges alone; if convex rows are left violated, up to
+  // kDenseConvexRobots robots projected Newton steps on the squared
+  // violations, else (or if those fail) augmented-Lagrangian rounds until
+  // every convex row holds.  With `proof`, the hinges run
   // in short chunks and the Farkas certificate of each iterate is tried
   // (cheap): a clearly infeasible convex part is proven after a few
   // iterations, and *proof set.
@@ -126,20 +127,21 @@ class Search {
         }
       }
     }
-    DriveConvex();
     std::vector<Vec2> p = convex_.Positions();
     if (!ConvexHolds(p) && static_cast<int>(p.size()) <= realize_internal::kDenseConvexRobots) {
       // Gauss-Newton on the hinges can crawl (hundreds of iterations from
-      // starts far off, at 50 robots and more); projected Newton steps on
-      // the squared violations do not.
+      // starts far off, at 50 robots and more, and as many more in the
+      // augmented-Lagrangian rounds); projected Newton steps on the squared
+      // violations do not.
       std::vector<Vec2> q =
           realize_internal::MinimizeConvexViolation(model_, rows_, model_.solve_margin, p);
       if (ConvexHolds(q)) {
         convex_.SetPositions(q);
-        p = std::move(q);
+        return q;
       }
     }
-    return p;
+    DriveConvex();
+    return convex_.Positions();
   }
 
   // Augmented-Lagrangian rounds of the convex solver until all of it holds,

@@ -21,6 +21,13 @@ if(NOT TARGET realize_planted)
   target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(realize_planted PRIVATE mtmr_realize)
 endif()
+# Issue 24's goals: >= 99.9 % of the 2,000 realized, and >= 99.5 % of 500
+# with 31-100 robots and up to 16 obstacles (each within the default 1 s
+# time budget, so a heavily loaded machine can miss more).
 add_test(NAME realize_planted_2000
-  COMMAND realize_planted --count 2000 --seed ${MTMR_PROPERTY_SEED})
+  COMMAND realize_planted --count 2000 --seed ${MTMR_PROPERTY_SEED} --min-realized 99.9)
 set_tests_properties(realize_planted_2000 PROPERTIES TIMEOUT 3600 LABELS long COST 300)
+add_test(NAME realize_planted_large_500
+  COMMAND realize_planted --count 500 --seed ${MTMR_PROPERTY_SEED} --min-robots 31
+          --max-robots 100 --max-obstacles 16 --min-realized 99.5)
+set_tests_properties(realize_planted_large_500 PROPERTIES TIMEOUT 3600 LABELS long COST 300)
