@@ -201,6 +201,11 @@ const char* MotionName(Motion motion) { return motion == Motion::kOrbit ? "orbit
 RealizeOptions ControllerOptions::DefaultRealizeOptions() {
   RealizeOptions options;
   options.symbolic_cross_check = false;
+  // The plan follows the orbit centres (each robot's start), which move
+  // toward the last plan every tick: the previous answer is only the first
+  // iterate (a held answer would sit until a margin breaks, then jump:
+  // escort 293/401 ticks on the convoy against 401/401).
+  options.hold_warm_start = false;
   return options;
 }
 
