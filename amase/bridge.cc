@@ -496,8 +496,8 @@ struct Bridge::Impl {
       // A new instant: the vehicles of the one before are what it waits for.
       if (!instant_ids.empty()) expected_ids = std::move(instant_ids);
       instant_ids.clear();
-      if (!have_time) first_instant_whole = message.object.type == kSessionStatusType;
-      ++instant_index;
+      instant_began_with_status = message.object.type == kSessionStatusType;
+      instant_counted = false;
       NewInstant(*t);
     }
     if (t && (!have_time || *t > now)) {
@@ -605,6 +605,13 @@ struct Bridge::Impl {
     if (!state.location) return Ignore();
     if (!StateInRange(state)) return Invalid();
     Answered();
+    if (!instant_counted) {
+      // The first state of this instant: instants without any (a status
+      // before Play) do not count for CheckMissing.
+      instant_counted = true;
+      if (instant_index == 0) first_instant_whole = instant_began_with_status;
+      ++instant_index;
+    }
     const auto it = by_amase_id.find(state.id);
     if (it == by_amase_id.end()) {
       if (unknown_ids.insert(state.id).second) {
@@ -702,9 +709,10 @@ struct Bridge::Impl {
 
   // At the end of instant `now` (or its tick): an exported vehicle that AMASE
   // should have reported by now and has not is another scenario's sign.  A
-  // vehicle the export has from time 0 must be in the first instant (the
-  // second when the bridge joined the first one after its SessionStatus);
-  // one it creates at A > 0 by the first instant at A + kAppearSlack.
+  // vehicle the export has from time 0 must be in the first instant with a
+  // vehicle state (the second when the bridge joined the first one after its
+  // SessionStatus); one it creates at A > 0 by the first instant at
+  // A + kAppearSlack.
   void CheckMissing() {
     if (!options.check_scenario || instant_index == 0) return;
     for (const auto& [amase, name] : by_amase_id) {
@@ -1041,8 +1049,10 @@ struct Bridge::Impl {
   int mismatch_count = 0;
   std::set<std::string> reported;  // Vehicles with a state, valid or not.
   std::set<std::string> missing;   // Reported missing (CheckMissing).
-  int instant_index = 0;          // Instants begun so far (1 = the first).
-  bool first_instant_whole = false;  // The first began with its SessionStatus.
+  int instant_index = 0;  // Instants with a vehicle state so far (1 = the first).
+  bool instant_began_with_status = false;  // The current instant did.
+  bool instant_counted = false;            // It has a state: in instant_index.
+  bool first_instant_whole = false;        // The first with a state began with its status.
   sim::VelocityEstimator velocities;  // Of the uncontrolled vehicles.
   // Stalls (BridgeOptions::stall_timeout).  Wall seconds from SetWallTime.
   bool have_wall = false;

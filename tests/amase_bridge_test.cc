@@ -1130,6 +1130,17 @@ TEST(AmaseBridgeMismatch, MissingAndEarlyVehiclesAreAMismatch) {
               std::string::npos)
         << summary.message;
   }
+  {  // A status without states (a GUI AMASE before Play) is no instant to judge.
+    std::vector<Message> messages = {Decode(SessionFrame(SimulationStatusType::kStopped, 0))};
+    for (int k = 1; k <= 2; ++k) {
+      const std::vector<Message> instant = ConvoyInstant(config, 500 * k, "", {}, false);
+      messages.insert(messages.end(), instant.begin(), instant.end());
+    }
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    EXPECT_TRUE(summary.mismatches.empty()) << summary.message;
+    EXPECT_EQ(summary.ticks, 2);
+  }
   // v5 created at 1.5 s (instead of 40) for a short test.
   config.vehicles[config.FindVehicle("v5")].appear_time = 1.5;
   for (const bool early : {false, true}) {
