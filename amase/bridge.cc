@@ -781,9 +781,11 @@ struct Bridge::Impl {
       if (!same) summary.stalls.push_back(BridgeStall{anchor_time, 0.0, 0.0});
       ahead_index = summary.stalls.size() - 1;
       summary.stalls[ahead_index].ahead_seconds = lead - min_lead;
-      Say("warning: AMASE stalled: its clock ran " + FormatSeconds(lead - min_lead) +
-          " s ahead of the wall clock (x" + FormatSeconds(real_time_multiple) + ") from t = " +
-          FormatSeconds(anchor_time) + " s to t = " + FormatSeconds(t) +
+      Say(std::string(same ? "AMASE is catching up (the same stall)"
+                           : "warning: AMASE stalled") +
+          ": its clock ran " + FormatSeconds(lead - min_lead) + " s ahead of the wall clock (x" +
+          FormatSeconds(real_time_multiple) + ") from t = " + FormatSeconds(anchor_time) +
+          " s to t = " + FormatSeconds(t) +
           " s: its vehicles flew on before this bridge's commands for those instants reached "
           "them");
     }

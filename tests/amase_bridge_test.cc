@@ -1289,6 +1289,9 @@ TEST(AmaseBridgeStall, AFreezeAndItsCatchUpAreOneStall) {
   EXPECT_NE(said.str().find("AMASE resumed at t = 5.00 s after 25.00 s of wall time"),
             std::string::npos)
       << said.str();
+  EXPECT_NE(said.str().find("AMASE is catching up (the same stall): its clock ran"),
+            std::string::npos)
+      << said.str();
   EXPECT_NE(said.str().find("back in step with the wall clock at t = 30.50 s"), std::string::npos)
       << said.str();
   EXPECT_EQ(bridge.summary().ticks, 63);  // AMASE's states did come: every grid point ticked
