@@ -360,7 +360,8 @@ TEST(AmaseBridgeFlight, OrbitMotionSendsTheControllersHeadingsAndSpeeds) {
   std::ifstream in(summary_path);
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_NE(text.str().find("{\"tasks\":[{\"held\":"), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("{\"tasks\":[{"), 0u) << text.str();
+  EXPECT_NE(text.str().find("\"held\":6,"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("\"id\":\"escort\""), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("\"ticks\":6,"), std::string::npos) << text.str();
   std::remove(summary_path.c_str());
