@@ -1130,6 +1130,17 @@ TEST(AmaseBridgeMismatch, MissingAndEarlyVehiclesAreAMismatch) {
               std::string::npos)
         << summary.message;
   }
+  {  // A status without states (a GUI AMASE before Play) is no instant to judge.
+    std::vector<Message> messages = {Decode(SessionFrame(SimulationStatusType::kStopped, 0))};
+    for (int k = 1; k <= 2; ++k) {
+      const std::vector<Message> instant = ConvoyInstant(config, 500 * k, "", {}, false);
+      messages.insert(messages.end(), instant.begin(), instant.end());
+    }
+    std::vector<Message> commands;
+    const BridgeSummary summary = Feed(config, BridgeOptions{}, messages, &commands);
+    EXPECT_TRUE(summary.mismatches.empty()) << summary.message;
+    EXPECT_EQ(summary.ticks, 2);
+  }
   // v5 created at 1.5 s (instead of 40) for a short test.
   config.vehicles[config.FindVehicle("v5")].appear_time = 1.5;
   for (const bool early : {false, true}) {
@@ -1276,6 +1287,9 @@ TEST(AmaseBridgeStall, AFreezeAndItsCatchUpAreOneStall) {
   EXPECT_NEAR(stall.still_seconds, 25.0, 1e-9);
   EXPECT_NEAR(stall.ahead_seconds, 25.0, 1e-9);  // 25 s of AMASE time in no wall time
   EXPECT_NE(said.str().find("AMASE resumed at t = 5.00 s after 25.00 s of wall time"),
+            std::string::npos)
+      << said.str();
+  EXPECT_NE(said.str().find("AMASE is catching up (the same stall): its clock ran"),
             std::string::npos)
       << said.str();
   EXPECT_NE(said.str().find("back in step with the wall clock at t = 30.50 s"), std::string::npos)
