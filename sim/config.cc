@@ -90,7 +90,7 @@ class ConfigParser {
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
                               "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
-                              "prediction_step", "prediction_centre_speed"},
+                              "prediction_step", "prediction_centre_speed", "single_tasking"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -130,6 +130,8 @@ class ConfigParser {
     }
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
+    if (node["single_tasking"].IsDefined())
+      options->single_tasking = reader_.Bool(node["single_tasking"], "single_tasking");
     if (node["prediction_horizon"].IsDefined())
       options->prediction_horizon =
           reader_.NonNegative(node["prediction_horizon"], "prediction_horizon");

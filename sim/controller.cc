@@ -289,7 +289,9 @@ struct Controller::Impl {
     options.preference = CoalitionPreference::kLeastLoaded;
     if (config.controller.numeric_offer_test)
       options.extra_test = [this](const Scenario& setting) { return Realizable(setting); };
-    assigner = std::make_unique<Assigner>(MakeTeam(robots), options);
+    Team team = MakeTeam(robots);
+    if (config.controller.single_tasking) team.max_tasks.assign(robots.size(), 1);
+    assigner = std::make_unique<Assigner>(std::move(team), options);
     base.file = config.file;
     base.domain = BuiltinUavDomain();
     base.obstacles = config.obstacles;

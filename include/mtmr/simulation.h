@@ -249,6 +249,10 @@ struct ControllerOptions {
   // Besides the symbolic test (IncrementalChecker), a candidate coalition
   // must be realizable at the current positions.  Default true.
   bool numeric_offer_test = true;
+  // Single tasking, the baseline of the multitasking benefit
+  // (docs/missions.md): every robot holds at most one task, so no escort
+  // may monitor.  Default false.
+  bool single_tasking = false;
   // Accept only what can be held (docs/simulation.md, "Acceptance"): a
   // candidate coalition that passes the numeric offer test must also be
   // realizable, with the standing tasks of equal or higher priority, at
