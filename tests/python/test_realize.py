@@ -27,7 +27,8 @@ def cli_like(r):
         "symbolic": {"verdict": d["symbolic"], "cross_check": d["cross_check"],
                      "detail": d["cross_check_detail"]},
         "summary": {k: d["summary"][k] for k in
-                    ("starts_tried", "solves", "iterations", "final_cost", "linear_solver")},
+                    ("starts_tried", "solves", "iterations", "final_cost", "linear_solver",
+                     "starts_by_origin", "stopped_by")},
     }
 
 
