@@ -12,11 +12,13 @@
 //   moved:    the cold answer re-solved after target (i mod targets) moved
 //             1 m (direction i * 1.3 rad), warm from that answer;
 //   added:    the cold answer re-solved after a monitor task (range 4, no
-//             sight line) of a new target 3 m from robot (i mod robots)'s
-//             answer (direction i * 2.1 rad) was added, warm from that answer.
+//             sight line) of a new target 4.5 m from robot (i mod robots)'s
+//             answer (direction i * 2.1 rad) was added, warm from that answer
+//             (which it breaks: the robot must move at least 0.5 m).
 // Prints per robot band and case: scenarios, realized cold and warm, the
 // warm starts' outcomes (accepted / repaired / abandoned), the median and
-// 90th-percentile warm/cold time ratio, and the median speed-up.  Exit
+// 90th-percentile warm/cold time ratio, the median speed-up, and the median
+// speed-up of the repaired warm starts alone.  Exit
 // status 1 when a feasible guess is not realized.
 #include <algorithm>
 #include <chrono>
@@ -37,6 +39,7 @@ struct Case {
   int count = 0, cold_realized = 0, warm_realized = 0;
   std::map<std::string, int> outcomes;  // RealizeSummary::warm_start
   std::vector<double> ratio;            // warm / cold seconds
+  std::vector<double> repaired_ratio;   // ... of the repaired warm starts
 };
 
 mtmr::Instance Parse(const std::string& text) { return *mtmr::Instance::Parse(text, nullptr); }
@@ -75,6 +78,7 @@ void Measure(const mtmr::Scenario& scenario, const mtmr::RealizeOptions& options
   c->warm_realized += warm.realized();
   ++c->outcomes[summary.warm_start];
   c->ratio.push_back(warm_s / cold_s);
+  if (summary.warm_start == "repaired") c->repaired_ratio.push_back(warm_s / cold_s);
 }
 
 int Usage(const char* argv0) {
@@ -129,7 +133,7 @@ int main(int argc, char** argv) {
     mtmr::Target target;
     target.id = "t_added";
     target.position = previous.positions.at(robot.id) +
-                      3.0 * mtmr::Vec2{std::cos(2.1 * i), std::sin(2.1 * i)};
+                      4.5 * mtmr::Vec2{std::cos(2.1 * i), std::sin(2.1 * i)};
     added.targets.push_back(target);
     mtmr::Task task;
     task.id = "k_added";
@@ -147,8 +151,9 @@ int main(int argc, char** argv) {
               "obstacles 0..%d\n\n",
               count, seed, min_robots, max_robots, max_obstacles);
   std::printf("| robots | case | scenarios | cold realized | warm realized | accepted / "
-              "repaired / abandoned | warm/cold median | warm/cold p90 | speed-up median |\n");
-  std::printf("|---|---|---:|---:|---:|---|---:|---:|---:|\n");
+              "repaired / abandoned | warm/cold median | warm/cold p90 | speed-up median | "
+              "speed-up median, repaired |\n");
+  std::printf("|---|---|---:|---:|---:|---|---:|---:|---:|---:|\n");
   bool feasible_missed = false;
   for (const auto& [key, c] : cases) {
     const auto [lo, hi] = bands[key.first];
@@ -159,10 +164,14 @@ int main(int argc, char** argv) {
       return it == c.outcomes.end() ? 0 : it->second;
     };
     const double median = Quantile(c.ratio, 0.5);
-    std::printf("| %s | %s | %d | %d | %d | %d / %d / %d | %.3f | %.3f | %.1fx |\n", name.c_str(),
-                kinds[key.second].c_str(), c.count, c.cold_realized, c.warm_realized,
-                outcome("accepted as is"), outcome("repaired"), outcome("abandoned"), median,
-                Quantile(c.ratio, 0.9), median > 0.0 ? 1.0 / median : 0.0);
+    const double repaired = Quantile(c.repaired_ratio, 0.5);
+    const std::string repaired_text =
+        c.repaired_ratio.empty() ? "-" : std::to_string(1.0 / repaired).substr(0, 5) + "x";
+    std::printf("| %s | %s | %d | %d | %d | %d / %d / %d | %.3f | %.3f | %.1fx | %s |\n",
+                name.c_str(), kinds[key.second].c_str(), c.count, c.cold_realized,
+                c.warm_realized, outcome("accepted as is"), outcome("repaired"),
+                outcome("abandoned"), median, Quantile(c.ratio, 0.9),
+                median > 0.0 ? 1.0 / median : 0.0, repaired_text.c_str());
     if (key.second == 0 && c.warm_realized < c.count) feasible_missed = true;
   }
   return feasible_missed ? 1 : 0;
