@@ -8,26 +8,20 @@
 #include <vector>
 
 #include "geometry/geometry.h"
-#include "realize/random.h"
+#include "realize/generator_util.h"
 
 namespace mtmr {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 using realize_internal::Random;
+constexpr double kPi = realize_internal::kGeneratorPi;
 
 // Coordinates are written with 4 decimals; every margin below is >= 0.02 m,
 // so the rounding (<= 7.1e-5 m per point) keeps every constraint holding.
-double Round(double v) { return std::round(v * 1e4) / 1e4; }
-Vec2 Round(Vec2 p) { return {Round(p.x), Round(p.y)}; }
-
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.4f", v);
-  return buffer;
-}
-std::string Pt(Vec2 p) { return "[" + Num(p.x) + ", " + Num(p.y) + "]"; }
+double Round(double v) { return realize_internal::Round4(v); }
+Vec2 Round(Vec2 p) { return realize_internal::Round4(p); }
+std::string Num(double v) { return realize_internal::Num4(v); }
+std::string Pt(Vec2 p) { return realize_internal::Pt4(p); }
 
 double SegmentPointDistance(Vec2 a, Vec2 b, Vec2 p) {
   const Vec2 ab = b - a;

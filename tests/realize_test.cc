@@ -229,9 +229,7 @@ TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
   EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
 }
 
-// The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide:
-// no positions exist and no certificate shows it, so the search never
-// succeeds.
+// The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
 Builder TooWideForTheRoom() {
   Builder b;
   b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
@@ -240,12 +238,35 @@ Builder TooWideForTheRoom() {
   return b;
 }
 
-TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsNotFound) {
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegion) {
+  const Realization r = Realize(TooWideForTheRoom().scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "empty_region");
+  EXPECT_EQ(r.certificate_constraints,
+            (std::vector<std::string>{"m1/range", "m1/sight", "v1/clearance"}));
+  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+}
+
+// v1 and v2 watch targets on either side of a wall across the workspace;
+// v3 must see both: no positions exist, but no certificate of ours shows it
+// (each robot alone has room).
+Builder ThreeRobotsAcrossAWall() {
+  Builder b;
+  b.Workspace({0, 0}, {20, 20});
+  b.Robot("v1", Vec2{2, 10}, 0.3).Robot("v2", Vec2{18, 10}, 0.3).Robot("v3", Vec2{10, 3}, 0.3);
+  b.Target("a", {3, 10}).Target("b", {17, 10});
+  b.Box("wall", {9, -1}, {11, 21});
+  b.Monitor("m1", "v1", "a", 2.0).Monitor("m2", "v2", "b", 2.0);
+  b.Relay("r1", "v3", "v1", "v2", 40.0);
+  return b;
+}
+
+TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
+  // Not found, and the cross-check does not claim that the environment
+  // blocks it.
   RealizeSummary summary;
-  const Realization r = Realize(TooWideForTheRoom().scenario(), RealizeOptions{}, &summary);
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
-  // No positions exist, but none of the certificates shows it: not found,
-  // and the cross-check does not claim that the environment blocks it.
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(r.certificate, "");
   EXPECT_EQ(r.cross_check, CrossCheck::kCompatibleNotRealized);
@@ -561,7 +582,7 @@ TEST(Realize, FailingSearchGoesOnUntilTheTimeLimitAndReportsWhatItTried) {
   options.time_limit = 0.2;
   options.symbolic_cross_check = false;
   RealizeSummary summary;
-  const Realization r = Realize(TooWideForTheRoom().scenario(), options, &summary);
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
   EXPECT_EQ(r.status, RealizeStatus::kNotFound) << r;
   EXPECT_EQ(summary.stopped_by, "time_limit");
   EXPECT_GE(summary.seconds, 0.2);
@@ -582,7 +603,7 @@ TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
   options.time_limit = 1e9;  // Only the count stops it.
   options.symbolic_cross_check = false;
   RealizeSummary summary;
-  const Realization r = Realize(TooWideForTheRoom().scenario(), options, &summary);
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(summary.starts_tried, 7);
   EXPECT_EQ(summary.stopped_by, "max_starts");
@@ -590,7 +611,7 @@ TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
   EXPECT_NE(summary.starts_by_origin.find("random"), std::string::npos)
       << summary.starts_by_origin;
   RealizeSummary again_summary;
-  EXPECT_EQ(Realize(TooWideForTheRoom().scenario(), options, &again_summary), r);
+  EXPECT_EQ(Realize(ThreeRobotsAcrossAWall().scenario(), options, &again_summary), r);
   EXPECT_EQ(again_summary.starts_by_origin, summary.starts_by_origin);
 }
 
