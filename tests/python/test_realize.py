@@ -151,15 +151,21 @@ def test_warm_start_options_and_time_budget_reach_the_cpp_options():
                         hold_warm_start=False)
     assert free.realized and free.summary["warm_start"] == "" and free.summary["iterations"] > 0
     assert np.linalg.norm(free.positions["v1"]) < np.linalg.norm((17, 2)) - 1.0
-    # A robot too wide for the only room that sees its target: the search
-    # goes on until time_limit, or max_starts, and says what it tried.
+    # v1 and v2 watch targets on either side of a wall across the workspace
+    # and v3 must see both: no positions exist and no certificate shows it,
+    # so the search goes on until time_limit, or max_starts, and says what
+    # it tried.
     room = mtmr.Scenario.from_dict({
-        "robots": [{"id": "v1", "start": [-5, 10], "radius": 1.5}],
-        "targets": [{"id": "t1", "position": [10, 10]}],
-        "obstacles": [{"id": "house", "polygon": [[0, 0], [20, 0], [20, 20], [0, 20]],
-                       "holes": [[[9, 9], [11, 9], [11, 11], [9, 11]]]}],
-        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 30}]})
-    timed = mtmr.realize(room, time_limit=0.1, symbolic_cross_check=False)
+        "workspace": {"min": [0, 0], "max": [20, 20]},
+        "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
+                   {"id": "v2", "start": [18, 10], "radius": 0.3},
+                   {"id": "v3", "start": [10, 3], "radius": 0.3}],
+        "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
+        "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
+                  {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
+                  {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]})
+    timed = mtmr.realize(room, time_limit=0.5, symbolic_cross_check=False)
     assert timed.status == "not_found" and timed.summary["stopped_by"] == "time_limit"
     assert timed.summary["starts_tried"] > 4 and "random" in timed.summary["starts_by_origin"]
     counted = mtmr.realize(room, max_starts=5, time_limit=1e9, symbolic_cross_check=False)
