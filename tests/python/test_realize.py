@@ -15,6 +15,21 @@ from mtmr.verify import all_hold, verify
 from conftest import PLAIN_SCENARIOS, SOURCE_DIR, cli_json, run_cli
 
 
+# v1 and v2 watch targets on either side of a wall across the workspace and
+# v3 must see both: no positions exist, but no certificate of ours shows it
+# (each robot alone has room).
+THREE_ACROSS_A_WALL = {
+    "workspace": {"min": [0, 0], "max": [20, 20]},
+    "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
+               {"id": "v2", "start": [18, 10], "radius": 0.3},
+               {"id": "v3", "start": [10, 3], "radius": 0.3}],
+    "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
+    "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
+    "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
+              {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
+              {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]}
+
+
 def cli_like(r):
     """Realization -> the fields of `mtmr realize --json`."""
     d = r.to_dict()
@@ -151,20 +166,9 @@ def test_warm_start_options_and_time_budget_reach_the_cpp_options():
                         hold_warm_start=False)
     assert free.realized and free.summary["warm_start"] == "" and free.summary["iterations"] > 0
     assert np.linalg.norm(free.positions["v1"]) < np.linalg.norm((17, 2)) - 1.0
-    # v1 and v2 watch targets on either side of a wall across the workspace
-    # and v3 must see both: no positions exist and no certificate shows it,
-    # so the search goes on until time_limit, or max_starts, and says what
-    # it tried.
-    room = mtmr.Scenario.from_dict({
-        "workspace": {"min": [0, 0], "max": [20, 20]},
-        "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
-                   {"id": "v2", "start": [18, 10], "radius": 0.3},
-                   {"id": "v3", "start": [10, 3], "radius": 0.3}],
-        "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
-        "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
-        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
-                  {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
-                  {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]})
+    # No positions exist and no certificate shows it: the search goes on
+    # until time_limit, or max_starts, and says what it tried.
+    room = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
     timed = mtmr.realize(room, time_limit=0.5, symbolic_cross_check=False)
     assert timed.status == "not_found" and timed.summary["stopped_by"] == "time_limit"
     assert timed.summary["starts_tried"] > 4 and "random" in timed.summary["starts_by_origin"]
@@ -201,19 +205,7 @@ def test_robot_wider_than_the_only_room_that_sees_its_target_has_an_empty_region
 
 
 def test_failed_search_is_not_found_without_a_certificate():
-    # v1 and v2 watch targets on either side of a wall across the workspace
-    # and v3 must see both: no positions exist, but no certificate of ours
-    # shows it (each robot alone has room): not found.
-    s = mtmr.Scenario.from_dict({
-        "workspace": {"min": [0, 0], "max": [20, 20]},
-        "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
-                   {"id": "v2", "start": [18, 10], "radius": 0.3},
-                   {"id": "v3", "start": [10, 3], "radius": 0.3}],
-        "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
-        "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
-        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
-                  {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
-                  {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]})
+    s = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
     r = mtmr.realize(s)
     assert r.status == "not_found" and r.certificate == "" and not r.realized
     assert r.certificate_constraints == []
