@@ -206,6 +206,8 @@ RealizeOptions ControllerOptions::DefaultRealizeOptions() {
   // iterate (a held answer would sit until a margin breaks, then jump:
   // escort 293/401 ticks on the convoy against 401/401).
   options.hold_warm_start = false;
+  // Stopped by count, never by the clock: same bytes on any machine.
+  options.max_starts = 4;
   return options;
 }
 

@@ -268,8 +268,10 @@ struct ControllerOptions {
   double prediction_centre_speed = 14.0;  // m/s, > 0
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
-  // compatible).  max_seconds stays 10: it only bounds pathological solves
-  // (a cut would make the run depend on the machine's speed).
+  // compatible), hold_warm_start = false (the plan follows the orbit
+  // centres) and max_starts = 4, so that the search stops by count, not by
+  // time_limit, and a run does not depend on the machine's speed
+  // (time_limit stays 1 s: it only bounds pathological solves).
   RealizeOptions realize = DefaultRealizeOptions();
 
   static RealizeOptions DefaultRealizeOptions();
