@@ -1,5 +1,6 @@
 # The numeric stage (issue 3): docs/realize.md, "Performance".
 add_executable(realize_benchmark ${CMAKE_CURRENT_LIST_DIR}/realize_benchmark.cc)
+target_include_directories(realize_benchmark PRIVATE ${PROJECT_SOURCE_DIR})  # realize/planted.h
 target_link_libraries(realize_benchmark PRIVATE mtmr_realize benchmark::benchmark_main)
 
 # The planted-feasible run (docs/realize.md, "Planted-feasible scenarios").
@@ -9,3 +10,8 @@ if(NOT TARGET realize_planted)
   target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(realize_planted PRIVATE mtmr_realize)
 endif()
+
+# Warm starts over planted scenarios (docs/performance.md, "Warm starts").
+add_executable(realize_warm ${CMAKE_CURRENT_LIST_DIR}/realize_warm.cc)
+target_include_directories(realize_warm PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_warm PRIVATE mtmr_realize)

@@ -87,10 +87,10 @@ struct Sight {  // A sight line that must stay clear.
 }  // namespace
 
 PlantedOptions PlantedMix(std::uint64_t seed, int index, int max_robots,
-                          int max_obstacles) {
+                          int max_obstacles, int min_robots) {
   Random rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index) * 7919u + 17u);
   PlantedOptions o;
-  o.robots = rng.Int(4, std::max(4, max_robots));
+  o.robots = rng.Int(min_robots, std::max(min_robots, max_robots));
   o.obstacles = rng.Int(0, std::max(0, max_obstacles));
   o.seed = rng.Next();
   return o;

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -15,6 +16,7 @@ Solver::Solver(const Model& model, const geometry::ObstacleMap& map,
     : model_(model), map_(map), options_(options), problem_(ProblemOptions()) {
   const int n = static_cast<int>(model.ids.size());
   x_.assign(2 * n, 0.0);
+  anchors_ = model.start;  // Never resized: the movement costs point into it.
   for (int i = 0; i < n; ++i) {
     problem_.AddParameterBlock(&x_[2 * i], 2);
     if (model.workspace) {
@@ -27,7 +29,7 @@ Solver::Solver(const Model& model, const geometry::ObstacleMap& map,
         problem_.SetParameterUpperBound(&x_[2 * i], 1, w.max.y - r);
       }
     }
-    Add(std::make_unique<MovementCost>(model.start[i], &sqrt_weight_), {i}, nullptr);
+    Add(std::make_unique<MovementCost>(&anchors_[i], &sqrt_weight_), {i}, nullptr);
   }
   AddConstraints(part);
 }
@@ -89,6 +91,11 @@ void Solver::AddConstraints(Part part) {
       Add(std::move(cost), {i}, s);
     }
   }
+}
+
+void Solver::SetAnchors(const std::vector<Vec2>& anchors) {
+  assert(anchors.size() == anchors_.size());
+  std::copy(anchors.begin(), anchors.end(), anchors_.begin());
 }
 
 void Solver::SetPositions(const std::vector<Vec2>& positions) {
@@ -376,28 +383,48 @@ void MinimizeViolationInBox(const std::vector<ConvexRow>& rows, const Eigen::Vec
   }
 }
 
+// The re-check's workspace box of every coordinate (each robot's radius less
+// `slack` from the sides; unbounded without a workspace or when it does not
+// fit) and `start` projected into it.
+void WorkspaceBox(const Model& model, const std::vector<Vec2>& start, double slack,
+                  Eigen::VectorXd* lo, Eigen::VectorXd* hi, Eigen::VectorXd* x) {
+  const int n = static_cast<int>(model.ids.size());
+  *lo = Eigen::VectorXd::Constant(2 * n, -std::numeric_limits<double>::infinity());
+  *hi = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
+  x->resize(2 * n);
+  for (int i = 0; i < n; ++i) {
+    (*x)[2 * i] = start[i].x;
+    (*x)[2 * i + 1] = start[i].y;
+    if (!model.workspace) continue;
+    const double r = model.radius[i] - slack;
+    const Workspace& w = *model.workspace;
+    if (w.min.x + r <= w.max.x - r && w.min.y + r <= w.max.y - r) {
+      lo->segment<2>(2 * i) << w.min.x + r, w.min.y + r;
+      hi->segment<2>(2 * i) << w.max.x - r, w.max.y - r;
+    }
+  }
+  *x = x->cwiseMax(*lo).cwiseMin(*hi);
+}
+
 }  // namespace
+
+std::vector<Vec2> MinimizeConvexViolation(const Model& model, const std::vector<ConvexRow>& rows,
+                                          double margin, const std::vector<Vec2>& start) {
+  std::vector<ConvexRow> shrunk = rows;
+  for (ConvexRow& row : shrunk) row.radius -= std::min(margin, 0.5 * row.radius);
+  Eigen::VectorXd lo, hi, x;
+  WorkspaceBox(model, start, 0.0, &lo, &hi, &x);
+  MinimizeViolationInBox(shrunk, lo, hi, 200, &x, [](const Eigen::VectorXd&) { return false; });
+  return PositionsOf(std::vector<double>(x.data(), x.data() + x.size()));
+}
 
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,
                                const std::function<bool(const FarkasCertificate&)>& accept) {
   const int n = static_cast<int>(model.ids.size());
   if (n <= kDenseFarkasRobots) {
-    Eigen::VectorXd lo = Eigen::VectorXd::Constant(2 * n, -std::numeric_limits<double>::infinity());
-    Eigen::VectorXd hi = Eigen::VectorXd::Constant(2 * n, std::numeric_limits<double>::infinity());
-    Eigen::VectorXd x(2 * n);
-    for (int i = 0; i < n; ++i) {
-      x[2 * i] = start[i].x;
-      x[2 * i + 1] = start[i].y;
-      if (!model.workspace) continue;
-      const double r = model.radius[i] - model.feasibility_tolerance;
-      const Workspace& w = *model.workspace;
-      if (w.min.x + r <= w.max.x - r && w.min.y + r <= w.max.y - r) {
-        lo.segment<2>(2 * i) << w.min.x + r, w.min.y + r;
-        hi.segment<2>(2 * i) << w.max.x - r, w.max.y - r;
-      }
-    }
-    x = x.cwiseMax(lo).cwiseMin(hi);
+    Eigen::VectorXd lo, hi, x;
+    WorkspaceBox(model, start, model.feasibility_tolerance, &lo, &hi, &x);
     auto positions = [n](const Eigen::VectorXd& v) {
       std::vector<Vec2> out(n);
       for (int i = 0; i < n; ++i) out[i] = {v[2 * i], v[2 * i + 1]};

@@ -33,6 +33,10 @@ class Solver {
          const RealizeOptions& options, Part part);
 
   void SetPositions(const std::vector<Vec2>& positions);
+  // Where the movement term measures from: the robots' starts (the default)
+  // or, while a warm start is repaired, the guess (a proximal term that keeps
+  // the repair near it).  One entry per robot.
+  void SetAnchors(const std::vector<Vec2>& anchors);
   std::vector<Vec2> Positions() const;
 
   // Adds separation residuals for pairs near the current positions (kAll
@@ -75,6 +79,7 @@ class Solver {
   const geometry::ObstacleMap& map_;
   const RealizeOptions& options_;
   std::vector<double> x_;
+  std::vector<Vec2> anchors_;  // Of the movement costs (SetAnchors).
   double sqrt_weight_ = 0.0;
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::vector<Block> blocks_;
@@ -107,6 +112,18 @@ FarkasCertificate CertificateAt(const std::vector<ConvexRow>& rows,
 // Up to this many robots SearchFarkas minimises by dense projected Newton
 // steps (exact Hessian, active bounds held); above, by Ceres.
 constexpr int kDenseFarkasRobots = 64;
+
+// Up to this many robots Search::SolveConvex falls back on
+// MinimizeConvexViolation when Ceres' convex solve leaves rows violated.
+constexpr int kDenseConvexRobots = 128;
+
+// Positions near `start` meeting every row with `margin` to spare where the
+// rows allow it (each row's radius shrunk by min(margin, radius / 2)), inside
+// the workspace by each robot's radius: the dense projected Newton
+// minimiser of SearchFarkas on the shrunk rows.  For small teams (dense
+// matrices, 2 n x 2 n); the caller judges the result (ConvexHolds).
+std::vector<Vec2> MinimizeConvexViolation(const Model& model, const std::vector<ConvexRow>& rows,
+                                          double margin, const std::vector<Vec2>& start);
 
 FarkasCertificate SearchFarkas(const Model& model, const std::vector<ConvexRow>& rows,
                                const std::vector<Vec2>& start,

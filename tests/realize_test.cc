@@ -17,6 +17,7 @@
 #include "apps/realize_command.h"
 #include "mtmr/check.h"
 #include "mtmr/scenario.h"
+#include "realize/planted.h"
 #include "render/svg.h"
 
 namespace mtmr {
@@ -228,13 +229,17 @@ TEST(Realize, OneRobotMonitorsTwoCloseTargetsDespiteSymbolicConflict) {
   EXPECT_NE(r.cross_check_detail.find("slack"), std::string::npos);
 }
 
-TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegion) {
-  // The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
+// The target sits in a 2 m x 2 m room with no door; the robot is 3 m wide.
+Builder TooWideForTheRoom() {
   Builder b;
   b.Robot("v1", Vec2{-5, 10}, 1.5).Target("t1", {10, 10});
   b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
   b.Monitor("m1", "v1", "t1", 30.0);
-  const Realization r = Realize(b.scenario(), RealizeOptions{}, nullptr);
+  return b;
+}
+
+TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegion) {
+  const Realization r = Realize(TooWideForTheRoom().scenario(), RealizeOptions{}, nullptr);
   EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
   EXPECT_EQ(r.certificate, "empty_region");
   EXPECT_EQ(r.certificate_constraints,
@@ -242,11 +247,10 @@ TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegi
   EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
 }
 
-TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
-  // v1 and v2 watch targets on either side of a wall across the workspace;
-  // v3 must see both: no positions exist, but no certificate of ours shows
-  // it (each robot alone has room): not found, and the cross-check does not
-  // claim that the environment blocks it.
+// v1 and v2 watch targets on either side of a wall across the workspace;
+// v3 must see both: no positions exist, but no certificate of ours shows it
+// (each robot alone has room).
+Builder ThreeRobotsAcrossAWall() {
   Builder b;
   b.Workspace({0, 0}, {20, 20});
   b.Robot("v1", Vec2{2, 10}, 0.3).Robot("v2", Vec2{18, 10}, 0.3).Robot("v3", Vec2{10, 3}, 0.3);
@@ -254,8 +258,14 @@ TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
   b.Box("wall", {9, -1}, {11, 21});
   b.Monitor("m1", "v1", "a", 2.0).Monitor("m2", "v2", "b", 2.0);
   b.Relay("r1", "v3", "v1", "v2", 40.0);
+  return b;
+}
+
+TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
+  // Not found, and the cross-check does not claim that the environment
+  // blocks it.
   RealizeSummary summary;
-  const Realization r = Realize(b.scenario(), RealizeOptions{}, &summary);
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(r.certificate, "");
@@ -299,9 +309,14 @@ TEST(Realize, InvalidOptionsAreRejected) {
   RealizeOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error));
-  options.max_starts = 0;
+  options.max_starts = -1;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("max_starts"), std::string::npos);
+  options.max_starts = 0;  // No count: until time_limit.
+  EXPECT_TRUE(options.IsValid(&error));
+  options.time_limit = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("time_limit"), std::string::npos);
   Builder b;
   b.Robot("v1", Vec2{0, 0});
   EXPECT_EQ(Realize(b.scenario(), options, nullptr).status,
@@ -413,6 +428,241 @@ TEST(Realize, WarmStartResolvesAfterTargetsMove) {
   ASSERT_TRUE(second) << second;
   EXPECT_EQ(summary.starts_tried, 1);
   EXPECT_LE(Norm(second.positions.at("v1") - first.positions.at("v1")), 2.0);
+}
+
+// A robot behind a long wall from where it must watch (issue 24): the
+// planner's guess on the far side already watches the target.
+Builder FarSideOfAWall() {
+  Builder b;
+  b.Robot("v1", Vec2{0, 0}).Target("t1", {20, 0});
+  b.Box("wall", {8, -30}, {10, 30});
+  b.Monitor("m1", "v1", "t1", 5.0);
+  return b;
+}
+
+TEST(Realize, WarmStartThatAlreadyHoldsIsReturnedUnchangedWithoutIterations) {
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;  // Strong pull to the start: it must not matter.
+  options.initial_positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{17, 2}));
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.solves, 0);
+  EXPECT_EQ(summary.starts_tried, 0);
+  EXPECT_EQ(summary.warm_start, "accepted as is");
+  EXPECT_NE(summary.BriefReport().find("warm start accepted as is"), std::string::npos);
+  // Without a warm start there is none to report.
+  RealizeSummary cold;
+  Realize(b.scenario(), RealizeOptions{}, &cold);
+  EXPECT_EQ(cold.warm_start, "");
+}
+
+TEST(Realize, FeasiblePlantedGuessFarFromTheStartsIsNotPulledBackToThem) {
+  // The issue's bug: with the movement term the solve from a feasible guess
+  // went back toward the starts (and could end not_found).  Every planted
+  // solution, given as the guess, is the answer as it is.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const PlantedScenario p = GeneratePlanted({/*robots=*/24, /*obstacles=*/6, seed});
+    for (double weight : {1e-3, 1.0}) {
+      RealizeOptions options;
+      options.movement_weight = weight;
+      options.symbolic_cross_check = false;
+      options.initial_positions = p.positions;
+      RealizeSummary summary;
+      const Realization r = Realize(p.scenario, options, &summary);
+      ASSERT_TRUE(r) << "seed " << seed << "\n" << r;
+      EXPECT_EQ(r.positions, p.positions) << "seed " << seed;
+      EXPECT_EQ(summary.iterations, 0) << "seed " << seed;
+      EXPECT_EQ(summary.warm_start, "accepted as is") << "seed " << seed;
+    }
+  }
+}
+
+TEST(Realize, WarmStartFromAPreviousRealizationFollowsTheSameRule) {
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;
+  Realization previous;
+  previous.positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, previous, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(r.positions.at("v1"), (Vec2{17, 2}));
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.warm_start, "accepted as is");
+  // A previous answer that no longer holds (the target moved) is repaired
+  // from where it was, not from the start behind the wall.
+  Builder moved = FarSideOfAWall();
+  moved.mutable_scenario().targets[0].position = Vec2{22, 1};  // 5.10 m away.
+  const Realization again = Realize(moved.scenario(), options, r, &summary);
+  ASSERT_TRUE(again) << again;
+  EXPECT_EQ(summary.warm_start, "repaired");
+  EXPECT_LE(Norm(again.positions.at("v1") - Vec2{17, 2}), 0.3) << again;
+}
+
+TEST(Realize, NearlyFeasibleWarmStartIsRepairedNearTheGuess) {
+  // The guess misses the range by about 6 cm; the repair moves it onto the
+  // range circle next to the guess (about 7 cm), although the start, which
+  // the movement term measures from, is behind the wall 16 m away.
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.initial_positions = {{"v1", Vec2{16, 3.1}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "repaired");
+  EXPECT_EQ(summary.starts_tried, 1);
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_LE(Norm(r.positions.at("v1") - Vec2{16, 3.1}), 0.2) << r;
+  EXPECT_LE(Norm(r.positions.at("v1") - Vec2{20, 0}), 5.0);
+}
+
+TEST(Realize, PlantedAnswerAfterOneTargetMovedIsRepairedOrKept) {
+  int realized = 0, repaired = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PlantedScenario p = GeneratePlanted({/*robots=*/24, /*obstacles=*/6, seed});
+    ASSERT_FALSE(p.scenario.targets.empty());
+    Vec2& target = *p.scenario.targets[0].position;
+    target = target + Vec2{1.0, 0.0};
+    RealizeOptions options;
+    options.symbolic_cross_check = false;
+    options.initial_positions = p.positions;
+    RealizeSummary summary;
+    const Realization r = Realize(p.scenario, options, &summary);
+    if (!r.realized()) continue;  // The move may have made it infeasible.
+    ++realized;
+    EXPECT_NE(summary.warm_start, "abandoned") << "seed " << seed;
+    EXPECT_EQ(summary.starts_tried, summary.warm_start == "repaired" ? 1 : 0);
+    repaired += summary.warm_start == "repaired";
+  }
+  EXPECT_GE(realized, 3);
+  EXPECT_GE(repaired, 1);  // Not only moves that every answer survives.
+}
+
+TEST(Realize, WarmStartThatCannotBeRepairedIsAbandonedForTheColdStarts) {
+  // The guess is in range but shut in a walled room: no local repair sees
+  // out.  The cold start, outside, is realized.
+  Builder b;
+  b.Robot("v1", Vec2{30, 0}).Target("t1", {12, 0});
+  b.Box("ring", {-10, -10}, {10, 10}, {{{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}});
+  b.Monitor("m1", "v1", "t1", 15.0);
+  RealizeOptions options;
+  options.initial_positions = {{"v1", Vec2{0, 0}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "abandoned");
+  EXPECT_GE(summary.starts_tried, 2);
+  EXPECT_GT(r.positions.at("v1").x, 10.0) << r;
+}
+
+TEST(Realize, WarmStartThatDoesNotHoldIsOnlyTheFirstIterate) {
+  // hold_warm_start = false (the simulation's way): the feasible guess is
+  // where the first start begins, and its movement phase pulls it toward the
+  // start behind the wall, as a cold start's would.
+  const Builder b = FarSideOfAWall();
+  RealizeOptions options;
+  options.movement_weight = 1.0;
+  options.hold_warm_start = false;
+  options.initial_positions = {{"v1", Vec2{17, 2}}};
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "");
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_EQ(summary.starts_by_origin, "starts 1");
+  EXPECT_LT(Norm(r.positions.at("v1")), Norm(Vec2{17, 2}) - 1.0) << r;
+}
+
+TEST(Realize, FailingSearchGoesOnUntilTheTimeLimitAndReportsWhatItTried) {
+  RealizeOptions options;
+  options.time_limit = 0.2;
+  options.symbolic_cross_check = false;
+  RealizeSummary summary;
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
+  EXPECT_EQ(r.status, RealizeStatus::kNotFound) << r;
+  EXPECT_EQ(summary.stopped_by, "time_limit");
+  EXPECT_GE(summary.seconds, 0.2);
+  EXPECT_GT(summary.starts_tried, 4);  // More than the old fixed count.
+  EXPECT_NE(summary.starts_by_origin.find("starts 1, "), std::string::npos)
+      << summary.starts_by_origin;
+  EXPECT_NE(summary.starts_by_origin.find("random "), std::string::npos)
+      << summary.starts_by_origin;
+  EXPECT_NE(r.reason.find(summary.starts_by_origin + "; stopped by time_limit"),
+            std::string::npos)
+      << r.reason;
+  EXPECT_NE(summary.BriefReport().find("stopped by time_limit"), std::string::npos);
+}
+
+TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
+  RealizeOptions options;
+  options.max_starts = 7;
+  options.time_limit = 1e9;  // Only the count stops it.
+  options.symbolic_cross_check = false;
+  RealizeSummary summary;
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
+  EXPECT_EQ(r.status, RealizeStatus::kNotFound);
+  EXPECT_EQ(summary.starts_tried, 7);
+  EXPECT_EQ(summary.stopped_by, "max_starts");
+  EXPECT_NE(r.reason.find("after 7 starts"), std::string::npos) << r.reason;
+  EXPECT_NE(summary.starts_by_origin.find("random"), std::string::npos)
+      << summary.starts_by_origin;
+  RealizeSummary again_summary;
+  EXPECT_EQ(Realize(ThreeRobotsAcrossAWall().scenario(), options, &again_summary), r);
+  EXPECT_EQ(again_summary.starts_by_origin, summary.starts_by_origin);
+}
+
+TEST(Realize, RealizedAnswerDoesNotDependOnTheTimeLimit) {
+  // The narrow robot gets in on its second start: any budget that lets the
+  // search reach it gives the same answer.
+  Builder b;
+  b.Robot("v1", Vec2{-5, 10}, 0.5).Target("t1", {10, 10});
+  b.Box("house", {0, 0}, {20, 20}, {{{9, 9}, {11, 9}, {11, 11}, {9, 11}}});
+  b.Monitor("m1", "v1", "t1", 30.0);
+  RealizeOptions options;
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.stopped_by, "realized");
+  EXPECT_EQ(summary.starts_by_origin, "starts 1, seeds 1");
+  options.time_limit = 100.0;
+  EXPECT_EQ(Realize(b.scenario(), options, nullptr), r);
+}
+
+TEST(Realize, RandomStartsRealizeWhatTheFourOldStartsMiss) {
+  // Planted #1449 of the documented run (4 robots, 4 obstacles): the old
+  // fixed count (the starts and three seed starts) ends not_found; the
+  // search that goes on is realized by its second random start.
+  const PlantedScenario p = GeneratePlanted(PlantedMix(1, 1449));
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  options.max_starts = 4;
+  RealizeSummary four;
+  EXPECT_EQ(Realize(p.scenario, options, &four).status, RealizeStatus::kNotFound);
+  EXPECT_EQ(four.starts_by_origin, "starts 1, seeds 3");
+  options.max_starts = 0;
+  RealizeSummary summary;
+  const Realization r = Realize(p.scenario, options, &summary);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_EQ(summary.starts_by_origin, "starts 1, seeds 3, random 2");
+  EXPECT_EQ(summary.stopped_by, "realized");
+}
+
+TEST(Realize, LargePlantedConvexPartIsSolvedWhereTheHingesCrawl) {
+  // 58 robots, one obstacle (the planted run's #84 of 31-100 robots): Gauss-
+  // Newton on the convex part's hinges stalled with 34 rows violated after
+  // 1,766 iterations; the projected Newton fallback solves it, and the
+  // scenario is realized in its first start.
+  const PlantedScenario p = GeneratePlanted(PlantedMix(1, 84, 100, 16, 31));
+  ASSERT_EQ(p.scenario.robots.size(), 58u);
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  options.max_starts = 1;
+  const Realization r = Realize(p.scenario, options, nullptr);
+  EXPECT_TRUE(r) << r.reason;
 }
 
 TEST(Realize, FarkasReasonNamesOnlyTheRowsWithNonZeroMultipliers) {
@@ -602,6 +852,9 @@ TEST(RealizeCommand, PrintsJsonAndWritesTheSvgWhenAsked) {
                 c.contains("satisfied") && c.contains("margin"));
   }
   EXPECT_EQ(doc["symbolic"]["cross_check"], "compatible_realized");
+  EXPECT_EQ(doc["summary"]["stopped_by"], "realized");
+  EXPECT_NE(doc["summary"]["starts_by_origin"].get<std::string>().find("starts 1"),
+            std::string::npos);
   std::ifstream file(svg);
   std::stringstream text;
   text << file.rdbuf();
