@@ -92,7 +92,8 @@ void BM_GenerateMission(benchmark::State& state) {
 BENCHMARK(BM_GenerateMission)->Unit(benchmark::kMillisecond);
 
 // The whole run of the mission of seed state.range(0) (the tuning set's
-// first, its slowest (seed 5) and the evaluation set's first).
+// first, its slowest (seed 5), the evaluation set's first and its slowest
+// at dcdd295 (seed 1087).
 void BM_GeneratedMissionRun(benchmark::State& state) {
   const mtmr::sim::SimulationConfig config = Mission(state.range(0));
   for (auto _ : state) {
@@ -100,7 +101,12 @@ void BM_GeneratedMissionRun(benchmark::State& state) {
     benchmark::DoNotOptimize(result.metrics);
   }
 }
-BENCHMARK(BM_GeneratedMissionRun)->Arg(1)->Arg(5)->Arg(1001)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeneratedMissionRun)
+    ->Arg(1)
+    ->Arg(5)
+    ->Arg(1001)
+    ->Arg(1087)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
