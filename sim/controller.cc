@@ -740,7 +740,12 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     record.realize_solves += summary.solves;
     record.realize_status = RealizeStatusName(r.status);
     if (r) {
-      m.goals = m.Pace(plan, r.positions, !record.events.empty() || m.last_failed);
+      // Pacing restarts when the plan's tasks changed (a decline changes
+      // nothing).
+      bool changed = false;
+      for (const std::string& e : record.events)
+        if (e.rfind("declined ", 0) != 0) changed = true;
+      m.goals = m.Pace(plan, r.positions, changed || m.last_failed);
       m.last_failed = false;
       m.feasible_goals = m.goals;
       m.last = std::move(r);
