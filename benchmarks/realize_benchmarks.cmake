@@ -9,3 +9,9 @@ if(NOT TARGET realize_planted)
   target_include_directories(realize_planted PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(realize_planted PRIVATE mtmr_realize)
 endif()
+
+# The geometric certificates' cost (docs/realize.md, "Geometric certificates").
+add_executable(realize_proofs_benchmark ${CMAKE_CURRENT_LIST_DIR}/realize_proofs_benchmark.cc)
+target_include_directories(realize_proofs_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_proofs_benchmark PRIVATE mtmr_realize mtmr_geometry
+  benchmark::benchmark_main)

@@ -72,6 +72,17 @@ struct Region {
   bool empty() const { return bounded && pieces.empty(); }
 };
 
+// Which parts of a RegionQuery an empty region needs (ObstacleMap::
+// FeasibleRegion, when asked and the region is empty): each part dropped in
+// turn (the box, the disks, the sight points, the clearance) while the
+// region of the parts left stays empty and bounded.
+struct RegionNeeds {
+  bool box = false;
+  std::vector<int> disks;  // Indices into RegionQuery::disks.
+  bool clearance = false;
+  std::vector<int> sees;   // Indices into RegionQuery::sees.
+};
+
 // A fixed set of obstacles, queried many times per solve.  Build once per
 // solve; queries are const and thread-compatible.  Holes are free space.
 class ObstacleMap {
@@ -128,9 +139,12 @@ class ObstacleMap {
   // means no point meets the query (up to the regularisation of the Boolean
   // operations and of the visibility polygon, which drop parts of zero area:
   // a caller that proves with it must re-verify, realize/region_verifier.h).
+  // Each part is computed once; when `needs` is not null and the region is
+  // empty, *needs receives the parts it needs (RegionNeeds), found from those
+  // polygons by Boolean operations alone.
   // Example: FeasibleRegion({true, {0, 0}, {10, 10}, {{{5, 5}, 1}}, 0.5, {}})
   // is the 32-gon around (5, 5) minus the obstacles grown by 0.5.
-  Region FeasibleRegion(const RegionQuery& query) const;
+  Region FeasibleRegion(const RegionQuery& query, RegionNeeds* needs = nullptr) const;
 
   // Convex pieces whose union is obstacle `obstacle` (CGAL's approximate
   // convex partition, Hertel-Mehlhorn), each counter-clockwise; the obstacle

@@ -6,7 +6,9 @@
 // with this file.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <list>
+#include <optional>
 #include <vector>
 
 #include <CGAL/Boolean_set_operations_2.h>
@@ -77,24 +79,21 @@ ExactPolygonWithHoles ObstaclePolygon(const Obstacle& o) {
   return ExactPolygonWithHoles(ring(o.rings_d[0]), holes.begin(), holes.end());
 }
 
-// The bounding box of the set (interval bounds of the exact coordinates).
-bool SetBox(const PolygonSet& set, Vec2* lo, Vec2* hi) {
-  std::list<ExactPolygonWithHoles> pieces;
-  set.polygons_with_holes(std::back_inserter(pieces));
-  bool any = false;
-  for (const ExactPolygonWithHoles& p : pieces) {
-    if (p.is_unbounded()) continue;
-    const CGAL::Bbox_2 b = p.outer_boundary().bbox();
-    if (!any) {
-      *lo = {b.xmin(), b.ymin()};
-      *hi = {b.xmax(), b.ymax()};
-      any = true;
-    } else {
-      *lo = {std::min(lo->x, b.xmin()), std::min(lo->y, b.ymin())};
-      *hi = {std::max(hi->x, b.xmax()), std::max(hi->y, b.ymax())};
+// The polygon with its vertices rounded to the nearest doubles: the exact
+// constructions behind them (visibility rays, Minkowski sums) are dropped,
+// so later operations start from plain numbers and stay fast.  Rounding
+// moves a vertex by about 1e-16 of its coordinates: the finder's answer
+// may change only for regions thinner than that, and the verifier
+// (realize/region_verifier.h) decides every proof.
+ExactPolygon Rounded(const ExactPolygon& p) {
+  ExactPolygon out;
+  for (auto v = p.vertices_begin(); v != p.vertices_end(); ++v) {
+    const ExactPoint q(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
+    if (out.is_empty() || (out.container().back() != q && out.container().front() != q)) {
+      out.push_back(q);
     }
   }
-  return any;
+  return out;
 }
 
 Ring ToRing(const ExactPolygon& p) {
@@ -105,72 +104,131 @@ Ring ToRing(const ExactPolygon& p) {
   return ring;
 }
 
+// The query's parts as exact polygons, and the region of any subset of them.
+struct Parts {
+  std::vector<ExactPolygon> bounds;  // The box (when given), then the disks.
+  bool has_box = false;
+  PolygonSet blocked;                // The obstacles grown by the clearance.
+  bool has_clearance = false;
+  std::vector<ExactPolygon> seen;    // Visibility polygons of the usable sights.
+  std::vector<int> seen_index;       // Their indices into RegionQuery::sees.
+
+  // The region of the parts whose flag is set (bounds, then clearance, then
+  // seen, in one vector); empty optional when no bound is used.
+  std::optional<PolygonSet> Evaluate(const std::vector<bool>& use) const {
+    std::optional<PolygonSet> set;
+    size_t k = 0;
+    for (; k < bounds.size(); ++k) {
+      if (!use[k]) continue;
+      if (!set) {
+        set.emplace(bounds[k]);
+      } else if (!set->is_empty()) {
+        set->intersection(bounds[k]);
+      }
+    }
+    if (!set) return set;
+    if (has_clearance && use[k] && !set->is_empty()) set->difference(blocked);
+    ++k;
+    for (size_t s = 0; s < seen.size(); ++s, ++k) {
+      if (use[k] && !set->is_empty()) set->intersection(seen[s]);
+    }
+    return set;
+  }
+};
+
 }  // namespace
 
-Region ObstacleMap::FeasibleRegion(const RegionQuery& query) const {
+Region ObstacleMap::FeasibleRegion(const RegionQuery& query, RegionNeeds* needs) const {
   Region region;
-  std::vector<ExactPolygon> convex;
+  Parts parts;
   if (query.has_box) {
     if (!(query.box_min.x <= query.box_max.x && query.box_min.y <= query.box_max.y)) {
-      region.bounded = true;
-      return region;  // An empty box.
-    }
-    convex.push_back(BoxPolygon(query.box_min, query.box_max));
-  }
-  for (const Disk& d : query.disks) {
-    if (!(d.radius >= 0.0) || !std::isfinite(d.radius)) {
-      region.bounded = true;
+      region.bounded = true;  // An empty box.
+      if (needs != nullptr) *needs = RegionNeeds{true, {}, false, {}};
       return region;
     }
-    convex.push_back(Circumscribed(d));
+    parts.bounds.push_back(BoxPolygon(query.box_min, query.box_max));
+    parts.has_box = true;
   }
-  if (convex.empty()) return region;
+  // The box around every bound: whatever subset of the parts keeps a bound
+  // has its region inside it, so the clearance and sight parts are computed
+  // once, there.
+  Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vec2 hi = -1.0 * lo;
+  if (query.has_box) {
+    lo = query.box_min;
+    hi = query.box_max;
+  }
+  for (size_t k = 0; k < query.disks.size(); ++k) {
+    const Disk& d = query.disks[k];
+    if (!(d.radius >= 0.0) || !std::isfinite(d.radius)) {
+      region.bounded = true;
+      if (needs != nullptr) *needs = RegionNeeds{false, {static_cast<int>(k)}, false, {}};
+      return region;
+    }
+    parts.bounds.push_back(Circumscribed(d));
+    const CGAL::Bbox_2 b = parts.bounds.back().bbox();
+    lo = {std::min(lo.x, b.xmin()), std::min(lo.y, b.ymin())};
+    hi = {std::max(hi.x, b.xmax()), std::max(hi.y, b.ymax())};
+  }
+  if (parts.bounds.empty()) return region;
   region.bounded = true;
-  PolygonSet set(convex[0]);
-  for (size_t k = 1; k < convex.size() && !set.is_empty(); ++k) set.intersection(convex[k]);
 
-  Vec2 lo, hi;
-  if (query.clearance > 0.0 && !set.is_empty() && SetBox(set, &lo, &hi)) {
+  if (query.clearance > 0.0) {
+    parts.has_clearance = true;
     const ExactPolygon disk = Inscribed(query.clearance);
     const double c = query.clearance;
     for (const Obstacle& o : impl_->obstacles) {
-      if (set.is_empty()) break;
       if (o.max_x + c < lo.x || o.min_x - c > hi.x || o.max_y + c < lo.y || o.min_y - c > hi.y) {
         continue;
       }
-      const ExactPolygonWithHoles grown =
+      const ExactPolygonWithHoles sum =
           CGAL::minkowski_sum_2(ObstaclePolygon(o), ExactPolygonWithHoles(disk));
-      set.difference(grown);
+      auto valid = [](const ExactPolygon& p) { return p.size() >= 3 && p.is_simple(); };
+      const ExactPolygon outer = Rounded(sum.outer_boundary());
+      std::vector<ExactPolygon> holes;
+      bool ok = valid(outer);
+      for (auto h = sum.holes_begin(); ok && h != sum.holes_end(); ++h) {
+        holes.push_back(Rounded(*h));
+        ok = valid(holes.back());
+      }
+      if (ok) {
+        parts.blocked.join(ExactPolygonWithHoles(outer, holes.begin(), holes.end()));
+      } else {
+        parts.blocked.join(sum);  // Rounding spoilt it: the exact one.
+      }
     }
   }
   for (size_t k = 0; k < query.sees.size(); ++k) {
-    if (set.is_empty() || !SetBox(set, &lo, &hi)) break;
     const Vec2 q = query.sees[k];
-    lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
-    hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-    const double pad = 0.01 * std::max({1.0, hi.x - lo.x, hi.y - lo.y});
-    lo = lo - Vec2{pad, pad};
-    hi = hi + Vec2{pad, pad};
+    Vec2 vlo{std::min(lo.x, q.x), std::min(lo.y, q.y)};
+    Vec2 vhi{std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    const double pad = 0.01 * std::max({1.0, vhi.x - vlo.x, vhi.y - vlo.y});
+    vlo = vlo - Vec2{pad, pad};
+    vhi = vhi + Vec2{pad, pad};
     const std::vector<ExactPoint> seen = ExactVisibilityPolygon(
         impl_->obstacles,
         [&](Vec2 p) {
-          if (p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y) return false;
+          if (p.x < vlo.x || p.x > vhi.x || p.y < vlo.y || p.y > vhi.y) return false;
           const Point_2 pp(p.x, p.y);
           for (int i = 0; i < size(); ++i) {
             if (impl_->StrictlyInside(i, pp)) return false;
           }
           return true;
         },
-        q, lo, hi);
-    ExactPolygon polygon(seen.begin(), seen.end());
+        q, vlo, vhi);
+    ExactPolygon polygon = Rounded(ExactPolygon(seen.begin(), seen.end()));
     if (polygon.size() < 3 || !polygon.is_simple()) {
       region.unused_sees.push_back(static_cast<int>(k));
       continue;
     }
     if (polygon.is_clockwise_oriented()) polygon.reverse_orientation();
-    set.intersection(polygon);
+    parts.seen.push_back(std::move(polygon));
+    parts.seen_index.push_back(static_cast<int>(k));
   }
 
+  std::vector<bool> use(parts.bounds.size() + 1 + parts.seen.size(), true);
+  const PolygonSet set = *parts.Evaluate(use);
   std::list<ExactPolygonWithHoles> pieces;
   set.polygons_with_holes(std::back_inserter(pieces));
   for (const ExactPolygonWithHoles& p : pieces) {
@@ -179,6 +237,29 @@ Region ObstacleMap::FeasibleRegion(const RegionQuery& query) const {
     out.outer = ToRing(p.outer_boundary());
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.holes.push_back(ToRing(*h));
     region.pieces.push_back(std::move(out));
+  }
+  if (needs == nullptr || !region.pieces.empty()) return region;
+
+  // The deletion filter: bounds (box, disks), sights, then the clearance.
+  const size_t clearance = parts.bounds.size();
+  std::vector<size_t> order;
+  for (size_t k = 0; k < parts.bounds.size(); ++k) order.push_back(k);
+  for (size_t s = 0; s < parts.seen.size(); ++s) order.push_back(clearance + 1 + s);
+  if (parts.has_clearance) order.push_back(clearance);
+  for (size_t k : order) {
+    use[k] = false;
+    const std::optional<PolygonSet> fewer = parts.Evaluate(use);
+    if (!fewer || !fewer->is_empty()) use[k] = true;
+  }
+  *needs = RegionNeeds();
+  const size_t first_disk = parts.has_box ? 1 : 0;
+  needs->box = parts.has_box && use[0];
+  for (size_t k = first_disk; k < parts.bounds.size(); ++k) {
+    if (use[k]) needs->disks.push_back(static_cast<int>(k - first_disk));
+  }
+  needs->clearance = parts.has_clearance && use[clearance];
+  for (size_t s = 0; s < parts.seen.size(); ++s) {
+    if (use[clearance + 1 + s]) needs->sees.push_back(parts.seen_index[s]);
   }
   return region;
 }

@@ -91,6 +91,11 @@ Vec2 Project(const Model& model, int robot, const Items& items, Vec2 p) {
   return p;
 }
 
+// A point that meets every item proves the region is not empty, at the cost
+// of a few distance and sight queries, far less than the region: tried
+// first are the robot's initial guess and start, the fixed points of its
+// constraints, each of these projected into its range disks, and a polar
+// grid in each range disk (4 rings of 16 directions), projected too.
 bool HasWitness(const Model& model, const geometry::ObstacleMap& map, int robot,
                 const Items& items) {
   std::vector<Vec2> starts = {model.initial[robot], model.start[robot]};
@@ -101,12 +106,28 @@ bool HasWitness(const Model& model, const geometry::ObstacleMap& map, int robot,
   for (const Vec2& s : starts) {
     if (Meets(model, map, robot, items, Project(model, robot, items, s))) return true;
   }
+  int disks = 0;
+  for (int k : items.constraints) disks += IsRange(model.constraints[k]);
+  constexpr int kDirections = 16;
+  for (int k : items.constraints) {
+    const TaskConstraint& c = model.constraints[k];
+    if (!IsRange(c)) continue;
+    for (double f : {0.3, 0.6, 0.85, 0.97}) {
+      for (int j = 0; j < kDirections; ++j) {
+        const double a = 2.0 * 3.14159265358979323846 * (j + 0.5 * (f > 0.5)) / kDirections;
+        Vec2 p = c.other.point + (f * c.range) * Vec2{std::cos(a), std::sin(a)};
+        if (disks > 1 || items.workspace) p = Project(model, robot, items, p);
+        if (Meets(model, map, robot, items, p)) return true;
+      }
+    }
+  }
   return false;
 }
 
 // The region of the items (over-approximated, geometry/regions.cc).
 geometry::Region RegionOf(const Model& model, const geometry::ObstacleMap& map, int robot,
-                          const Items& items, std::vector<int>* sight_of = nullptr) {
+                          const Items& items, std::vector<int>* disk_of,
+                          std::vector<int>* sight_of, geometry::RegionNeeds* needs) {
   const double tol = model.feasibility_tolerance, r = model.radius[robot];
   geometry::RegionQuery query;
   if (items.workspace) {
@@ -120,12 +141,13 @@ geometry::Region RegionOf(const Model& model, const geometry::ObstacleMap& map, 
     const TaskConstraint& c = model.constraints[k];
     if (IsRange(c)) {
       query.disks.push_back({c.other.point, c.range + tol});
+      disk_of->push_back(k);
     } else {
       query.sees.push_back(c.other.point);
-      if (sight_of != nullptr) sight_of->push_back(k);
+      sight_of->push_back(k);
     }
   }
-  return map.FeasibleRegion(query);
+  return map.FeasibleRegion(query, needs);
 }
 
 RegionCertificate ToCertificate(int robot, const Items& items) {
@@ -145,35 +167,19 @@ std::optional<RegionCertificate> FindEmptyRegion(const Model& model,
   Items items = RobotItems(model, map, robot);
   if (items.constraints.empty()) return std::nullopt;
   if (witnesses && HasWitness(model, map, robot, items)) return std::nullopt;
-  std::vector<int> sight_of;
-  const geometry::Region region = RegionOf(model, map, robot, items, &sight_of);
+  std::vector<int> disk_of, sight_of;
+  geometry::RegionNeeds needs;
+  const geometry::Region region =
+      RegionOf(model, map, robot, items, &disk_of, &sight_of, &needs);
   if (!region.empty()) return std::nullopt;
-  // Sight points the finder could not use play no part.
-  for (int s : region.unused_sees) {
-    items.constraints.erase(
-        std::find(items.constraints.begin(), items.constraints.end(), sight_of[s]));
-  }
-  // The fewest items: each dropped in turn while the region stays empty.
-  auto empty_without = [&](Items fewer) { return RegionOf(model, map, robot, fewer).empty(); };
-  if (items.workspace) {
-    Items fewer = items;
-    fewer.workspace = false;
-    if (empty_without(fewer)) items = fewer;
-  }
-  for (size_t k = 0; k < items.constraints.size();) {
-    Items fewer = items;
-    fewer.constraints.erase(fewer.constraints.begin() + k);
-    if (!fewer.constraints.empty() && empty_without(fewer)) {
-      items = fewer;
-    } else {
-      ++k;
-    }
-  }
-  if (items.clearance) {
-    Items fewer = items;
-    fewer.clearance = false;
-    if (empty_without(fewer)) items = fewer;
-  }
+  // The fewest items: those the region needs (sight points the finder could
+  // not use play no part).
+  items.workspace = needs.box;
+  items.clearance = needs.clearance;
+  items.constraints.clear();
+  for (int d : needs.disks) items.constraints.push_back(disk_of[d]);
+  for (int s : needs.sees) items.constraints.push_back(sight_of[s]);
+  std::sort(items.constraints.begin(), items.constraints.end());
   return ToCertificate(robot, items);
 }
 
