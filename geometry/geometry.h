@@ -144,6 +144,7 @@ class ObstacleMap {
   // polygons by Boolean operations alone.
   // Example: FeasibleRegion({true, {0, 0}, {10, 10}, {{{5, 5}, 1}}, 0.5, {}})
   // is the 32-gon around (5, 5) minus the obstacles grown by 0.5.
+  // A degenerate input CGAL refuses gives Region() (not bounded: no claim).
   Region FeasibleRegion(const RegionQuery& query, RegionNeeds* needs = nullptr) const;
 
   // Convex pieces whose union is obstacle `obstacle` (CGAL's approximate
@@ -155,6 +156,8 @@ class ObstacleMap {
   const std::vector<Ring>& ConvexPieces(int obstacle) const;
 
  private:
+  Region ComputeRegion(const RegionQuery& query, RegionNeeds* needs) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

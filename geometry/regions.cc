@@ -45,9 +45,13 @@ ExactPolygon BoxPolygon(Vec2 lo, Vec2 hi) {
 // radius' cos(pi / n) >= radius from the centre, with radius' enlarged by
 // 1e-9 relative (and 1e-12 of the coordinates) so that the vertices, rounded
 // to doubles, still leave the disk inside.
+// (A disk of radius 0 becomes one of 1e-9 of its coordinates: its vertices
+// must stay distinct doubles.)
 ExactPolygon Circumscribed(const Disk& disk) {
-  const double slack = 1e-12 * (std::abs(disk.centre.x) + std::abs(disk.centre.y) + disk.radius);
-  const double r = disk.radius / std::cos(kPi / kDiskSides) * (1.0 + 1e-9) + slack;
+  const double size = 1.0 + std::abs(disk.centre.x) + std::abs(disk.centre.y);
+  const double slack = 1e-12 * (size + disk.radius);
+  const double r = std::max(disk.radius / std::cos(kPi / kDiskSides) * (1.0 + 1e-9) + slack,
+                            1e-9 * size);
   ExactPolygon p;
   for (int k = 0; k < kDiskSides; ++k) {
     const double a = 2.0 * kPi * k / kDiskSides;
@@ -139,6 +143,16 @@ struct Parts {
 }  // namespace
 
 Region ObstacleMap::FeasibleRegion(const RegionQuery& query, RegionNeeds* needs) const {
+  // A CGAL precondition that fails on a degenerate input (it throws) leaves
+  // the region not computed: no claim either way.
+  try {
+    return ComputeRegion(query, needs);
+  } catch (...) {
+    return Region();
+  }
+}
+
+Region ObstacleMap::ComputeRegion(const RegionQuery& query, RegionNeeds* needs) const {
   Region region;
   Parts parts;
   if (query.has_box) {
@@ -147,7 +161,14 @@ Region ObstacleMap::FeasibleRegion(const RegionQuery& query, RegionNeeds* needs)
       if (needs != nullptr) *needs = RegionNeeds{true, {}, false, {}};
       return region;
     }
-    parts.bounds.push_back(BoxPolygon(query.box_min, query.box_max));
+    // A box of zero width (the robot just fits) is widened a little: still
+    // around every allowed point, and a valid polygon.
+    Vec2 box_lo = query.box_min, box_hi = query.box_max;
+    const double pad = 1e-9 * (1.0 + std::abs(box_lo.x) + std::abs(box_lo.y) +
+                               std::abs(box_hi.x) + std::abs(box_hi.y));
+    if (box_hi.x - box_lo.x < pad) box_lo.x -= pad, box_hi.x += pad;
+    if (box_hi.y - box_lo.y < pad) box_lo.y -= pad, box_hi.y += pad;
+    parts.bounds.push_back(BoxPolygon(box_lo, box_hi));
     parts.has_box = true;
   }
   // The box around every bound: whatever subset of the parts keeps a bound
@@ -174,7 +195,10 @@ Region ObstacleMap::FeasibleRegion(const RegionQuery& query, RegionNeeds* needs)
   if (parts.bounds.empty()) return region;
   region.bounded = true;
 
-  if (query.clearance > 0.0) {
+  // A clearance too small for a polygon of distinct vertices is left out
+  // (fewer points removed: still around every allowed point).
+  if (query.clearance > 1e-9 * (1.0 + std::max({std::abs(lo.x), std::abs(lo.y), std::abs(hi.x),
+                                                 std::abs(hi.y)}))) {
     parts.has_clearance = true;
     const ExactPolygon disk = Inscribed(query.clearance);
     const double c = query.clearance;

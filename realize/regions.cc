@@ -240,7 +240,7 @@ std::optional<PackingCertificate> FindPacking(const Model& model) {
       // How many points pairwise d apart fit in a disk of radius big_r.
       const double half = 0.5 * d;
       double fit = std::floor((big_r + half) * (big_r + half) / (half * half));
-      const double spread[] = {2.0, std::sqrt(3.0), std::sqrt(2.0), 2.0 * std::sin(M_PI / 5.0),
+      const double spread[] = {2.0, std::sqrt(3.0), std::sqrt(2.0), 2.0 * std::sin(3.14159265358979323846 / 5.0),
                                1.0, 1.0};
       for (int m = 2; m <= 7; ++m) {
         if (d > spread[m - 2] * big_r * (1.0 + 1e-6)) {

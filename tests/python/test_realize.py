@@ -20,7 +20,8 @@ def cli_like(r):
     d = r.to_dict()
     return {
         "status": d["status"], "realized": d["realized"], "reason": d["reason"],
-        "certificate": d["certificate"], "positions": d["positions"],
+        "certificate": d["certificate"],
+        "certificate_constraints": d["certificate_constraints"], "positions": d["positions"],
         "constraints": [{"task": c["task"], "kind": c["kind"], "satisfied": c["satisfied"],
                          "margin": c["margin"], "detail": c["detail"]} for c in d["constraints"]],
         "violated": d["violated"],
