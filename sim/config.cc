@@ -89,7 +89,8 @@ class ConfigParser {
     reader_.ExpectKeys(node, {"range_plan_fraction", "tolerance_plan_fraction",
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
-                              "orbit_speed", "orbit_gain"},
+                              "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
+                              "prediction_step", "prediction_centre_speed", "single_tasking"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -129,6 +130,18 @@ class ConfigParser {
     }
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
+    if (node["single_tasking"].IsDefined())
+      options->single_tasking = reader_.Bool(node["single_tasking"], "single_tasking");
+    if (node["prediction_horizon"].IsDefined())
+      options->prediction_horizon =
+          reader_.NonNegative(node["prediction_horizon"], "prediction_horizon");
+    if (node["prediction_step"].IsDefined())
+      options->prediction_step = reader_.Positive(node["prediction_step"], "prediction_step");
+    if (node["prediction_centre_speed"].IsDefined())
+      options->prediction_centre_speed =
+          reader_.Positive(node["prediction_centre_speed"], "prediction_centre_speed");
+    if (node["adaptive_circling"].IsDefined())
+      options->adaptive_circling = reader_.Bool(node["adaptive_circling"], "adaptive_circling");
   }
 
   VehicleModel ReadModel(const YAML::Node& node, VehicleModel model) {
@@ -183,7 +196,7 @@ class ConfigParser {
     if (!node.IsSequence()) reader_.Fail(node, "vehicles must be a list");
     for (const YAML::Node& v : node) {
       reader_.ExpectKeys(v, {"id", "controlled", "radius", "colour", "start", "heading", "speed",
-                             "model", "route", "appear", "vanish"},
+                             "model", "route", "appear", "vanish", "ground"},
                          "vehicle");
       VehicleSpec spec;
       spec.location = reader_.At(v);
@@ -195,10 +208,11 @@ class ConfigParser {
       if (v["radius"].IsDefined()) spec.radius = reader_.NonNegative(v["radius"], "radius of " + what);
       if (v["colour"].IsDefined()) spec.colour = reader_.String(v["colour"], "colour of " + what);
       if (v["heading"].IsDefined()) spec.heading = reader_.Number(v["heading"], "heading of " + what);
+      if (v["ground"].IsDefined()) spec.ground = reader_.Bool(v["ground"], "ground of " + what);
       spec.model = model;
       if (spec.controlled) {
         spec.start = reader_.Point(reader_.Require(v, "start", what), "start of " + what);
-        for (const char* key : {"route", "appear", "vanish"})
+        for (const char* key : {"route", "appear", "vanish", "ground"})
           if (v[key].IsDefined())
             reader_.Fail(v[key], what + ": '" + key + "' is for uncontrolled vehicles only");
         if (v["model"].IsDefined()) spec.model = ReadModel(v["model"], model);

@@ -15,6 +15,21 @@ from mtmr.verify import all_hold, verify
 from conftest import PLAIN_SCENARIOS, SOURCE_DIR, cli_json, run_cli
 
 
+# v1 and v2 watch targets on either side of a wall across the workspace and
+# v3 must see both: no positions exist, but no certificate of ours shows it
+# (each robot alone has room).
+THREE_ACROSS_A_WALL = {
+    "workspace": {"min": [0, 0], "max": [20, 20]},
+    "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
+               {"id": "v2", "start": [18, 10], "radius": 0.3},
+               {"id": "v3", "start": [10, 3], "radius": 0.3}],
+    "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
+    "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
+    "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
+              {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
+              {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]}
+
+
 def cli_like(r):
     """Realization -> the fields of `mtmr realize --json`."""
     d = r.to_dict()
@@ -28,7 +43,8 @@ def cli_like(r):
         "symbolic": {"verdict": d["symbolic"], "cross_check": d["cross_check"],
                      "detail": d["cross_check_detail"]},
         "summary": {k: d["summary"][k] for k in
-                    ("starts_tried", "solves", "iterations", "final_cost", "linear_solver")},
+                    ("starts_tried", "solves", "iterations", "final_cost", "linear_solver",
+                     "starts_by_origin", "stopped_by")},
     }
 
 
@@ -83,7 +99,9 @@ def test_realize_defaults_are_the_cpp_defaults_in_code_and_stubs():
 def test_realize_rejects_out_of_range_options():
     s = mtmr.load_scenario(SOURCE_DIR / "data" / "scenarios" / "fig1.yaml")
     with pytest.raises(ValueError, match="max_starts"):
-        mtmr.realize(s, max_starts=0)
+        mtmr.realize(s, max_starts=-1)
+    with pytest.raises(ValueError, match="time_limit"):
+        mtmr.realize(s, time_limit=-1.0)
     with pytest.raises(ValueError):
         mtmr.realize(s, movement_weight=-1.0)
     with pytest.raises(TypeError):
@@ -132,6 +150,34 @@ def test_warm_start_from_the_last_positions_stays_realized_and_close():
     assert mtmr.realize(moved, initial_positions=first.positions).to_dict() == second.to_dict()
 
 
+def test_warm_start_options_and_time_budget_reach_the_cpp_options():
+    # A robot behind a wall whose guess on the far side already watches its
+    # target: held, it is returned as it is (no iteration); not held, the
+    # movement phase pulls it toward the start behind the wall.
+    s = mtmr.Scenario.from_dict({
+        "robots": [{"id": "v1", "start": [0, 0]}],
+        "targets": [{"id": "t1", "position": [20, 0]}],
+        "obstacles": [{"id": "wall", "polygon": [[8, -30], [10, -30], [10, 30], [8, 30]]}],
+        "tasks": [{"type": "monitor", "robot": "v1", "target": "t1", "range": 5}]})
+    held = mtmr.realize(s, initial_positions={"v1": (17, 2)}, movement_weight=1.0)
+    assert held.realized and tuple(held.positions["v1"]) == (17.0, 2.0)
+    assert held.summary["warm_start"] == "accepted as is" and held.summary["iterations"] == 0
+    free = mtmr.realize(s, initial_positions={"v1": (17, 2)}, movement_weight=1.0,
+                        hold_warm_start=False)
+    assert free.realized and free.summary["warm_start"] == "" and free.summary["iterations"] > 0
+    assert np.linalg.norm(free.positions["v1"]) < np.linalg.norm((17, 2)) - 1.0
+    # No positions exist and no certificate shows it: the search goes on
+    # until time_limit, or max_starts, and says what it tried.
+    room = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
+    timed = mtmr.realize(room, time_limit=0.5, symbolic_cross_check=False)
+    assert timed.status == "not_found" and timed.summary["stopped_by"] == "time_limit"
+    assert timed.summary["starts_tried"] > 4 and "random" in timed.summary["starts_by_origin"]
+    counted = mtmr.realize(room, max_starts=5, time_limit=1e9, symbolic_cross_check=False)
+    assert counted.summary["starts_tried"] == 5 and counted.summary["stopped_by"] == "max_starts"
+    assert "after 5 starts" in counted.reason
+    assert mtmr.realize(room, max_starts=5, time_limit=1e9, symbolic_cross_check=False) == counted
+
+
 def test_infeasible_setting_is_reported_not_raised():
     s = mtmr.Scenario.from_dict({
         "robots": [{"id": "v1", "start": [0, 0]}],
@@ -159,19 +205,7 @@ def test_robot_wider_than_the_only_room_that_sees_its_target_has_an_empty_region
 
 
 def test_failed_search_is_not_found_without_a_certificate():
-    # v1 and v2 watch targets on either side of a wall across the workspace
-    # and v3 must see both: no positions exist, but no certificate of ours
-    # shows it (each robot alone has room): not found.
-    s = mtmr.Scenario.from_dict({
-        "workspace": {"min": [0, 0], "max": [20, 20]},
-        "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
-                   {"id": "v2", "start": [18, 10], "radius": 0.3},
-                   {"id": "v3", "start": [10, 3], "radius": 0.3}],
-        "targets": [{"id": "a", "position": [3, 10]}, {"id": "b", "position": [17, 10]}],
-        "obstacles": [{"id": "wall", "polygon": [[9, -1], [11, -1], [11, 21], [9, 21]]}],
-        "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
-                  {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
-                  {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]})
+    s = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
     r = mtmr.realize(s)
     assert r.status == "not_found" and r.certificate == "" and not r.realized
     assert r.certificate_constraints == []
