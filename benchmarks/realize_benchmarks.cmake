@@ -11,6 +11,12 @@ if(NOT TARGET realize_planted)
   target_link_libraries(realize_planted PRIVATE mtmr_realize)
 endif()
 
+# The geometric certificates' cost (docs/realize.md, "Geometric certificates").
+add_executable(realize_proofs_benchmark ${CMAKE_CURRENT_LIST_DIR}/realize_proofs_benchmark.cc)
+target_include_directories(realize_proofs_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(realize_proofs_benchmark PRIVATE mtmr_realize mtmr_geometry
+  benchmark::benchmark_main)
+
 # Warm starts over planted scenarios (docs/performance.md, "Warm starts").
 add_executable(realize_warm ${CMAKE_CURRENT_LIST_DIR}/realize_warm.cc)
 target_include_directories(realize_warm PRIVATE ${PROJECT_SOURCE_DIR})
