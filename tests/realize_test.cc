@@ -586,11 +586,10 @@ TEST(Realize, FailingSearchGoesOnUntilTheTimeLimitAndReportsWhatItTried) {
   EXPECT_EQ(r.status, RealizeStatus::kNotFound) << r;
   EXPECT_EQ(summary.stopped_by, "time_limit");
   EXPECT_GE(summary.seconds, 0.2);
-  EXPECT_GT(summary.starts_tried, 4);  // More than the old fixed count.
-  EXPECT_NE(summary.starts_by_origin.find("starts 1, "), std::string::npos)
-      << summary.starts_by_origin;
-  EXPECT_NE(summary.starts_by_origin.find("random "), std::string::npos)
-      << summary.starts_by_origin;
+  // How many starts fit in 0.2 s depends on the build (the sanitizer build
+  // at -O0 tries two): only the count-bounded test below asserts counts.
+  EXPECT_GE(summary.starts_tried, 1);
+  EXPECT_EQ(summary.starts_by_origin.rfind("starts 1", 0), 0u) << summary.starts_by_origin;
   EXPECT_NE(r.reason.find(summary.starts_by_origin + "; stopped by time_limit"),
             std::string::npos)
       << r.reason;
@@ -635,7 +634,10 @@ TEST(Realize, RealizedAnswerDoesNotDependOnTheTimeLimit) {
 TEST(Realize, RandomStartsRealizeWhatTheFourOldStartsMiss) {
   // Planted #1449 of the documented run (4 robots, 4 obstacles): the old
   // fixed count (the starts and three seed starts) ends not_found; the
-  // search that goes on is realized by its second random start.
+  // search that goes on is realized by its second random start.  A fact of
+  // the release build (gcc -O2): clang's unoptimised sanitizer build
+  // realizes it at its first start, so this test is labelled big (not in
+  // the sanitizer share; tests/realize_tests.cmake).
   const PlantedScenario p = GeneratePlanted(PlantedMix(1, 1449));
   RealizeOptions options;
   options.symbolic_cross_check = false;

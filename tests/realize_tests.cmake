@@ -5,7 +5,7 @@ target_include_directories(realize_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(realize_test PRIVATE mtmr_cli_realize mtmr_cli_commands
   mtmr_realize mtmr_render CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(realize_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-mtmr_gtest(realize_test)
+mtmr_gtest(realize_test BIG "Realize.RandomStartsRealizeWhatTheFourOldStartsMiss")
 
 # Planted-feasible scenarios and the infeasibility certificates (issue 12).
 add_executable(realize_planted_test ${CMAKE_CURRENT_LIST_DIR}/realize_planted_test.cc)

@@ -389,7 +389,7 @@ def solve_slsqp_planted(d, rng, max_starts=3, max_seconds=math.inf):
 def run_planted(directory, limit):
     import glob
     files = sorted(glob.glob(f"{directory}/planted_*.yaml"))[:limit or None]
-    bands = [(4, 10), (11, 20), (21, 30)]
+    bands = [(4, 10), (11, 20), (21, 30), (31, 45), (46, 60), (61, 100)]
     rows = {b: {"n": 0, "mtmr_ok": 0, "scipy_ok": 0, "mtmr_s": [], "scipy_s": []} for b in bands}
     rng = np.random.default_rng(1)
     for path in files:
