@@ -5,7 +5,10 @@
 // yes/no answer (orientation, bounded_side, do_intersect).  ExactKernel is used
 // only where CGAL must *construct* new points exactly: building the 2-D
 // arrangement for visibility queries, whose input segments (obstacle edges and
-// the bounding box) may cross each other.
+// the bounding box) may cross each other.  ExactKernel is typedef'd in
+// geometry/exact_visibility.h, the one header of the exact arrangement code
+// (visibility.cc and regions.cc), so that the other CGAL units do not compile
+// the exact kernel.
 #ifndef MTMR_GEOMETRY_KERNEL_H_
 #define MTMR_GEOMETRY_KERNEL_H_
 

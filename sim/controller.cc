@@ -429,7 +429,7 @@ struct Controller::Impl {
     std::map<std::string, Vec2> origin;
     for (const Target& t : s.targets)
       if (t.position) origin[t.id] = *t.position;
-    std::optional<Realization> last = plan;
+    Realization last = plan;
     for (double d = o.prediction_step; d <= o.prediction_horizon + 1e-9; d += o.prediction_step) {
       bool left = false;
       for (Target& t : s.targets) {
@@ -440,7 +440,7 @@ struct Controller::Impl {
       for (Robot& r : s.robots)
         if (previous.count(r.id)) r.start = previous.at(r.id);
       RealizeSummary summary;
-      Realization next = Realize(s, o.realize, *last, &summary);
+      Realization next = Realize(s, o.realize, last, &summary);
       offering.record->realize_solves += summary.solves;
       char text[160];
       if (!next) {
@@ -740,11 +740,9 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     record.realize_solves += summary.solves;
     record.realize_status = RealizeStatusName(r.status);
     if (r) {
-      // Pacing restarts when the plan's tasks changed (a decline changes
-      // nothing).
-      bool changed = false;
-      for (const std::string& e : record.events)
-        if (e.rfind("declined ", 0) != 0) changed = true;
+      // Pacing restarts when the plan's tasks changed; a decline (one event
+      // and one entry in `declined`, Offer) changes nothing.
+      const bool changed = record.events.size() > record.declined.size();
       m.goals = m.Pace(plan, r.positions, changed || m.last_failed);
       m.last_failed = false;
       m.feasible_goals = m.goals;
