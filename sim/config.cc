@@ -90,7 +90,9 @@ class ConfigParser {
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
                               "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
-                              "prediction_step", "prediction_centre_speed", "single_tasking"},
+                              "prediction_step", "prediction_centre_speed", "single_tasking",
+                              "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
+                              "plan_centre_speed", "offer_max_starts"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -132,6 +134,29 @@ class ConfigParser {
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
     if (node["single_tasking"].IsDefined())
       options->single_tasking = reader_.Bool(node["single_tasking"], "single_tasking");
+    if (node["offer_max_starts"].IsDefined()) {
+      options->offer_max_starts = reader_.Integer(node["offer_max_starts"], "offer_max_starts");
+      if (options->offer_max_starts < 0)
+        reader_.Fail(node["offer_max_starts"], "offer_max_starts must not be negative");
+    }
+    if (node["plan_centre_speed"].IsDefined())
+      options->plan_centre_speed =
+          reader_.NonNegative(node["plan_centre_speed"], "plan_centre_speed");
+    if (node["goal_jump_speed"].IsDefined())
+      options->goal_jump_speed = reader_.NonNegative(node["goal_jump_speed"], "goal_jump_speed");
+    if (node["monitor_offer_range"].IsDefined())
+      options->monitor_offer_range =
+          reader_.NonNegative(node["monitor_offer_range"], "monitor_offer_range");
+    if (node["monitor_release_range"].IsDefined()) {
+      options->monitor_release_range =
+          reader_.NonNegative(node["monitor_release_range"], "monitor_release_range");
+    }
+    if (options->monitor_release_range > 0.0 &&
+        options->monitor_release_range < options->monitor_offer_range) {
+      const char* key =
+          node["monitor_release_range"].IsDefined() ? "monitor_release_range" : "monitor_offer_range";
+      reader_.Fail(node[key], "monitor_release_range must not be below monitor_offer_range");
+    }
     if (node["prediction_horizon"].IsDefined())
       options->prediction_horizon =
           reader_.NonNegative(node["prediction_horizon"], "prediction_horizon");

@@ -224,10 +224,19 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("obstacle_plan_margin must not be negative");
   if (!(goal_rate >= 0.0) || !std::isfinite(goal_rate))
     return fail("goal_rate must not be negative");
+  if (offer_max_starts < 0) return fail("offer_max_starts must not be negative");
+  if (!(goal_jump_speed >= 0.0) || !std::isfinite(goal_jump_speed) ||
+      !(plan_centre_speed >= 0.0) || !std::isfinite(plan_centre_speed))
+    return fail("goal_jump_speed and plan_centre_speed must not be negative");
   if (!(goal_speed_fraction >= 0.0 && goal_speed_fraction <= 1.0))
     return fail("goal_speed_fraction must lie in [0, 1]");
   if (!(reoffer_period > 0.0) || !std::isfinite(reoffer_period))
     return fail("reoffer_period must be positive");
+  if (!(monitor_offer_range >= 0.0) || !std::isfinite(monitor_offer_range) ||
+      !(monitor_release_range >= 0.0) || !std::isfinite(monitor_release_range))
+    return fail("monitor_offer_range and monitor_release_range must not be negative");
+  if (monitor_release_range > 0.0 && monitor_release_range < monitor_offer_range)
+    return fail("monitor_release_range must not be below monitor_offer_range");
   if (!(prediction_horizon >= 0.0) || !std::isfinite(prediction_horizon))
     return fail("prediction_horizon must not be negative");
   if (!(prediction_step > 0.0) || !std::isfinite(prediction_step) ||
@@ -255,6 +264,7 @@ bool operator==(const TickRecord& a, const TickRecord& b) {
          a.declined == b.declined &&
          a.compatible == b.compatible && a.realize_status == b.realize_status &&
          a.violated == b.violated && a.reason == b.reason && a.goals_kept == b.goals_kept && a.goals_kept_by == b.goals_kept_by &&
+         a.plan_bound == b.plan_bound &&
          a.goals == b.goals && a.commands == b.commands && a.observed == b.observed && a.holds == b.holds &&
          a.realize_solves == b.realize_solves;
 }
@@ -387,6 +397,55 @@ struct Controller::Impl {
     return s;
   }
 
+  // `plan` with the position of every robot of a centroid task (a
+  // phase-locked orbit) bound to within `reach` of its last goal (a
+  // monitoring-like task to a point there; a robot of its own, such as the
+  // relay aircraft, flies its transits freely); with `standing_only`,
+  // without the tasks below the plan's highest priority, whose robots'
+  // movement is then measured from their targets.
+  Scenario Reachable(const Scenario& plan, double reach, bool standing_only) const {
+    Scenario s = plan;
+    if (standing_only) {
+      int top = std::numeric_limits<int>::min();
+      for (const Held& h : tasks)
+        if (!h.coalition.empty()) top = std::max(top, Priority(h));
+      s.tasks.clear();
+      for (const Task& task : plan.tasks) {
+        const int index = Find(task.id);
+        if (index < 0 || Priority(tasks[index]) >= top) {
+          s.tasks.push_back(task);
+          continue;
+        }
+        // A dropped monitoring task still pulls its robot towards its
+        // target: the movement cost is measured from there.
+        const int robot = task.robots.size() == 1 ? s.FindRobot(task.robots[0]) : -1;
+        const int target = task.target.empty() ? -1 : s.FindTarget(task.target);
+        if (robot >= 0 && target >= 0) s.robots[robot].start = s.targets[target].position;
+      }
+    }
+    std::set<std::string> locked;  // the robots of centroid tasks
+    for (const Task& task : plan.tasks)
+      if (task.type == TaskType::kCentroid) locked.insert(task.robots.begin(), task.robots.end());
+    for (size_t i = 0; i < plan.robots.size(); ++i) {
+      const Robot& robot = plan.robots[i];
+      const auto goal = goals.find(robot.id);
+      if (goal == goals.end() || !locked.count(robot.id)) continue;
+      Target point;
+      point.id = "reach:" + robot.id;
+      point.position = goal->second;
+      s.targets.push_back(point);
+      TaskOffer offer;
+      offer.id = point.id;
+      offer.kind = OfferKind::kMonitoring;
+      offer.target = point.id;
+      offer.range = reach;
+      offer.line_of_sight = false;
+      offer.location = Location{config.file, 0, 0};
+      s.tasks.push_back(mtmr::MakeTask(offer, assigner->team(), {static_cast<int>(i)}));
+    }
+    return s;
+  }
+
   // The numeric offer test: the setting's last task (the candidate) with the
   // tasks held now, realizable at the observed positions.
   bool Realizable(const Scenario& setting) {
@@ -395,7 +454,9 @@ struct Controller::Impl {
     for (const std::string& id : setting.tasks.back().robots) coalition.push_back(RobotIndex(id));
     const Scenario candidate = MakeScenario(*offering.observed, true, offering.held, &coalition);
     RealizeSummary summary;
-    const Realization r = Realize(candidate, config.controller.realize, &summary);
+    RealizeOptions options = config.controller.realize;
+    if (config.controller.offer_max_starts > 0) options.max_starts = config.controller.offer_max_starts;
+    const Realization r = Realize(candidate, options, &summary);
     offering.record->realize_solves += summary.solves;
     std::string who;
     for (int i : coalition) who += (who.empty() ? "" : "+") + robots[i];
@@ -519,6 +580,24 @@ struct Controller::Impl {
            p.y <= config.area.max.y;
   }
 
+  // The distance from p to the nearest protected entity (ControllerOptions::
+  // monitor_offer_range): the `at` entities of the centroid tasks, or every
+  // controlled vehicle when there are none.  Infinity when none is observed.
+  double ProtectedDistance(const WorldState& observed, Vec2 p) const {
+    double best = kInfinity;
+    bool any_centroid = false;
+    for (const TaskSpec& spec : config.tasks) {
+      if (spec.type != TaskType::kCentroid || spec.at_entity.empty()) continue;
+      any_centroid = true;
+      if (const EntityState* e = observed.Find(spec.at_entity))
+        best = std::min(best, Norm(e->position - p));
+    }
+    if (any_centroid) return best;
+    for (const std::string& r : robots)
+      if (const EntityState* v = observed.Find(r)) best = std::min(best, Norm(v->position - p));
+    return best;
+  }
+
   void UpdateTasks(const WorldState& observed, TickRecord* record) {
     const double t = observed.time;
     // Standing tasks.
@@ -552,7 +631,14 @@ struct Controller::Impl {
         Remove(index, record, target + " left the area");
         continue;
       }
+      const double release = config.controller.monitor_release_range;
+      if (index >= 0 && release > 0.0 && ProtectedDistance(observed, e->position) > release) {
+        Remove(index, record, target + " is beyond monitor_release_range");
+        continue;
+      }
       if (index >= 0 || !inside) continue;
+      const double offer = config.controller.monitor_offer_range;
+      if (offer > 0.0 && ProtectedDistance(observed, e->position) > offer) continue;
       bool detected = false;
       for (const std::string& r : robots) {
         const EntityState* v = observed.Find(r);
@@ -580,17 +666,9 @@ struct Controller::Impl {
   // each robot racing to its own far goal; between changes the goals follow
   // the plan (and the convoy) exactly.
   std::map<std::string, Vec2> Pace(const Scenario& plan, const std::map<std::string, Vec2>& target,
-                                   bool changed) {
+                                   bool changed, const Realization* previous) {
     const double step = config.controller.goal_rate * config.time_step;
     if (step <= 0.0) return target;
-    if (changed) {
-      offsets.clear();
-      for (const auto& [id, p] : target) {
-        const auto old = feasible_goals.find(id);
-        if (old != feasible_goals.end()) offsets[id] = old->second - p;
-      }
-    }
-    if (offsets.empty()) return target;
     // Groups: union-find over robot indices of the plan's tasks.
     std::vector<int> parent(plan.robots.size());
     for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
@@ -606,6 +684,41 @@ struct Controller::Impl {
     for (const Task& task : plan.tasks)
       for (size_t k = 1; k < task.robots.size(); ++k)
         parent[root(index(task.robots[k]))] = root(index(task.robots[0]));
+    if (changed) {
+      offsets.clear();
+      for (const auto& [id, p] : target) {
+        const auto old = feasible_goals.find(id);
+        if (old != feasible_goals.end()) offsets[id] = old->second - p;
+      }
+    } else if (config.controller.goal_jump_speed > 0.0 && previous != nullptr) {
+      // A re-plan that moves robots of a group relative to the group's mean
+      // motion faster than goal_jump_speed: the relative part is absorbed
+      // into the offsets, so the goals move with the group and then pace.
+      std::map<int, std::pair<Vec2, int>> mean;  // group -> (sum of motions, count)
+      std::map<std::string, Vec2> motion;
+      for (const auto& [id, p] : target) {
+        const auto old = previous->positions.find(id);
+        if (old == previous->positions.end()) continue;
+        motion[id] = p - old->second;
+        auto& m = mean[root(index(id))];
+        m.first = m.first + motion[id];
+        ++m.second;
+      }
+      std::map<int, bool> jumped;
+      for (const auto& [id, d] : motion) {
+        const auto& m = mean[root(index(id))];
+        if (Norm(d - (1.0 / m.second) * m.first) >
+            config.controller.goal_jump_speed * config.time_step)
+          jumped[root(index(id))] = true;
+      }
+      for (const auto& [id, d] : motion) {
+        const int group = root(index(id));
+        if (!jumped.count(group)) continue;
+        const auto& m = mean[group];
+        offsets[id] = offsets[id] - (d - (1.0 / m.second) * m.first);
+      }
+    }
+    if (offsets.empty()) return target;
     std::map<int, double> largest;  // group -> largest offset
     for (const auto& [id, offset] : offsets) {
       double& l = largest[root(index(id))];
@@ -642,6 +755,38 @@ struct Controller::Impl {
       for (const auto& [group, w] : window) {
         if (w.first > w.second || w.second < 0.0) continue;
         factor[group] = std::min(factor[group], std::max(0.0, w.first));
+      }
+    }
+    if (config.controller.plan_centre_speed > 0.0) {
+      // Reachable plans: the common fraction of a group also grows (slower
+      // pacing) as far as needed for no goal to move more than
+      // plan_centre_speed x time_step in the world frame, where some
+      // fraction allows it for every robot of the group.
+      const double s = config.controller.plan_centre_speed * config.time_step;
+      std::map<int, std::pair<double, double>> window;  // group -> [lo, hi]
+      for (const auto& [id, o] : offsets) {
+        const auto last = goals.find(id);
+        const auto p = target.find(id);
+        if (last == goals.end() || p == target.end()) continue;
+        const Vec2 b = p->second - last->second;
+        const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
+        auto& w = window.try_emplace(root(index(id)), 0.0, 1.0).first->second;
+        if (aa <= 1e-12) {
+          if (bb > s * s) w = {1.0, 0.0};  // no fraction helps
+          continue;
+        }
+        const double discriminant = ab * ab - aa * (bb - s * s);
+        if (discriminant < 0.0) {
+          w = {1.0, 0.0};
+          continue;
+        }
+        const double root_d = std::sqrt(discriminant);
+        w.first = std::max(w.first, (-ab - root_d) / aa);
+        w.second = std::min(w.second, (-ab + root_d) / aa);
+      }
+      for (const auto& [group, w] : window) {
+        if (w.first > w.second) continue;
+        factor[group] = std::clamp(factor[group], w.first, w.second);
       }
     }
     std::map<std::string, Vec2> paced = target;
@@ -735,15 +880,35 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     m.last.reset();
   } else {
     RealizeSummary summary;
-    Realization r = m.last ? Realize(plan, m.config.controller.realize, *m.last, &summary)
-                           : Realize(plan, m.config.controller.realize, &summary);
-    record.realize_solves += summary.solves;
+    auto solve = [&](const Scenario& s) {
+      Realization out = m.last ? Realize(s, m.config.controller.realize, *m.last, &summary)
+                               : Realize(s, m.config.controller.realize, &summary);
+      record.realize_solves += summary.solves;
+      return out;
+    };
+    Realization r;
+    bool solved = false;
+    if (m.config.controller.plan_centre_speed > 0.0 && !m.goals.empty()) {
+      const double reach = m.config.controller.plan_centre_speed * m.config.time_step;
+      r = solve(m.Reachable(plan, reach, false));
+      record.plan_bound = "reachable";
+      if (!r) {
+        const Scenario standing = m.Reachable(plan, reach, true);
+        if (standing.tasks.size() < plan.tasks.size() + plan.robots.size()) {
+          r = solve(standing);
+          record.plan_bound = "standing";
+        }
+      }
+      solved = static_cast<bool>(r);
+      if (!solved) record.plan_bound = "unbounded";
+    }
+    if (!solved) r = solve(plan);
     record.realize_status = RealizeStatusName(r.status);
     if (r) {
       // Pacing restarts when the plan's tasks changed; a decline (one event
       // and one entry in `declined`, Offer) changes nothing.
       const bool changed = record.events.size() > record.declined.size();
-      m.goals = m.Pace(plan, r.positions, changed || m.last_failed);
+      m.goals = m.Pace(plan, r.positions, changed || m.last_failed, m.last ? &*m.last : nullptr);
       m.last_failed = false;
       m.feasible_goals = m.goals;
       m.last = std::move(r);
@@ -765,11 +930,37 @@ const TickRecord& Controller::Step(const WorldState& observed) {
             if (task.id == c.task) failing.insert(task.robots.begin(), task.robots.end());
         }
       }
+      // With plan_centre_speed, the others get a bounded plan of the tasks
+      // that did not fail (or the attempt where it is within reach), so
+      // that a blocked relay does not make the escort jump either.
+      const double reach = m.config.controller.plan_centre_speed * m.config.time_step;
+      std::map<std::string, Vec2> bounded;
+      if (reach > 0.0 && !m.goals.empty()) {
+        std::set<std::string> failed_tasks;
+        for (const ConstraintReport& c : r.constraints)
+          if (!c.satisfied && !c.task.empty()) failed_tasks.insert(c.task);
+        Scenario rest = plan;
+        rest.tasks.clear();
+        for (const Task& task : plan.tasks)
+          if (!failed_tasks.count(task.id)) rest.tasks.push_back(task);
+        if (!rest.tasks.empty() && !failed_tasks.empty()) {
+          Realization b = solve(m.Reachable(rest, reach, false));
+          if (!b) b = solve(rest);
+          if (b) bounded = b.positions;
+        }
+      }
       m.goals.clear();
       for (const Robot& robot : plan.robots) {
         const auto it = m.feasible_goals.find(robot.id);
-        if (!failing.count(robot.id) && r.positions.count(robot.id)) {
-          m.goals[robot.id] = r.positions.at(robot.id);
+        const auto attempt = r.positions.find(robot.id);
+        const bool within =
+            attempt != r.positions.end() &&
+            (reach <= 0.0 || it == m.feasible_goals.end() || Norm(attempt->second - it->second) <= reach);
+        if (!failing.count(robot.id) && bounded.count(robot.id)) {
+          m.goals[robot.id] = bounded.at(robot.id);
+          m.feasible_goals[robot.id] = m.goals[robot.id];
+        } else if (!failing.count(robot.id) && within) {
+          m.goals[robot.id] = attempt->second;
         } else {
           m.goals[robot.id] = it != m.feasible_goals.end() ? it->second : *robot.start;
         }

@@ -217,6 +217,11 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  obstacle_plan_margin: " << G(c.obstacle_plan_margin) << "\n"
      << "  goal_rate: " << G(c.goal_rate) << "\n"
      << "  goal_speed_fraction: " << G(c.goal_speed_fraction) << "\n"
+     << "  goal_jump_speed: " << G(c.goal_jump_speed) << "\n"
+     << "  plan_centre_speed: " << G(c.plan_centre_speed) << "\n"
+     << "  offer_max_starts: " << c.offer_max_starts << "\n"
+     << "  monitor_offer_range: " << G(c.monitor_offer_range) << "\n"
+     << "  monitor_release_range: " << G(c.monitor_release_range) << "\n"
      << "vehicle_model:\n"
      << "  type: " << VehicleKindName(m.kind) << "\n"
      << "  min_speed: " << G(m.min_speed) << "\n"
@@ -552,6 +557,11 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.obstacle_plan_margin = 90;
   c.goal_rate = 16;
   c.goal_speed_fraction = 0.3;
+  c.goal_jump_speed = 10;
+  c.plan_centre_speed = 16;
+  c.offer_max_starts = 16;
+  c.monitor_offer_range = 600;
+  c.monitor_release_range = 650;
   return c;
 }
 

@@ -165,6 +165,7 @@ std::string TickToJson(const TickRecord& t) {
                     {"reason", t.reason},
                     {"goals_kept", t.goals_kept},
                     {"goals_kept_by", t.goals_kept_by}};
+  if (!t.plan_bound.empty()) doc["verdict"]["plan_bound"] = t.plan_bound;
   nlohmann::json goals = nlohmann::json::object();
   for (const auto& [id, p] : t.goals) goals[id] = Point(p);
   doc["goals"] = goals;

@@ -105,6 +105,12 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.obstacle_plan_margin, b.obstacle_plan_margin);
   EXPECT_EQ(a.goal_rate, b.goal_rate);
   EXPECT_EQ(a.goal_speed_fraction, b.goal_speed_fraction);
+  EXPECT_EQ(a.goal_jump_speed, b.goal_jump_speed);
+  EXPECT_EQ(a.plan_centre_speed, b.plan_centre_speed);
+  EXPECT_EQ(a.offer_max_starts, b.offer_max_starts);
+  EXPECT_EQ(a.monitor_offer_range, b.monitor_offer_range);
+  EXPECT_EQ(a.monitor_release_range, b.monitor_release_range);
+  EXPECT_GT(a.plan_centre_speed, 0.0);
   // Not written (convoy.yaml does not set them): the defaults on both sides.
   EXPECT_EQ(a.adaptive_circling, b.adaptive_circling);
   EXPECT_EQ(a.prediction_horizon, b.prediction_horizon);

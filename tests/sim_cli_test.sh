@@ -35,7 +35,10 @@ for i in intruders.values():
     assert abs(i["coverage"] - i["monitored_ticks"] / i["monitorable_ticks"]) < 1e-4, i
 for key in ("closest_approach", "closest_aircraft_approach"):
     c = doc[key]
-    assert len(c["between"]) == 2 and c["clearance"] > 0 and 0 <= c["time"] <= 200, c
+    assert len(c["between"]) == 2 and 0 <= c["time"] <= 200, c
+# The escorts may fly over the convoy (ground: true), not into each other.
+assert doc["closest_aircraft_approach"]["clearance"] > 0, doc["closest_aircraft_approach"]
+assert "v1" not in doc["closest_aircraft_approach"]["between"], doc["closest_aircraft_approach"]
 assert doc["declined"] == [] or all(set(d) == {"task", "time", "reason"} for d in doc["declined"])
 PY
 # log.jsonl has the declined offers of each tick.

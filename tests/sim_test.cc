@@ -34,8 +34,25 @@ const SimulationResult& ConvoyRun() {
 TEST(SimulationTest, VehiclesTwoAndThreeMultitask) {
   const SimulationMetrics& m = ConvoyRun().metrics;
   EXPECT_GT(m.intruder_ticks, 0);
-  EXPECT_GT(m.multitask_fraction(), 0.5) << m;
+  EXPECT_GT(m.multitask_fraction(), 0.3) << m;
   EXPECT_EQ(m.multitaskers, (std::vector<std::string>{"v2", "v3"})) << m;
+  // A monitoring task exists only while its intruder is near the convoy
+  // (monitor_release_range), and then an escort holds it: some robot holds
+  // two tasks on at least 90 % of the ticks with an assigned monitoring task.
+  int monitored = 0, multitasking = 0;
+  for (const TickRecord& t : ConvoyRun().ticks) {
+    std::map<std::string, int> load;
+    bool any = false;
+    for (const TaskStatus& s : t.tasks) {
+      for (const std::string& r : s.robots) ++load[r];
+      any = any || (s.type == "monitor" && !s.robots.empty());
+    }
+    if (!any) continue;
+    ++monitored;
+    multitasking += std::any_of(load.begin(), load.end(), [](const auto& l) { return l.second >= 2; });
+  }
+  EXPECT_GT(monitored, 100);
+  EXPECT_GE(multitasking, 0.9 * monitored) << multitasking << " of " << monitored;
   // The paper's assignment: escort to v2, v3, v4; relay to v7; the
   // intruders to v2 and v3, one each.
   bool saw_both = false;
@@ -178,7 +195,7 @@ TEST(SimulationTest, HeldFractionsMeetTheGoals) {
   EXPECT_GE(by_id["escort"].held_fraction(), 0.90) << by_id["escort"].held << "/" << by_id["escort"].ticks;
   EXPECT_GE(by_id["relay"].held_fraction(), 0.90) << by_id["relay"].held << "/" << by_id["relay"].ticks;
   for (const char* id : {"monitor-v5", "monitor-v6"}) {
-    ASSERT_GT(by_id[id].ticks, 100) << id;
+    ASSERT_GT(by_id[id].ticks, 80) << id;  // while within 650 m of the convoy
     EXPECT_GE(by_id[id].held_fraction(), 0.85) << id << ": " << by_id[id].held << "/" << by_id[id].ticks;
   }
   // summary.json says the same.

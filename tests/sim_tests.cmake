@@ -11,3 +11,12 @@ if(TARGET mtmr)
   add_test(NAME sim_cli_test
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sim_cli_test.sh $<TARGET_FILE:mtmr> ${PROJECT_SOURCE_DIR})
 endif()
+
+# The controller's motion options of issue 28 (reachable plans, monitoring
+# range, re-plan jumps, the offer test's starts).
+if(TARGET mtmr_sim)
+  add_executable(controller_test controller_test.cc)
+  target_link_libraries(controller_test PRIVATE mtmr_sim GTest::gtest_main)
+  target_compile_definitions(controller_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  mtmr_gtest(controller_test)
+endif()

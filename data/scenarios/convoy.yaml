@@ -24,6 +24,11 @@ controller:
   obstacle_plan_margin: 90       # plan around obstacles grown by 90 m
   goal_rate: 16                  # new formations: goals move at 16 m/s relative
   goal_speed_fraction: 0.3       # ... or faster, up to 30 % of max_speed (world frame)
+  goal_jump_speed: 10            # a re-plan jump within a coalition is paced too
+  plan_centre_speed: 16          # plan centres that move at most 16 m/s (the orbits follow)
+  offer_max_starts: 16           # the offer test tries 16 starts
+  monitor_offer_range: 600       # an intruder gets its monitoring task within 600 m of the convoy
+  monitor_release_range: 650     # ... and loses it beyond 650 m
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
   min_speed: 15         # m/s (AirVehicleConfiguration MinimumSpeed)

@@ -243,16 +243,51 @@ struct ControllerOptions {
   // so a robot whose own new task is far away is not held to goal_rate.
   // Default 0.9.  0 = pacing at goal_rate only.  In [0, 1].
   double goal_speed_fraction = 0.9;
+  // Pacing also restarts when the plan jumps without a task change (a
+  // re-plan that moves some robot's goal faster than this many m/s in the
+  // world frame, e.g. to another local solution), so that goals never jump.
+  // Default 0 = off (pacing restarts on task changes only).  Must be >= 0.
+  double goal_jump_speed = 0.0;
+  // Plans that the orbits can follow (docs/simulation.md, "Reachable
+  // plans"): with plan_centre_speed > 0 each tick's plan first requires the
+  // orbit centre of every robot of a centroid task to stay within
+  // plan_centre_speed x time_step of its last goal; when no such plan
+  // exists, the next try keeps that bound and drops the tasks below the
+  // highest priority (they stay assigned but may fail on that tick; their
+  // robots are pulled towards their targets), and only then is the
+  // unbounded plan taken.  Goal pacing then also slows down so that no goal
+  // moves faster than plan_centre_speed where it can, and when no plan is
+  // found the robots of the tasks that did not fail follow a bounded plan
+  // of those tasks.  Default 0 = off.  Must be >= 0.
+  double plan_centre_speed = 0.0;
   // A declined task is offered again after this many seconds.  Default 5.
   // Must be > 0.
   double reoffer_period = 5.0;
   // Besides the symbolic test (IncrementalChecker), a candidate coalition
   // must be realizable at the current positions.  Default true.
   bool numeric_offer_test = true;
+  // The numeric offer test's Realize() stops after this many starts instead
+  // of realize.max_starts (a candidate wrongly judged unrealizable goes to
+  // a busier robot, or waits reoffer_period).  Default 0 = realize's.
+  // Must be >= 0.
+  int offer_max_starts = 0;
   // Single tasking, the baseline of the multitasking benefit
   // (docs/missions.md): every robot holds at most one task, so no escort
   // may monitor.  Default false.
   bool single_tasking = false;
+  // Monitoring the intruders that matter (docs/simulation.md, "Monitoring
+  // range").  The protected entities are the `at` entities of the
+  // centroid tasks (the convoy); a file without centroid tasks protects
+  // every controlled vehicle.  With monitor_offer_range > 0 a detected
+  // target gets its monitoring task only once it is within this many metres
+  // of a protected entity; with monitor_release_range > 0 the task is
+  // removed (its robots freed) when the target is farther than this from
+  // every protected entity, and created again if the target comes back
+  // within the offer range.  The release range must not be below the offer
+  // range (hysteresis).  Defaults 0 = off: a task from detection until its
+  // target leaves the area.  Must be >= 0.
+  double monitor_offer_range = 0.0;
+  double monitor_release_range = 0.0;
   // Accept only what can be held (docs/simulation.md, "Acceptance"): a
   // candidate coalition that passes the numeric offer test must also be
   // realizable, with the standing tasks of equal or higher priority, at
@@ -430,6 +465,10 @@ struct TickRecord {
   std::string reason;                // Realize's reason when not realized
   bool goals_kept = false;           // not realized: the last feasible goals ...
   std::vector<std::string> goals_kept_by;  // ... of these vehicles (others: the attempt)
+  // ControllerOptions::plan_centre_speed: which plan was taken, "reachable"
+  // (every task, every centre within reach), "standing" (within reach,
+  // without the tasks of lower priority) or "unbounded"; "" when off.
+  std::string plan_bound;
   std::map<std::string, Vec2> goals;
   // Orbit motion (ControllerOptions::motion): each vehicle's flight command.
   std::map<std::string, FlightCommand> commands;

@@ -1,0 +1,252 @@
+// The controller's motion options of issue 28 (docs/simulation.md,
+// "Reachable plans", "Monitoring range", "Pacing"): plans bounded by what
+// the orbits can follow, monitoring tasks only while their intruder is near
+// the convoy, re-plan jumps absorbed by the pacing, and the offer test's
+// own start count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "mtmr/mission.h"
+#include "mtmr/simulation.h"
+
+namespace mtmr {
+namespace sim {
+namespace {
+
+const std::string kConvoy = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/convoy.yaml";
+
+SimulationConfig Generated(uint64_t seed) {
+  std::string error;
+  const std::optional<GeneratedMission> mission = GenerateMission(seed, {}, &error);
+  EXPECT_TRUE(mission.has_value()) << error;
+  Error parse_error;
+  const std::optional<SimulationConfig> config =
+      ParseSimulationConfig(mission->yaml, mission->name + ".yaml", &parse_error);
+  EXPECT_TRUE(config.has_value()) << parse_error;
+  return *config;
+}
+
+// The motion options off: the controller of convoy.yaml before issue 28's
+// reachable plans.
+void MotionOptionsOff(ControllerOptions* o) {
+  o->plan_centre_speed = 0.0;
+  o->goal_jump_speed = 0.0;
+  o->monitor_offer_range = 0.0;
+  o->monitor_release_range = 0.0;
+  o->offer_max_starts = 0;
+}
+
+const EntityState& Observed(const TickRecord& tick, const std::string& id) {
+  const EntityState* e = tick.observed.Find(id);
+  EXPECT_NE(e, nullptr) << id << " at " << tick.time;
+  static const EntityState kNone;
+  return e ? *e : kNone;
+}
+
+TEST(ControllerOptions, IsValidRejectsAReleaseRangeBelowTheOfferRangeAndNegativeValues) {
+  ControllerOptions o;
+  std::string error;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.monitor_offer_range = 600;
+  o.monitor_release_range = 650;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.monitor_release_range = 500;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "monitor_release_range must not be below monitor_offer_range");
+  o.monitor_release_range = 0;  // off: any offer range
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.plan_centre_speed = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  o.plan_centre_speed = 16;
+  o.offer_max_starts = -2;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "offer_max_starts must not be negative");
+}
+
+TEST(ControllerOptions, AReleaseRangeBelowTheOfferRangeIsLocatedInTheFile) {
+  const std::string text =
+      "simulation: {area: {min: [0, 0], max: [10, 10]}}\n"
+      "controller:\n"
+      "  monitor_offer_range: 600\n"
+      "  monitor_release_range: 500\n";
+  Error error;
+  EXPECT_FALSE(ParseSimulationConfig(text, "bad.yaml", &error));
+  EXPECT_EQ(error.ToString(),
+            "bad.yaml:4:26: monitor_release_range must not be below monitor_offer_range");
+  EXPECT_FALSE(ParseSimulationConfig(
+      "simulation: {area: {min: [0, 0], max: [10, 10]}}\ncontroller: {offer_max_starts: 2.5}\n",
+      "bad.yaml", &error));
+  EXPECT_EQ(error.ToString(), "bad.yaml:2:32: offer_max_starts must be an integer, not '2.5'");
+}
+
+// A monitoring task exists only while its intruder is within the release
+// range of the convoy, and is created only within the offer range; the
+// removal is an event with its reason.
+TEST(MonitoringRange, TasksExistOnlyWhileTheIntruderIsNearTheConvoy) {
+  SimulationConfig config = Generated(1);
+  config.controller.monitor_offer_range = 600;
+  config.controller.monitor_release_range = 650;
+  const SimulationResult result = RunSimulation(config, {});
+  std::set<std::string> previous;
+  int created = 0, released = 0;
+  for (const TickRecord& tick : result.ticks) {
+    std::set<std::string> now;
+    const Vec2 convoy = Observed(tick, "v1").position;
+    for (const TaskStatus& task : tick.tasks) {
+      if (task.type != "monitor") continue;
+      now.insert(task.id);
+      const double d = Norm(Observed(tick, task.target).position - convoy);
+      EXPECT_LE(d, 650.0) << task.id << " at " << tick.time;
+      if (!previous.count(task.id)) {
+        ++created;
+        EXPECT_LE(d, 600.0) << task.id << " created at " << tick.time;
+      }
+    }
+    for (const std::string& event : tick.events)
+      released += event.find("is beyond monitor_release_range") != std::string::npos;
+    previous = now;
+  }
+  EXPECT_GE(created, 2);
+  EXPECT_GE(released, 1);
+  // Off, a task lives from detection (by any aircraft) until its intruder
+  // leaves the area: somewhere it is farther than 650 m from the convoy.
+  MotionOptionsOff(&config.controller);
+  const SimulationResult off = RunSimulation(config, {});
+  double farthest = 0.0;
+  for (const TickRecord& tick : off.ticks)
+    for (const TaskStatus& task : tick.tasks)
+      if (task.type == "monitor")
+        farthest = std::max(farthest, Norm(Observed(tick, task.target).position -
+                                           Observed(tick, "v1").position));
+  EXPECT_GT(farthest, 650.0);
+}
+
+// With plan_centre_speed every centre of a centroid task's robot in a
+// "reachable" or "standing" plan is within plan_centre_speed x time_step of
+// its last goal, so its goal (the
+// plan plus the pacing offset, which shrinks by at most goal_rate x
+// time_step, or within the goal_speed_fraction budget) moves at most
+// (plan_centre_speed + goal_rate) x time_step or the budget per tick.
+// Without it, goals jump further.
+TEST(ReachablePlans, MoveNoGoalFasterThanTheBoundAllows) {
+  SimulationConfig config = Generated(1);
+  config.controller.plan_centre_speed = 16;
+  SimulationOptions options;
+  options.seconds = 120.0;
+  const double dt = config.time_step;
+  auto largest_step = [&](const SimulationResult& result, int* bounded) {
+    double largest = 0.0;
+    for (size_t k = 1; k < result.ticks.size(); ++k) {
+      const TickRecord& tick = result.ticks[k];
+      if (tick.plan_bound != "reachable" && tick.plan_bound != "standing") continue;
+      if (tick.goals_kept) continue;
+      ++*bounded;
+      for (const TaskStatus& task : tick.tasks) {
+        if (task.type != "centroid") continue;  // only phase-locked robots are bound
+        for (const std::string& id : task.robots) {
+          const auto g = tick.goals.find(id);
+          const auto old = result.ticks[k - 1].goals.find(id);
+          if (g != tick.goals.end() && old != result.ticks[k - 1].goals.end())
+            largest = std::max(largest, Norm(g->second - old->second));
+        }
+      }
+    }
+    return largest;
+  };
+  const SimulationResult bounded_run = RunSimulation(config, options);
+  int bounded = 0;
+  const double bound =
+      std::max((config.controller.plan_centre_speed + config.controller.goal_rate) * dt,
+               config.controller.goal_speed_fraction * 40.0 * dt) +
+      1e-6;
+  EXPECT_LE(largest_step(bounded_run, &bounded), bound);
+  EXPECT_GE(bounded, static_cast<int>(0.8 * bounded_run.ticks.size()));
+  // The same mission without the bound: some goal moves more in one tick.
+  config.controller.plan_centre_speed = 0;
+  const SimulationResult free_run = RunSimulation(config, options);
+  double largest = 0.0;
+  for (size_t k = 1; k < free_run.ticks.size(); ++k) {
+    EXPECT_EQ(free_run.ticks[k].plan_bound, "");
+    for (const auto& [id, g] : free_run.ticks[k].goals) {
+      const auto old = free_run.ticks[k - 1].goals.find(id);
+      if (old != free_run.ticks[k - 1].goals.end())
+        largest = std::max(largest, Norm(g - old->second));
+    }
+  }
+  EXPECT_GT(largest, bound);
+}
+
+// goal_jump_speed: a re-plan that moves a robot relative to its group's
+// mean motion by more than goal_jump_speed x time_step is absorbed into
+// the pacing offsets, so within a coalition no goal moves relative to the
+// others' mean by more than (goal_jump_speed + 2 goal_rate) x time_step per
+// tick (pacing at goal_rate only: goal_speed_fraction 0).
+TEST(Pacing, AbsorbsReplanJumpsWithinACoalition) {
+  SimulationConfig config = Generated(1);
+  MotionOptionsOff(&config.controller);
+  config.controller.goal_speed_fraction = 0;
+  config.controller.goal_jump_speed = 10;
+  SimulationOptions options;
+  options.seconds = 150.0;
+  const double dt = config.time_step;
+  auto largest_relative = [&](const SimulationResult& result) {
+    double largest = 0.0;
+    for (size_t k = 1; k < result.ticks.size(); ++k) {
+      const TickRecord& tick = result.ticks[k];
+      const TickRecord& last = result.ticks[k - 1];
+      // Only ticks without task changes (pacing restarts there).
+      if (tick.events.size() > tick.declined.size() || tick.goals_kept || last.goals_kept) continue;
+      for (const TaskStatus& task : tick.tasks) {
+        if (task.type != "centroid" || task.robots.size() < 2) continue;
+        Vec2 mean{0, 0};
+        std::map<std::string, Vec2> step;
+        for (const std::string& r : task.robots) {
+          if (!tick.goals.count(r) || !last.goals.count(r)) continue;
+          step[r] = tick.goals.at(r) - last.goals.at(r);
+          mean = mean + step[r];
+        }
+        if (step.empty()) continue;
+        mean = (1.0 / step.size()) * mean;
+        for (const auto& [r, s] : step) largest = std::max(largest, Norm(s - mean));
+      }
+    }
+    return largest;
+  };
+  // A relative plan motion under the threshold passes, and the offsets of
+  // two robots shrink by up to goal_rate x time_step each, in any direction.
+  const double bound =
+      (config.controller.goal_jump_speed + 2.0 * config.controller.goal_rate) * dt + 1e-6;
+  EXPECT_LE(largest_relative(RunSimulation(config, options)), bound);
+  config.controller.goal_jump_speed = 0;
+  EXPECT_GT(largest_relative(RunSimulation(config, options)), bound);
+}
+
+// Generated mission 5: at the first tick the relay aircraft v7's candidate
+// setting is found realizable only with more starts; with the controller's
+// 4 the relay goes to escort v3, 750 m from the convoy, and the escort is
+// lost for most of the mission.
+TEST(OfferTest, MoreStartsGiveTheRelayToTheFreeAircraft) {
+  SimulationConfig config = Generated(5);
+  SimulationOptions options;
+  options.seconds = 0.5;
+  config.controller.offer_max_starts = 16;
+  auto relay_robots = [&]() {
+    const SimulationResult result = RunSimulation(config, options);
+    for (const TaskStatus& task : result.ticks.front().tasks)
+      if (task.id == "relay") return task.robots;
+    return std::vector<std::string>{};
+  };
+  EXPECT_EQ(relay_robots(), std::vector<std::string>{"v7"});
+  config.controller.offer_max_starts = 0;
+  ASSERT_EQ(config.controller.realize.max_starts, 4);
+  EXPECT_EQ(relay_robots(), std::vector<std::string>{"v3"});
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace mtmr
