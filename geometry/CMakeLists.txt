@@ -1,5 +1,5 @@
 # mtmr_geometry: every CGAL translation unit of the project lives here.
-add_library(mtmr_geometry STATIC polygon.cc obstacles.cc visibility.cc pieces.cc regions.cc)
+add_library(mtmr_geometry STATIC polygon.cc obstacles.cc visibility.cc pieces.cc regions.cc barriers.cc)
 target_include_directories(mtmr_geometry
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -9,6 +9,7 @@
 #define MTMR_GEOMETRY_GEOMETRY_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct PolygonProblem {
 // lies strictly inside the outer ring and holes do not overlap one another.
 // Otherwise returns false and fills *problem (never null).
 bool ValidatePolygon(const PolygonWithHoles& polygon, PolygonProblem* problem);
+
+// The convex hull of `points` (CGAL's convex_hull_2), counter-clockwise,
+// without collinear vertices; empty for no points.
+Ring ConvexHull(const std::vector<Vec2>& points);
 
 // A closed disk.
 struct Disk {
@@ -76,6 +81,18 @@ struct Region {
 // FeasibleRegion, when asked and the region is empty): each part dropped in
 // turn (the box, the disks, the sight points, the clearance) while the
 // region of the parts left stays empty and bounded.
+// A curve inside the obstacles' open interiors (ObstacleMap::SeparatingBarrier,
+// for realize/'s sight_separation certificate): the polyline `points`, its
+// segment k (from points[k] to points[k + 1], and for a closed curve from the
+// last point back to the first) inside obstacle obstacles[k].  An open one
+// begins and ends outside the box it was asked for; only its part inside the
+// box is meant to lie in the obstacles.
+struct Barrier {
+  std::vector<Vec2> points;
+  std::vector<int> obstacles;
+  bool closed = false;
+};
+
 struct RegionNeeds {
   bool box = false;
   std::vector<int> disks;  // Indices into RegionQuery::disks.
@@ -146,6 +163,23 @@ class ObstacleMap {
   // is the 32-gon around (5, 5) minus the obstacles grown by 0.5.
   // A degenerate input CGAL refuses gives Region() (not bounded: no claim).
   Region FeasibleRegion(const RegionQuery& query, RegionNeeds* needs = nullptr) const;
+
+  // A barrier that the segment x-y crosses an odd number of times, so that
+  // every segment from x's side to y's side meets an obstacle's interior:
+  // a closed curve, or (when box_min/box_max are not null) an open one whose
+  // ends lie outside that box.  Found on a graph of the convex pieces of the
+  // obstacles without holes (ConvexPieces): two pieces are joined when their
+  // interiors overlap (CGAL Boolean intersection, exact) or they share a
+  // diagonal of one obstacle, a piece and the outside of the box when a
+  // vertex of the piece is outside it; the curve runs through the pieces'
+  // vertex centroids and the joints, and a cycle of the graph whose curve
+  // crosses x-y an odd number of times is a barrier.  nullopt when there is
+  // none (obstacles with holes are not used).  Not verified: a caller that
+  // proves with it must re-verify (realize/region_verifier.h).
+  // Example: a wall from below the box to above it, x west and y east of it:
+  //   SeparatingBarrier(x, y, &lo, &hi)->points: below, wall centre, above.
+  std::optional<Barrier> SeparatingBarrier(Vec2 x, Vec2 y, const Vec2* box_min,
+                                           const Vec2* box_max) const;
 
   // Convex pieces whose union is obstacle `obstacle` (CGAL's approximate
   // convex partition, Hertel-Mehlhorn), each counter-clockwise; the obstacle

@@ -1,7 +1,7 @@
 # mtmr_realize: the numeric stage (issue 3).  Ceres and the geometry module
 # stay private; the public header speaks only mtmr types.
 add_library(mtmr_realize STATIC
-  realize.cc model.cc proofs.cc regions.cc region_verifier.cc recheck.cc sides.cc solve.cc planted.cc geometric_cases.cc assignment_numeric.cc)
+  realize.cc model.cc proofs.cc regions.cc separation.cc region_verifier.cc recheck.cc sides.cc solve.cc planted.cc geometric_cases.cc assignment_numeric.cc)
 target_include_directories(mtmr_realize
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR})

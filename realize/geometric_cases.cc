@@ -1,5 +1,6 @@
 #include "realize/geometric_cases.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <optional>
@@ -168,16 +169,27 @@ void RelayAcrossWall(Random& rng, Scene* s) {
                      ", line_of_sight: true}");
 }
 
-void MonitorsAcrossWall(Random& rng, Scene* s) {
+// The wall's x range is within [0.35 w, 0.6 w + 2]; a is at most 0.3 w, b
+// at least 0.7 w, so each target is at least 0.05 w >= 1 from it (and
+// the monitors without sight lines get at most 0.8 of that).
+void MonitorsAcrossWall(Random& rng, std::uint64_t seed, Scene* s) {
   double w = 0, h = 0;
   SpanningWall(rng, s, &w, &h);
+  const geometry::Ring& wall = s->obstacles.back().second.outer;
+  const double west = std::min(wall[0].x, wall[3].x), east = std::max(wall[1].x, wall[2].x);
   s->targets.push_back({"a", {rng.Uniform(4.0, 0.3 * w), rng.Uniform(4.0, h - 4.0)}});
   s->targets.push_back({"b", {rng.Uniform(0.7 * w, w - 4.0), rng.Uniform(4.0, h - 4.0)}});
   for (const char* id : {"v1", "v2", "v3"}) {
     s->robots.push_back({id, rng.Uniform(0.2, 0.5), {rng.Uniform(1.0, w - 1.0), rng.Uniform(1.0, h - 1.0)}});
   }
-  s->tasks.push_back(Monitor("m1", "v1", "a", rng.Uniform(1.0, 3.0), true));
-  s->tasks.push_back(Monitor("m2", "v2", "b", rng.Uniform(1.0, 3.0), true));
+  const bool sight = seed % 2 == 0;
+  double range_a = rng.Uniform(1.0, 3.0), range_b = rng.Uniform(1.0, 3.0);
+  if (!sight) {
+    range_a = std::min(range_a, 0.8 * (west - s->targets[0].second.x));
+    range_b = std::min(range_b, 0.8 * (s->targets[1].second.x - east));
+  }
+  s->tasks.push_back(Monitor("m1", "v1", "a", range_a, sight));
+  s->tasks.push_back(Monitor("m2", "v2", "b", range_b, sight));
   s->tasks.push_back("{id: r1, type: relay, robot: v3, between: [v1, v2], range: " + Num4(w + h) +
                      ", line_of_sight: true}");
 }
@@ -213,6 +225,33 @@ void Packing(Random& rng, std::uint64_t seed, Scene* s) {
   Place(rng, s);
 }
 
+// A block with a pocket along +x from its face x = 0, wp = a + 2r wide (a
+// left to the centres, 0.2r to 0.8r) and depth = range + r + 1..3 deep; the
+// target r from its bottom, every robot within `range` of it.  The walls
+// are range + r + 1..2 thick, so every centre within range that clears the
+// block lies in the pocket, in the rectangle a x range before the bottom:
+// n = 1 + floor(1.1 x the area bound of that rectangle) robots do not fit.
+void PocketPacking(Random& rng, Scene* s) {
+  const double r = rng.Uniform(0.3, 1.0), a = 2.0 * r * rng.Uniform(0.1, 0.4);
+  const double wp = a + 2.0 * r, range = 2.0 * r * rng.Uniform(3.0, 6.0);
+  const double depth = range + r + rng.Uniform(1.0, 3.0);
+  const double thick = range + r + rng.Uniform(1.0, 2.0), h = 0.5 * wp + thick;
+  s->obstacles.push_back({"block",
+                          {{{0, -h}, {depth + thick, -h}, {depth + thick, h}, {0, h},
+                            {0, 0.5 * wp}, {depth, 0.5 * wp}, {depth, -0.5 * wp}, {0, -0.5 * wp}},
+                           {}}});
+  s->targets.push_back({"t1", {depth - r, 0.0}});
+  const double d = 2.0 * r;
+  const double bound = (a * range + (a + range) * d + kPi * d * d / 4.0) / (kPi * d * d / 4.0);
+  const int n = 1 + static_cast<int>(std::floor(1.1 * bound));
+  for (int i = 0; i < n; ++i) {
+    const std::string id = "v" + std::to_string(i + 1);
+    s->robots.push_back({id, r, {-rng.Uniform(3.0, 10.0), rng.Uniform(-10.0, 10.0)}});
+    s->tasks.push_back(Monitor("m" + std::to_string(i + 1), id, "t1", range, false));
+  }
+  Place(rng, s);
+}
+
 }  // namespace
 
 const char* GeometricKindName(GeometricKind kind) {
@@ -224,6 +263,7 @@ const char* GeometricKindName(GeometricKind kind) {
     case GeometricKind::kStrip: return "strip";
     case GeometricKind::kPacking: return "packing";
     case GeometricKind::kMonitorsAcrossWall: return "monitors_across_wall";
+    case GeometricKind::kPocketPacking: return "pocket_packing";
   }
   return "?";
 }
@@ -246,9 +286,14 @@ GeometricCase GenerateGeometricCase(GeometricKind kind, std::uint64_t seed) {
       out.expected_certificate = "disk_packing";
       break;
     case GeometricKind::kMonitorsAcrossWall:
-      MonitorsAcrossWall(rng, &scene);
+      MonitorsAcrossWall(rng, seed, &scene);
       out.single_robot = false;
-      out.expected_certificate = "";
+      out.expected_certificate = "sight_separation";
+      break;
+    case GeometricKind::kPocketPacking:
+      PocketPacking(rng, &scene);
+      out.single_robot = false;
+      out.expected_certificate = "region_packing";
       break;
   }
   out.yaml = "# " + std::string(GeometricKindName(kind)) + ", seed " + std::to_string(seed) +

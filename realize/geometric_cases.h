@@ -41,20 +41,27 @@ enum class GeometricKind {
   // pairwise separated.
   kPacking,
   // Two monitors on either side of a wall that spans the workspace and a
-  // relay with sight lines between them.  Three robots; no certificate of
-  // ours covers it (it needs the relay's region from the others').
+  // relay with sight lines between them (sight_separation).  Three robots;
+  // the monitors see their targets on even seeds, on odd ones they have only
+  // ranges, too short to reach the wall.
   kMonitorsAcrossWall,
+  // 6 to 14 robots within range of a target at the bottom of a pocket a
+  // little wider than a robot, the range too short to leave it: more than
+  // fit in the pocket (by the area bound on the rectangle of the centres,
+  // with 10 % to spare), far fewer than fit in the range disk
+  // (region_packing).
+  kPocketPacking,
 };
-constexpr int kGeometricKindCount = 7;
+constexpr int kGeometricKindCount = 8;
 // "sealed_room", "narrow_pocket", "corridor_sight", "relay_across_wall",
-// "strip", "packing", "monitors_across_wall".
+// "strip", "packing", "monitors_across_wall", "pocket_packing".
 const char* GeometricKindName(GeometricKind kind);
 
 struct GeometricCase {
   GeometricKind kind = GeometricKind::kSealedRoom;
   bool single_robot = true;  // Infeasible through one robot's own constraints.
-  // The certificate that proves it ("empty_region", "disk_packing"), or ""
-  // when none of ours does (kMonitorsAcrossWall).
+  // The certificate that proves it ("empty_region", "disk_packing",
+  // "sight_separation", "region_packing").
   std::string expected_certificate;
   std::string yaml;   // The scenario file (ParseScenario).
   Scenario scenario;  // yaml, parsed.

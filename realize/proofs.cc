@@ -310,7 +310,9 @@ Proof ProveInfeasible(const Model& model, const geometry::ObstacleMap& map) {
   }
   // The geometric certificates cost more: only when the cheap ones fail.
   if (Proof proof = ProvePacking(model); proof.proven()) return proof;
-  return ProveEmptyRegions(model, map);
+  if (Proof proof = ProveRegionPacking(model, map); proof.proven()) return proof;
+  if (Proof proof = ProveEmptyRegions(model, map); proof.proven()) return proof;
+  return ProveSightSeparation(model, map);
 }
 
 std::vector<ConvexRow> ConvexRows(const Model& model) {

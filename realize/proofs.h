@@ -26,7 +26,8 @@ struct Proof {
   std::string certificate;
   std::string reason;
   // The constraints the proof rests on ("m1/range", "v1/clearance"), for
-  // the certificates that list them (empty_region, disk_packing).
+  // the certificates that list them (the geometric ones: empty_region,
+  // disk_packing, region_packing, sight_separation).
   std::vector<std::string> constraints;
   bool proven() const { return !certificate.empty(); }
 };
@@ -36,7 +37,8 @@ struct Proof {
 // fixed point inside an obstacle; two range disks of one robot that do not
 // meet; a range disk outside the workspace or inside obstacles; linearly
 // inconsistent values; then the geometric certificates of realize/regions.h
-// (disk_packing, empty_region), only when none of those applies.  The first
+// (disk_packing, region_packing, empty_region, sight_separation), only when
+// none of those applies.  The first
 // that applies, or an empty Proof.
 Proof ProveInfeasible(const Model& model, const geometry::ObstacleMap& map);
 

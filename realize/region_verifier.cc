@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <utility>
 
@@ -59,10 +60,18 @@ struct Cell {
   Real x0, y0, x1, y1;
 };
 
+// The quadtree of one robot's named own constraints.  With `allowed`, a
+// cell it accepts needs no constraint broken (the check then shows that every
+// point that meets the constraints lies in such cells); with
+// `interior_blocks`, a cell inside an obstacle is excluded too (the robot has
+// a named sight line, which no point inside an obstacle's interior has).
 class EmptyRegionCheck {
  public:
-  EmptyRegionCheck(const Model& model, const RegionCertificate& certificate)
-      : m_(model), c_(certificate) {}
+  EmptyRegionCheck(const Model& model, const RegionCertificate& certificate,
+                   std::function<bool(const Cell&)> allowed = nullptr,
+                   bool interior_blocks = false)
+      : m_(model), c_(certificate), allowed_(std::move(allowed)),
+        interior_blocks_(interior_blocks) {}
 
   bool Run(std::string* why, int* cells_out, int max_cells) {
     if (!WellFormed(why)) return false;
@@ -197,13 +206,14 @@ class EmptyRegionCheck {
       const Real reach = range + guard_;
       if (dx * dx + dy * dy > reach * reach) return true;
     }
+    if (allowed_ && allowed_(c)) return true;
     const P mid{0.5L * (c.x0 + c.x1), 0.5L * (c.y0 + c.y1)};
     const Real half = 0.5L * std::hypot(c.x1 - c.x0, c.y1 - c.y0);
     // Clearance: the signed distance is at most the distance to the nearest
     // boundary, which is 1-Lipschitz; inside an obstacle it is negative.
-    if (c_.clearance && rho_ > guard_) {
+    if ((c_.clearance && rho_ > guard_) || interior_blocks_) {
       const Real boundary = BoundaryDistance(mid);
-      if (boundary + half < rho_ - guard_) return true;
+      if (c_.clearance && rho_ > guard_ && boundary + half < rho_ - guard_) return true;
       if (boundary > half + guard_ && InsideObstacle(mid)) return true;
     }
     for (const P& q : sights_) {
@@ -291,6 +301,8 @@ class EmptyRegionCheck {
 
   const Model& m_;
   const RegionCertificate& c_;
+  std::function<bool(const Cell&)> allowed_;
+  bool interior_blocks_ = false;
   std::vector<std::pair<P, Real>> disks_;  // centre, range + tolerance
   std::vector<P> sights_;
   std::vector<Edge> edges_;
@@ -313,7 +325,333 @@ Real SpreadInUnitDisk(int n) {
   }
 }
 
+// Distance between segments a-b and c-d; 0 when they may meet (an
+// orientation of their crossing test within the guard counts as meeting).
+Real SegmentSegment(P a, P b, P c, P d) {
+  const int o1 = Orientation(a, b, c), o2 = Orientation(a, b, d);
+  const int o3 = Orientation(c, d, a), o4 = Orientation(c, d, b);
+  const bool apart = (o1 != 0 && o1 == o2) || (o3 != 0 && o3 == o4);
+  if (!apart) return 0.0L;
+  return std::min({PointSegment(a, c, d), PointSegment(b, c, d), PointSegment(c, a, b),
+                   PointSegment(d, a, b)});
+}
+
+// Crossing parity with obstacle `o`'s rings (holes included); reliable when p
+// is farther than the guard from its boundary.
+bool InsidePolygon(const geometry::PolygonWithHoles& polygon, P p) {
+  int parity = 0;
+  std::vector<const geometry::Ring*> rings = {&polygon.outer};
+  for (const geometry::Ring& h : polygon.holes) rings.push_back(&h);
+  for (const geometry::Ring* ring : rings) {
+    for (size_t i = 0; i < ring->size(); ++i) {
+      const P a = Of((*ring)[i]), b = Of((*ring)[(i + 1) % ring->size()]);
+      if ((a.y > p.y) == (b.y > p.y)) continue;
+      const Real x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (x > p.x) parity ^= 1;
+    }
+  }
+  return parity == 1;
+}
+
+Real PolygonDistance(const geometry::PolygonWithHoles& polygon, P a, P b) {
+  Real best = 1e300L;
+  std::vector<const geometry::Ring*> rings = {&polygon.outer};
+  for (const geometry::Ring& h : polygon.holes) rings.push_back(&h);
+  for (const geometry::Ring* ring : rings) {
+    for (size_t i = 0; i < ring->size(); ++i) {
+      best = std::min(best, SegmentSegment(a, b, Of((*ring)[i]), Of((*ring)[(i + 1) % ring->size()])));
+    }
+  }
+  return best;
+}
+
+// The scale of the model's coordinates (as EmptyRegionCheck's): lengths,
+// fixed points, obstacle vertices and the workspace.
+Real SceneScale(const Model& m) {
+  Real scale = std::max<Real>(1.0L, m.extent);
+  auto grow = [&](Vec2 p) {
+    scale = std::max({scale, std::fabs(static_cast<Real>(p.x)), std::fabs(static_cast<Real>(p.y))});
+  };
+  for (const TaskConstraint& c : m.constraints) {
+    if (!c.other.is_robot()) grow(c.other.point);
+    scale = std::max<Real>(scale, std::fabs(c.range));
+  }
+  for (const geometry::PolygonWithHoles& polygon : m.polygons) {
+    for (const Vec2& v : polygon.outer) grow(v);
+    for (const geometry::Ring& h : polygon.holes) {
+      for (const Vec2& v : h) grow(v);
+    }
+  }
+  if (m.workspace) {
+    grow(m.workspace->min);
+    grow(m.workspace->max);
+  }
+  return scale;
+}
+
+// The barrier of a SeparationCertificate and the sides it makes.
+class BarrierSides {
+ public:
+  BarrierSides(const Model& m, const SeparationCertificate& c) : m_(m), c_(c) {
+    guard_ = 1e-11L * SceneScale(m);
+    for (const Vec2& v : c.points) {
+      guard_ = std::max(guard_, 1e-11L * std::max(std::fabs(static_cast<Real>(v.x)),
+                                                   std::fabs(static_cast<Real>(v.y))));
+    }
+    const int n = static_cast<int>(c.points.size());
+    const int segments = c.closed ? n : n - 1;
+    for (int k = 0; k < segments; ++k) {
+      segments_.push_back({Of(c.points[k]), Of(c.points[(k + 1) % n])});
+    }
+    if (m.workspace) {
+      const Real grow = static_cast<Real>(m.feasibility_tolerance) + guard_;
+      lo_ = {m.workspace->min.x - grow, m.workspace->min.y - grow};
+      hi_ = {m.workspace->max.x + grow, m.workspace->max.y + grow};
+    }
+  }
+
+  // The barrier: its segments (clipped to the grown workspace and a guard
+  // more, when open) inside their obstacles' open interiors; an open one's
+  // ends outside.
+  bool Check(std::string* why) const {
+    const int n = static_cast<int>(c_.points.size());
+    if (n < (c_.closed ? 3 : 2)) return Say(why, "the barrier has too few points");
+    if (c_.obstacles.size() != segments_.size()) return Say(why, "one obstacle per barrier segment");
+    if (!c_.closed) {
+      if (!m_.workspace) return Say(why, "an open barrier needs a workspace");
+      if (InGrown(Of(c_.points.front()), guard_) || InGrown(Of(c_.points.back()), guard_)) {
+        return Say(why, "an open barrier's ends must be outside the workspace");
+      }
+    }
+    for (size_t k = 0; k < segments_.size(); ++k) {
+      const int o = c_.obstacles[k];
+      if (o < 0 || o >= static_cast<int>(m_.polygons.size())) return Say(why, "no such obstacle");
+      P a = segments_[k].first, b = segments_[k].second;
+      if (!c_.closed && !Clip(&a, &b)) continue;  // Wholly outside.
+      const P mid{0.5L * (a.x + b.x), 0.5L * (a.y + b.y)};
+      if (!(PolygonDistance(m_.polygons[o], a, b) > guard_) ||
+          !InsidePolygon(m_.polygons[o], mid)) {
+        return Say(why, "barrier segment " + std::to_string(k) + " is not inside obstacle " +
+                            m_.obstacle_ids[o]);
+      }
+    }
+    if (!c_.closed && !InGrown(Of(c_.reference), 0.0L)) {
+      return Say(why, "the reference point is outside the workspace");
+    }
+    return true;
+  }
+
+  // The side of p: 0 (the reference's), 1, or -1 when undecided (an
+  // orientation within the guard).
+  int Side(P p) const {
+    const P z = Of(c_.reference);
+    int parity = 0;
+    for (const auto& [a, b] : segments_) {
+      const int o1 = Orientation(p, z, a), o2 = Orientation(p, z, b);
+      if (o1 != 0 && o1 == o2) continue;
+      const int o3 = Orientation(a, b, p), o4 = Orientation(a, b, z);
+      if (o3 != 0 && o3 == o4) continue;
+      if (o1 == 0 || o2 == 0 || o3 == 0 || o4 == 0) return -1;
+      parity ^= 1;
+    }
+    return parity;
+  }
+
+  // Every point of the cell is on side `side`: the cell is in the grown
+  // workspace (open barrier), farther than its half-diagonal from the
+  // barrier, and its centre's side is `side`.
+  bool CellOnSide(const Cell& c, int side) const {
+    if (!c_.closed && !(c.x0 >= lo_.x && c.y0 >= lo_.y && c.x1 <= hi_.x && c.y1 <= hi_.y)) {
+      return false;
+    }
+    const P mid{0.5L * (c.x0 + c.x1), 0.5L * (c.y0 + c.y1)};
+    const Real half = 0.5L * std::hypot(c.x1 - c.x0, c.y1 - c.y0);
+    for (const auto& [a, b] : segments_) {
+      if (!(PointSegment(mid, a, b) > half + guard_)) return false;
+    }
+    return Side(mid) == side;
+  }
+
+  bool InGrown(P p, Real margin) const {
+    return p.x >= lo_.x - margin && p.y >= lo_.y - margin && p.x <= hi_.x + margin &&
+           p.y <= hi_.y + margin;
+  }
+
+ private:
+  static bool Say(std::string* why, const std::string& text) {
+    if (why != nullptr) *why = text;
+    return false;
+  }
+
+  // Liang-Barsky against the grown workspace and a guard more; false when
+  // nothing is left.
+  bool Clip(P* a, P* b) const {
+    const P d = Sub(*b, *a);
+    Real t0 = 0.0L, t1 = 1.0L;
+    const Real lo[2] = {lo_.x - guard_, lo_.y - guard_}, hi[2] = {hi_.x + guard_, hi_.y + guard_};
+    const Real start[2] = {a->x, a->y}, dir[2] = {d.x, d.y};
+    for (int axis = 0; axis < 2; ++axis) {
+      if (dir[axis] == 0.0L) {
+        if (start[axis] < lo[axis] || start[axis] > hi[axis]) return false;
+        continue;
+      }
+      Real ta = (lo[axis] - start[axis]) / dir[axis], tb = (hi[axis] - start[axis]) / dir[axis];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (t0 > t1) return false;
+    const P from = *a;
+    *a = {from.x + t0 * d.x, from.y + t0 * d.y};
+    *b = {from.x + t1 * d.x, from.y + t1 * d.y};
+    return true;
+  }
+
+  const Model& m_;
+  const SeparationCertificate& c_;
+  std::vector<std::pair<P, P>> segments_;
+  P lo_, hi_;
+  Real guard_ = 0.0L;
+};
+
 }  // namespace
+
+bool VerifySightSeparation(const Model& model, const SeparationCertificate& certificate,
+                           std::string* why, int max_cells) {
+  auto say = [&](const std::string& text) {
+    if (why != nullptr) *why = text;
+    return false;
+  };
+  const int robots = static_cast<int>(model.ids.size());
+  const int count = static_cast<int>(model.constraints.size());
+  const SeparationCertificate& c = certificate;
+  for (const SeparationCertificate::Forcing* f : {&c.first, &c.second}) {
+    if (f->robot < 0 || f->robot >= robots) return say("no such robot");
+    if (f->side != 0 && f->side != 1) return say("a side is 0 or 1");
+  }
+  if (c.first.side == c.second.side) return say("both robots are forced to the same side");
+  // The chain: sight lines between robots from the first robot to the second.
+  std::set<int> sighted;  // Robots with a named sight line.
+  int at = c.first.robot;
+  std::set<int> seen;
+  for (int k : c.chain) {
+    if (k < 0 || k >= count || !seen.insert(k).second) return say("bad chain constraint");
+    const TaskConstraint& t = model.constraints[k];
+    if (!IsSightKind(t.kind) || !t.other.is_robot()) {
+      return say(Describe(model, k) + " is not a sight line between robots");
+    }
+    if (t.robot != at && t.other.robot != at) return say("the chain is broken at " + Describe(model, k));
+    sighted.insert(t.robot);
+    sighted.insert(t.other.robot);
+    at = t.robot == at ? t.other.robot : t.robot;
+  }
+  if (at != c.second.robot) return say("the chain does not end at the second robot");
+  const BarrierSides sides(model, c);
+  if (!sides.Check(why)) return false;
+  for (const SeparationCertificate::Forcing* f : {&c.first, &c.second}) {
+    if (f->sight < 0) continue;
+    if (f->sight >= count) return say("no such constraint");
+    const TaskConstraint& t = model.constraints[f->sight];
+    if (!IsSightKind(t.kind) || t.robot != f->robot || t.other.is_robot()) {
+      return say(Describe(model, f->sight) + " is not a sight line of " + model.ids[f->robot] +
+                 " to a fixed point");
+    }
+    if (!c.closed && !sides.InGrown(Of(t.other.point), 0.0L)) {
+      return say(t.other.id + " is outside the workspace");
+    }
+    if (sides.Side(Of(t.other.point)) != f->side) {
+      return say(t.other.id + " is not on the side claimed for " + model.ids[f->robot]);
+    }
+    sighted.insert(f->robot);
+  }
+  for (const SeparationCertificate::Forcing* f : {&c.first, &c.second}) {
+    if (f->sight >= 0) continue;
+    if (f->region.robot != f->robot) return say("the region forcing names another robot");
+    if (!c.closed && !f->region.workspace) return say("a region forcing needs the workspace");
+    const int side = f->side;
+    std::string inner;
+    int cells = 0;
+    EmptyRegionCheck check(
+        model, f->region, [&](const Cell& cell) { return sides.CellOnSide(cell, side); },
+        sighted.count(f->robot) > 0);
+    if (!check.Run(&inner, &cells, max_cells)) {
+      return say(model.ids[f->robot] + " is not kept on its side: " + inner);
+    }
+  }
+  if (why != nullptr) {
+    *why = std::string("a ") + (c.closed ? "closed" : "workspace-spanning") + " barrier of " +
+           std::to_string(c.points.size()) + " points inside the obstacles puts " +
+           model.ids[c.first.robot] + " and " + model.ids[c.second.robot] +
+           " on different sides, and sight lines cannot cross it";
+  }
+  return true;
+}
+
+bool VerifyRegionPacking(const Model& model, const RegionPackingCertificate& certificate,
+                         std::string* why, int max_cells) {
+  auto say = [&](const std::string& text) {
+    if (why != nullptr) *why = text;
+    return false;
+  };
+  const std::vector<Vec2>& ring = certificate.region;
+  const int v = static_cast<int>(ring.size());
+  const int n = static_cast<int>(certificate.robots.size());
+  const int robots = static_cast<int>(model.ids.size());
+  if (v < 3) return say("the region has fewer than three vertices");
+  if (n < 2) return say("fewer than two robots");
+  for (int i = 0; i < v; ++i) {
+    if (Orientation(Of(ring[i]), Of(ring[(i + 1) % v]), Of(ring[(i + 2) % v])) != 1) {
+      return say("the region is not strictly convex and counter-clockwise");
+    }
+  }
+  std::set<int> members;
+  for (const RegionCertificate& r : certificate.robots) {
+    if (r.robot < 0 || r.robot >= robots || !members.insert(r.robot).second) {
+      return say("bad robot list");
+    }
+  }
+  auto inside = [&](const Cell& c) {
+    const P corners[4] = {{c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};
+    for (int i = 0; i < v; ++i) {
+      for (const P& p : corners) {
+        if (Orientation(Of(ring[i]), Of(ring[(i + 1) % v]), p) != 1) return false;
+      }
+    }
+    return true;
+  };
+  for (const RegionCertificate& r : certificate.robots) {
+    std::string inner;
+    if (!EmptyRegionCheck(model, r, inside).Run(&inner, nullptr, max_cells)) {
+      return say(model.ids[r.robot] + " is not kept in the region: " + inner);
+    }
+  }
+  const Real tol = model.feasibility_tolerance;
+  Real d = 1e300L;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      d = std::min<Real>(d, static_cast<Real>(model.radius[certificate.robots[a].robot]) +
+                                model.radius[certificate.robots[b].robot] - tol);
+    }
+  }
+  if (!(d > 0.0L)) return say("the robots need no separation");
+  Real area = 0.0L, perimeter = 0.0L;
+  for (int i = 0; i < v; ++i) {
+    const P a = Of(ring[i]), b = Of(ring[(i + 1) % v]);
+    area += 0.5L * CrossOf(a, b);
+    perimeter += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  const Real pi = 3.14159265358979323846L;
+  const Real disks = n * pi * d * d / 4.0L;
+  const Real room = area + perimeter * d / 2.0L + pi * d * d / 4.0L;
+  if (!(disks > room * (1.0L + 1e-9L))) return say("they may fit");
+  if (why != nullptr) {
+    *why = std::to_string(n) + " disks of radius " + FormatNumber(static_cast<double>(d / 2)) +
+           " (total area " + FormatNumber(static_cast<double>(disks)) +
+           ") do not fit in the region grown by that radius (area at most " +
+           FormatNumber(static_cast<double>(room)) + ")";
+  }
+  return true;
+}
 
 bool VerifyEmptyRegion(const Model& model, const RegionCertificate& certificate,
                        std::string* why, int* cells, int max_cells) {
@@ -382,6 +720,48 @@ std::vector<std::string> CertificateConstraintNames(const Model& model,
   const std::string robot = model.ids[certificate.robot];
   if (certificate.clearance) names.push_back(robot + "/clearance");
   if (certificate.workspace) names.push_back(robot + "/workspace");
+  return names;
+}
+
+namespace {
+void AddOnce(std::vector<std::string>* names, const std::string& name) {
+  if (std::find(names->begin(), names->end(), name) == names->end()) names->push_back(name);
+}
+}  // namespace
+
+std::vector<std::string> CertificateConstraintNames(const Model& model,
+                                                    const SeparationCertificate& certificate) {
+  std::vector<std::string> names;
+  auto forcing = [&](const SeparationCertificate::Forcing& f) {
+    if (f.sight >= 0) {
+      AddOnce(&names, Describe(model, f.sight));
+    } else {
+      for (const std::string& n : CertificateConstraintNames(model, f.region)) AddOnce(&names, n);
+    }
+  };
+  forcing(certificate.first);
+  for (int k : certificate.chain) AddOnce(&names, Describe(model, k));
+  forcing(certificate.second);
+  if (!certificate.closed) {
+    AddOnce(&names, model.ids[certificate.first.robot] + "/workspace");
+    for (int k : certificate.chain) {
+      AddOnce(&names, model.ids[model.constraints[k].robot] + "/workspace");
+      AddOnce(&names, model.ids[model.constraints[k].other.robot] + "/workspace");
+    }
+    AddOnce(&names, model.ids[certificate.second.robot] + "/workspace");
+  }
+  return names;
+}
+
+std::vector<std::string> CertificateConstraintNames(const Model& model,
+                                                    const RegionPackingCertificate& certificate) {
+  std::vector<std::string> names;
+  for (const RegionCertificate& r : certificate.robots) {
+    for (const std::string& n : CertificateConstraintNames(model, r)) AddOnce(&names, n);
+  }
+  for (const RegionCertificate& r : certificate.robots) {
+    AddOnce(&names, model.ids[r.robot] + "/separation");
+  }
   return names;
 }
 

@@ -44,6 +44,44 @@ struct PackingCertificate {
   std::vector<int> constraints;  // Indices into Model::constraints.
 };
 
+// "sight_separation": a barrier, a curve inside the obstacles' open
+// interiors, puts two robots on different sides, and sight lines join them.
+//  barrier: the polyline `points`, segment k (points[k] to points[k + 1], for
+//    a closed one also the last point to the first) inside obstacle
+//    obstacles[k]; an open one begins and ends outside the workspace (grown
+//    by the tolerance), and only its part inside needs to be in obstacles.
+//  Side 0 is the side of `reference` (a point of the workspace for an open
+//  barrier): a point's side is the parity of the crossings of its segment to
+//  the reference with the barrier.
+//  first, second: each robot's side, forced by a sight (or relay sight)
+//    constraint to a fixed point on that side (`sight`), or else (sight ==
+//    -1) by its own constraints `region` (as for empty_region), which allow
+//    no point off that side.
+//  chain: sight or relay-sight constraints between robots, leading from
+//    first.robot to second.robot (empty when they are the same robot).
+struct SeparationCertificate {
+  struct Forcing {
+    int robot = -1;
+    int side = 0;
+    int sight = -1;            // Index into Model::constraints, or -1.
+    RegionCertificate region;  // When sight == -1 (region.robot == robot).
+  };
+  std::vector<Vec2> points;
+  std::vector<int> obstacles;
+  bool closed = false;
+  Vec2 reference;
+  Forcing first, second;
+  std::vector<int> chain;  // Indices into Model::constraints.
+};
+
+// "region_packing": the robots' own constraints (`robots`, as for
+// empty_region) keep each of them in the convex polygon `region`
+// (counter-clockwise), and they must be pairwise separated: more than fit.
+struct RegionPackingCertificate {
+  std::vector<Vec2> region;
+  std::vector<RegionCertificate> robots;
+};
+
 // True when the certificate is well formed and proves that no position of
 // the robot passes the named constraints' re-check: a quadtree over the box
 // the named workspace and ranges allow, every leaf cell shown to break one
@@ -66,12 +104,48 @@ bool VerifyEmptyRegion(const Model& model, const RegionCertificate& certificate,
 bool VerifyPacking(const Model& model, const PackingCertificate& certificate,
                    std::string* why);
 
+// True when the certificate is well formed and no positions pass its
+// constraints: every segment of the barrier (clipped to the workspace grown
+// by the tolerance and a guard, for an open one) keeps more than a guard from
+// its obstacle's boundary with its middle inside it (so it lies in the open
+// interior), an open one's ends are outside; the sides of the two forcings
+// differ, a sight forcing's fixed point has that side (decided: no
+// orientation of its crossing test within the guard), a region forcing's
+// quadtree (as VerifyEmptyRegion) excludes every cell that is not shown to
+// lie on that side (a cell farther than its half-diagonal from the barrier,
+// inside the grown workspace, its centre's side decided) or inside an
+// obstacle (where every sight line is blocked); the chain leads from the
+// first robot to the second.  For an open barrier every robot involved is
+// kept in the workspace (its workspace report, named).  Every segment
+// between two points of different sides (inside the grown workspace, for an
+// open barrier) meets the barrier, so its sight is blocked: the robots of a
+// sight line share a side, which the forcings contradict.
+bool VerifySightSeparation(const Model& model, const SeparationCertificate& certificate,
+                           std::string* why, int max_cells = 200000);
+
+// True when the certificate is well formed and no positions pass its
+// constraints: the region is strictly convex; each robot's quadtree (as
+// VerifyEmptyRegion) excludes every cell not inside the region; and n disks
+// of radius d / 2 around points of the region pairwise at least d apart (d =
+// the smallest sum of two radii minus the tolerance) are disjoint and lie in
+// the region grown by d / 2, of area A + P d / 2 + pi d^2 / 4 (Steiner; A and
+// P the region's area and perimeter): n pi d^2 / 4 exceeds it.
+bool VerifyRegionPacking(const Model& model, const RegionPackingCertificate& certificate,
+                         std::string* why, int max_cells = 200000);
+
 // The names of the constraints of a certificate, as Realization reports
 // them ("m1/range", "v1/clearance"), in the certificate's order.
 std::vector<std::string> CertificateConstraintNames(const Model& model,
                                                     const RegionCertificate& certificate);
 std::vector<std::string> CertificateConstraintNames(const Model& model,
                                                     const PackingCertificate& certificate);
+// The first forcing's, the chain's, the second forcing's, and (open barrier)
+// each robot's workspace, each name once.
+std::vector<std::string> CertificateConstraintNames(const Model& model,
+                                                    const SeparationCertificate& certificate);
+// Each robot's own constraints, then each robot's separation.
+std::vector<std::string> CertificateConstraintNames(const Model& model,
+                                                    const RegionPackingCertificate& certificate);
 
 }  // namespace realize_internal
 }  // namespace mtmr

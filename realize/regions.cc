@@ -206,9 +206,11 @@ Proof ProveEmptyRegions(const Model& model, const geometry::ObstacleMap& map) {
   return {};
 }
 
-std::optional<PackingCertificate> FindPacking(const Model& model) {
-  const double tol = model.feasibility_tolerance;
-  // Per fixed point (first appearance order): each robot's tightest range.
+namespace {
+
+// Per fixed point (first appearance order): each robot's tightest range to
+// it (robot, constraint), in order of that range.
+std::vector<std::pair<Vec2, std::vector<std::pair<int, int>>>> RangeGroups(const Model& model) {
   std::vector<Vec2> points;
   std::map<std::pair<double, double>, std::map<int, int>> tightest;  // point -> robot -> k
   for (size_t k = 0; k < model.constraints.size(); ++k) {
@@ -222,13 +224,42 @@ std::optional<PackingCertificate> FindPacking(const Model& model) {
       of[c.robot] = static_cast<int>(k);
     }
   }
+  std::vector<std::pair<Vec2, std::vector<std::pair<int, int>>>> groups;
   for (const Vec2& point : points) {
     const auto& of = tightest[{point.x, point.y}];
-    if (of.size() < 2) continue;
     std::vector<std::pair<int, int>> members(of.begin(), of.end());  // robot, k
     std::stable_sort(members.begin(), members.end(), [&](const auto& a, const auto& b) {
       return model.constraints[a.second].range < model.constraints[b.second].range;
     });
+    groups.push_back({point, std::move(members)});
+  }
+  return groups;
+}
+
+// Area and perimeter of a convex ring.
+std::pair<double, double> AreaPerimeter(const geometry::Ring& ring) {
+  double area = 0.0, perimeter = 0.0;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    area += 0.5 * (a.x * b.y - a.y * b.x);
+    perimeter += Norm(b - a);
+  }
+  return {area, perimeter};
+}
+
+// The Steiner room of n disks of radius d / 2 centred in a convex set of
+// this area and perimeter, against their total area.
+bool TooMany(int n, double d, double area, double perimeter) {
+  constexpr double kPi = 3.14159265358979323846;
+  return n * kPi * d * d / 4.0 > area + perimeter * d / 2.0 + kPi * d * d / 4.0;
+}
+
+}  // namespace
+
+std::optional<PackingCertificate> FindPacking(const Model& model) {
+  const double tol = model.feasibility_tolerance;
+  for (const auto& [point, members] : RangeGroups(model)) {
+    if (members.size() < 2) continue;
     double d = std::numeric_limits<double>::infinity();
     for (size_t n = 2; n <= members.size(); ++n) {
       const int added = members[n - 1].first;
@@ -260,6 +291,97 @@ std::optional<PackingCertificate> FindPacking(const Model& model) {
     }
   }
   return std::nullopt;
+}
+
+std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
+                                                          const geometry::ObstacleMap& map) {
+  const double tol = model.feasibility_tolerance;
+  for (const auto& [point, members] : RangeGroups(model)) {
+    const int n = static_cast<int>(members.size());
+    if (n < 2) continue;
+    double d = std::numeric_limits<double>::infinity(), small = d;
+    for (int a = 0; a < n; ++a) {
+      small = std::min(small, model.radius[members[a].first]);
+      for (int b = a + 1; b < n; ++b) {
+        d = std::min(d, model.radius[members[a].first] + model.radius[members[b].first] - tol);
+      }
+    }
+    if (!(d > 0.0)) continue;
+    const double big_r = model.constraints[members.back().second].range + tol;
+    // The gate: the free samples of a 16 x 16 grid over the disk, each
+    // standing for its grid cell; when their hull leaves room for twice
+    // the robots, skip (an estimate only: the verifier decides).
+    constexpr int kGrid = 16;
+    const double h = 2.0 * big_r / kGrid;
+    std::vector<Vec2> free;
+    for (int i = 0; i < kGrid; ++i) {
+      for (int j = 0; j < kGrid; ++j) {
+        const Vec2 p = point + Vec2{-big_r + (i + 0.5) * h, -big_r + (j + 0.5) * h};
+        if (Norm(p - point) > big_r) continue;
+        if (model.workspace) {
+          const Workspace& w = *model.workspace;
+          const double side = std::min(std::min(p.x - w.min.x, w.max.x - p.x),
+                                       std::min(p.y - w.min.y, w.max.y - p.y));
+          if (side < small - tol) continue;
+        }
+        if (!map.empty() && map.SignedDistance(p, nullptr, nullptr) < small - tol) continue;
+        for (const Vec2 corner : {Vec2{-h, -h}, Vec2{h, -h}, Vec2{h, h}, Vec2{-h, h}}) {
+          free.push_back(p + 0.5 * corner);
+        }
+      }
+    }
+    const geometry::Ring estimate = geometry::ConvexHull(free);
+    if (estimate.size() >= 3) {
+      const auto [area, perimeter] = AreaPerimeter(estimate);
+      if (!TooMany(2 * n, d, area, perimeter)) continue;
+    }
+    // The regions (over-approximations, geometry/regions.cc), hulled.
+    RegionPackingCertificate certificate;
+    std::vector<Vec2> vertices;
+    const double grow = 0.02 * d;
+    bool bounded = true;
+    for (const auto& [robot, k] : members) {
+      Items items;
+      items.workspace = model.workspace.has_value();
+      items.clearance = !map.empty() && model.radius[robot] - tol > 0.0;
+      items.constraints = {k};
+      std::vector<int> disk_of, sight_of;
+      const geometry::Region region =
+          RegionOf(model, map, robot, items, &disk_of, &sight_of, nullptr);
+      if (!region.bounded) {
+        bounded = false;
+        break;
+      }
+      for (const geometry::PolygonWithHoles& piece : region.pieces) {
+        for (const Vec2& v : piece.outer) {
+          for (int a = 0; a < 8; ++a) {
+            const double angle = 2.0 * 3.14159265358979323846 * a / 8.0;
+            vertices.push_back(v + grow * Vec2{std::cos(angle), std::sin(angle)});
+          }
+        }
+      }
+      certificate.robots.push_back(ToCertificate(robot, items));
+    }
+    if (!bounded) continue;
+    certificate.region = geometry::ConvexHull(vertices);
+    if (certificate.region.size() < 3) continue;
+    const auto [area, perimeter] = AreaPerimeter(certificate.region);
+    if (TooMany(n, d, area, perimeter)) return certificate;
+  }
+  return std::nullopt;
+}
+
+Proof ProveRegionPacking(const Model& model, const geometry::ObstacleMap& map) {
+  const std::optional<RegionPackingCertificate> found = FindRegionPacking(model, map);
+  std::string why;
+  if (!found || !VerifyRegionPacking(model, *found, &why)) return {};
+  Proof proof;
+  proof.certificate = "region_packing";
+  proof.constraints = CertificateConstraintNames(model, *found);
+  proof.reason = "the robots of " + Join(proof.constraints) +
+                 " cannot all hold: their feasible regions lie in one convex polygon of " +
+                 std::to_string(found->region.size()) + " vertices (CGAL), and " + why;
+  return proof;
 }
 
 Proof ProvePacking(const Model& model) {

@@ -6,6 +6,13 @@
 //    the constraints it needs (dropped one by one while it stays empty).
 //  * disk_packing: robots that must all be within range of one fixed point,
 //    more than fit there pairwise separated.
+//  * region_packing: the same robots, their feasible regions (CGAL) in one
+//    convex polygon smaller than the range disk, more than fit there.
+//  * sight_separation (realize/separation.cc): robots joined by sight lines
+//    must share a side of every barrier inside the obstacles (a chain of
+//    overlapping convex pieces, ObstacleMap::SeparatingBarrier); two of them
+//    are kept on different sides (a sight line to a fixed point there, or
+//    their own constraints).
 // A finder's answer is a proof only after the independent verifier
 // (realize/region_verifier.h) accepts it.  No Ceres here.
 //
@@ -16,6 +23,7 @@
 #define MTMR_REALIZE_REGIONS_H_
 
 #include <optional>
+#include <vector>
 
 #include "geometry/geometry.h"
 #include "realize/model.h"
@@ -46,6 +54,30 @@ std::optional<PackingCertificate> FindPacking(const Model& model);
 
 // A verified disk_packing certificate, or an empty Proof.
 Proof ProvePacking(const Model& model);
+
+// The finder of region_packing: per fixed point (in constraint order) with
+// robots that must be within range of it and that disk_packing does not
+// prove, when a grid of 16 x 16 clearance queries in the disk suggests that
+// the free part is small: each robot's feasible region from its range to
+// that point, its clearance and the workspace (ObstacleMap::FeasibleRegion),
+// their union's convex hull grown by 2 % of the separation.  Not verified.
+std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
+                                                          const geometry::ObstacleMap& map);
+
+// A verified region_packing certificate, or an empty Proof.
+Proof ProveRegionPacking(const Model& model, const geometry::ObstacleMap& map);
+
+// The finder of sight_separation: for robots joined by sight lines between
+// robots, each pair of fixed points they must see or be within range of
+// whose segment is blocked, a barrier between them (at most 6 barriers are
+// looked for): candidates with each forcing as narrow as it can be (the
+// range alone, when its disk keeps off the barrier) and with all of the
+// robot's own constraints.  Not verified.
+std::vector<SeparationCertificate> FindSightSeparation(const Model& model,
+                                                       const geometry::ObstacleMap& map);
+
+// The first candidate the verifier accepts, or an empty Proof.
+Proof ProveSightSeparation(const Model& model, const geometry::ObstacleMap& map);
 
 }  // namespace realize_internal
 }  // namespace mtmr

@@ -30,6 +30,8 @@ namespace {
 using realize_internal::Model;
 using realize_internal::PackingCertificate;
 using realize_internal::RegionCertificate;
+using realize_internal::RegionPackingCertificate;
+using realize_internal::SeparationCertificate;
 
 Model BuildOrDie(const Scenario& scenario) {
   Model model;
@@ -115,15 +117,44 @@ TEST(GeometricCertificates, PackingCasesAreProvenByDiskPackingNamingEveryRobot) 
   }
 }
 
-// Infeasible, but only through three robots together (the relay's region
-// comes from where the other two may be): no certificate of ours shows it.
-TEST(GeometricCertificates, MonitorsAcrossASpanningWallAreNotFoundNotProven) {
-  for (int seed = 0; seed < 4; ++seed) {
+// Infeasible only through three robots together: the relay must see both
+// monitors, which the wall keeps apart (by sight lines to their targets on
+// even seeds, by ranges too short to reach the wall on odd ones).
+TEST(GeometricCertificates, MonitorsAcrossASpanningWallAreProvenBySightSeparation) {
+  for (int seed = 0; seed < kSeeds; ++seed) {
     const GeometricCase c = GenerateGeometricCase(GeometricKind::kMonitorsAcrossWall, seed);
     const Realization r = Realize(c.scenario, ProofOnly(), nullptr);
-    EXPECT_EQ(r.status, RealizeStatus::kNotFound) << c.yaml << r;
-    EXPECT_EQ(r.certificate, "");
-    EXPECT_TRUE(r.certificate_constraints.empty());
+    EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << c.yaml << r;
+    EXPECT_EQ(r.certificate, "sight_separation") << c.yaml << r;
+    for (const std::string& name :
+         {"r1/relay_sight", "v1/workspace", "v2/workspace", "v3/workspace"}) {
+      EXPECT_TRUE(Names(r, name)) << name << " not named: " << r.reason << "\n" << c.yaml;
+    }
+    EXPECT_TRUE(Names(r, seed % 2 == 0 ? "m1/sight" : "m1/range")) << r.reason;
+    EXPECT_TRUE(Names(r, seed % 2 == 0 ? "m2/sight" : "m2/range")) << r.reason;
+    // No single robot is stuck: the old certificates prove nothing.
+    const Model model = BuildOrDie(c.scenario);
+    const geometry::ObstacleMap map(model.polygons);
+    EXPECT_FALSE(realize_internal::ProveEmptyRegions(model, map).proven()) << c.yaml;
+    const std::vector<SeparationCertificate> found =
+        realize_internal::FindSightSeparation(model, map);
+    ASSERT_FALSE(found.empty()) << c.yaml;
+    EXPECT_FALSE(found[0].closed) << "the wall spans the workspace";
+  }
+}
+
+TEST(GeometricCertificates, PocketPackingCasesAreProvenByRegionPackingNotDiskPacking) {
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const GeometricCase c = GenerateGeometricCase(GeometricKind::kPocketPacking, seed);
+    const Model model = BuildOrDie(c.scenario);
+    EXPECT_FALSE(realize_internal::FindPacking(model)) << "the range disk has room\n" << c.yaml;
+    const Realization r = Realize(c.scenario, ProofOnly(), nullptr);
+    EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << c.yaml << r;
+    EXPECT_EQ(r.certificate, "region_packing") << c.yaml << r;
+    for (const Robot& robot : c.scenario.robots) {
+      EXPECT_TRUE(Names(r, robot.id + "/separation")) << r.reason;
+      EXPECT_TRUE(Names(r, robot.id + "/clearance")) << r.reason;
+    }
   }
 }
 
@@ -243,6 +274,146 @@ TEST(PackingVerifier, RejectsForgedPackingCertificates) {
   EXPECT_FALSE(realize_internal::FindPacking(loose));
 }
 
+// The verified certificate of monitors_across_wall seed `seed`.
+SeparationCertificate VerifiedSeparation(const Model& model, const geometry::ObstacleMap& map) {
+  for (const SeparationCertificate& c : realize_internal::FindSightSeparation(model, map)) {
+    if (realize_internal::VerifySightSeparation(model, c, nullptr)) return c;
+  }
+  ADD_FAILURE() << "no verified sight_separation";
+  return {};
+}
+
+TEST(SeparationVerifier, RejectsForgedSightSeparationCertificates) {
+  for (int seed : {0, 1}) {  // Sight forcings, range forcings.
+    const GeometricCase c = GenerateGeometricCase(GeometricKind::kMonitorsAcrossWall, seed);
+    const Model model = BuildOrDie(c.scenario);
+    const geometry::ObstacleMap map(model.polygons);
+    const SeparationCertificate good = VerifiedSeparation(model, map);
+    ASSERT_EQ(good.chain.size(), 2u) << "v1 - v3 - v2";
+    std::vector<std::pair<std::string, SeparationCertificate>> forged;
+    SeparationCertificate f = good;
+    f.second.side = f.first.side;
+    forged.push_back({"both on one side", f});
+    f = good;
+    f.chain.pop_back();
+    forged.push_back({"a chain that stops at the relay", f});
+    f = good;
+    std::swap(f.chain[0], f.chain[1]);
+    forged.push_back({"a broken chain", f});
+    f = good;
+    for (Vec2& p : f.points) p.x += 5.0;  // Off the wall, into free space.
+    forged.push_back({"the barrier moved off the wall", f});
+    f = good;
+    f.points.front().y = 0.5 * (model.workspace->min.y + model.workspace->max.y);
+    forged.push_back({"an end inside the workspace", f});
+    f = good;
+    f.points.pop_back();
+    f.obstacles.pop_back();
+    forged.push_back({"a barrier that stops short", f});
+    f = good;
+    f.reference = model.workspace->max + Vec2{10.0, 10.0};
+    forged.push_back({"a reference outside the workspace", f});
+    f = good;
+    f.first.robot = f.second.robot;
+    forged.push_back({"the forcing on another robot", f});
+    if (good.first.sight < 0) {
+      f = good;
+      f.first.region.constraints.clear();  // Only the workspace: it may go east.
+      forged.push_back({"a region forcing without its range", f});
+      f = good;
+      // Its range 3 times longer reaches past the wall.
+      Scenario loose = c.scenario;
+      for (Task& t : loose.tasks) {
+        if (t.id == "m1") t.range = *t.range * 3.0 + 20.0;
+      }
+      const Model far = BuildOrDie(loose);
+      std::string why;
+      EXPECT_FALSE(realize_internal::VerifySightSeparation(far, good, &why, 50000))
+          << "a range that reaches past the wall";
+    } else {
+      f = good;
+      f.first.sight = good.second.sight;
+      forged.push_back({"the other monitor's sight line", f});
+    }
+    for (const auto& [what, certificate] : forged) {
+      std::string why;
+      EXPECT_FALSE(realize_internal::VerifySightSeparation(model, certificate, &why, 50000))
+          << what << " (seed " << seed << ")";
+      EXPECT_FALSE(why.empty()) << what;
+    }
+  }
+}
+
+// A closed barrier: the target in a walled room (four overlapping walls),
+// one monitor sees it from inside, the relay between that monitor and one
+// outside must see both.  With a door in the north wall there is none.
+std::string RoomRelay(bool door) {
+  std::string walls =
+      "  - {id: south, polygon: [[-5, -5], [5, -5], [5, -4], [-5, -4]]}\n"
+      "  - {id: east, polygon: [[4, -5], [5, -5], [5, 5], [4, 5]]}\n"
+      "  - {id: west, polygon: [[-5, -5], [-4, -5], [-4, 5], [-5, 5]]}\n";
+  walls += door ? "  - {id: north, polygon: [[-5, 4], [-1, 4], [-1, 5], [-5, 5]]}\n"
+                  "  - {id: north2, polygon: [[1, 4], [5, 4], [5, 5], [1, 5]]}\n"
+                : "  - {id: north, polygon: [[-5, 4], [5, 4], [5, 5], [-5, 5]]}\n";
+  return "robots: [{id: v1, start: [0, 0], radius: 0.3}, {id: v2, start: [20, 0], radius: 0.3},\n"
+         "         {id: v3, start: [0, 10], radius: 0.3}]\n"
+         "targets: [{id: t1, position: [0, 0]}, {id: t2, position: [20, 0]}]\n"
+         "obstacles:\n" + walls +
+         "tasks:\n"
+         "  - {id: m1, type: monitor, robot: v1, target: t1, range: 2, line_of_sight: true}\n"
+         "  - {id: m2, type: monitor, robot: v2, target: t2, range: 2, line_of_sight: true}\n"
+         "  - {id: r1, type: relay, robot: v3, between: [v1, v2], range: 40, line_of_sight: true}\n";
+}
+
+TEST(GeometricCertificates, ARoomOfOverlappingWallsIsAClosedBarrier) {
+  const Realization r = Realize(Parse(RoomRelay(false)), ProofOnly(), nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "sight_separation") << r;
+  EXPECT_TRUE(Names(r, "m1/sight") && Names(r, "m2/sight") && Names(r, "r1/relay_sight"))
+      << r.reason;
+  EXPECT_FALSE(Names(r, "v1/workspace")) << "no workspace: " << r.reason;
+  const Model model = BuildOrDie(Parse(RoomRelay(false)));
+  const geometry::ObstacleMap map(model.polygons);
+  const SeparationCertificate c = VerifiedSeparation(model, map);
+  EXPECT_TRUE(c.closed);
+  // The same certificate on the room with a door: the north wall's pieces
+  // do not overlap, so the barrier's segment through the door is rejected.
+  const Model door = BuildOrDie(Parse(RoomRelay(true)));
+  EXPECT_FALSE(realize_internal::VerifySightSeparation(door, c, nullptr));
+  EXPECT_TRUE(Realize(Parse(RoomRelay(true)), RealizeOptions{}, nullptr)) << "v3 at the door";
+}
+
+TEST(RegionPackingVerifier, RejectsForgedRegionPackingCertificates) {
+  const GeometricCase c = GenerateGeometricCase(GeometricKind::kPocketPacking, 0);
+  const Model model = BuildOrDie(c.scenario);
+  const geometry::ObstacleMap map(model.polygons);
+  const std::optional<RegionPackingCertificate> found =
+      realize_internal::FindRegionPacking(model, map);
+  ASSERT_TRUE(found);
+  ASSERT_TRUE(realize_internal::VerifyRegionPacking(model, *found, nullptr));
+  RegionPackingCertificate f = *found;
+  f.robots.pop_back();
+  f.robots.pop_back();
+  EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, f, nullptr)) << "two fewer fit";
+  f = *found;
+  for (RegionCertificate& r : f.robots) r.clearance = false;
+  EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, f, nullptr, 50000))
+      << "without clearance the disk is free";
+  f = *found;
+  // Shrunk by 40 % about its centre: the robots' regions stick out.
+  Vec2 centre{0.0, 0.0};
+  for (const Vec2& v : f.region) centre = centre + v;
+  centre = (1.0 / f.region.size()) * centre;
+  for (Vec2& v : f.region) v = centre + 0.6 * (v - centre);
+  EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, f, nullptr, 50000)) << "too small";
+  f = *found;
+  std::reverse(f.region.begin(), f.region.end());
+  EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, f, nullptr)) << "clockwise";
+  f = *found;
+  f.robots.push_back(f.robots[0]);
+  EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, f, nullptr)) << "a robot twice";
+}
+
 bool InsideRing(const geometry::Ring& ring, Vec2 p) {
   bool inside = false;
   for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
@@ -293,7 +464,7 @@ TEST(FeasibleRegion, IsTheBoxAndDisksMinusGrownObstaclesWhereTheTargetIsSeen) {
 // off the region finder still finds no robot's region empty (the planted
 // position is in it).
 void ExpectNoGeometricProof(std::uint64_t seed, int count, int max_robots, int max_obstacles) {
-  int robots = 0;
+  int robots = 0, region_candidates = 0, separation_candidates = 0;
   for (int i = 0; i < count; ++i) {
     const PlantedScenario p = GeneratePlanted(PlantedMix(seed, i, max_robots, max_obstacles));
     const Model model = BuildOrDie(p.scenario);
@@ -301,12 +472,26 @@ void ExpectNoGeometricProof(std::uint64_t seed, int count, int max_robots, int m
     const realize_internal::Proof proof = realize_internal::ProveInfeasible(model, map);
     EXPECT_FALSE(proof.proven()) << "scenario " << i << ": " << proof.reason << "\n" << p.yaml;
     EXPECT_FALSE(realize_internal::FindPacking(model)) << "scenario " << i;
+    // The finders of the certificates over several robots may propose;
+    // the verifier must accept none.
+    if (const auto region = realize_internal::FindRegionPacking(model, map)) {
+      ++region_candidates;
+      EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, *region, nullptr))
+          << "scenario " << i << "\n" << p.yaml;
+    }
+    for (const SeparationCertificate& c : realize_internal::FindSightSeparation(model, map)) {
+      ++separation_candidates;
+      EXPECT_FALSE(realize_internal::VerifySightSeparation(model, c, nullptr))
+          << "scenario " << i << "\n" << p.yaml;
+    }
     for (int r = 0; r < static_cast<int>(model.ids.size()); ++r, ++robots) {
       EXPECT_FALSE(realize_internal::FindEmptyRegion(model, map, r, /*witnesses=*/false))
           << "scenario " << i << " robot " << model.ids[r] << "\n" << p.yaml;
     }
   }
-  std::cout << count << " planted scenarios, " << robots << " robots: no geometric proof\n";
+  std::cout << count << " planted scenarios, " << robots << " robots: no geometric proof ("
+            << region_candidates << " region_packing and " << separation_candidates
+            << " sight_separation candidates rejected)\n";
 }
 
 TEST(PlantedGeometric, NoGeometricCertificateOnPlantedScenarios) {
