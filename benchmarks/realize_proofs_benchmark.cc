@@ -1,6 +1,7 @@
 // The cost of the geometric certificates (docs/realize.md, "Geometric
 // certificates"), all in-process, models and obstacle maps built beforehand:
-//   BM_GeometricStepsOnPlanted     disk_packing + empty_region steps on 200
+//   BM_GeometricStepsOnPlanted     disk_packing, region_packing, empty_region
+//                                  and sight_separation steps on 200
 //                                  planted-feasible scenarios (4-30 robots,
 //                                  0-10 obstacles): what every Realize call
 //                                  on a feasible scenario pays for them
@@ -11,6 +12,9 @@
 //   BM_EmptyRegionProof/<kind>     finder and verifier on the 12 cases of a
 //                                  kind of realize/geometric_cases.h
 //   BM_VerifyEmptyRegion/<kind>    the verifier alone on the same 12
+//   BM_SeveralRobotProof/<kind>    ProveInfeasible (every step) on the 12
+//                                  cases of packing, monitors_across_wall,
+//                                  pocket_packing
 // Items per second = scenarios (or robots, cases) per second.
 #include <benchmark/benchmark.h>
 
@@ -59,7 +63,9 @@ void BM_GeometricStepsOnPlanted(benchmark::State& state) {
   for (auto _ : state) {
     for (const Built& b : planted) {
       proofs += realize_internal::ProvePacking(b.model).proven();
+      proofs += realize_internal::ProveRegionPacking(b.model, *b.map).proven();
       proofs += realize_internal::ProveEmptyRegions(b.model, *b.map).proven();
+      proofs += realize_internal::ProveSightSeparation(b.model, *b.map).proven();
     }
   }
   state.SetItemsProcessed(state.iterations() * planted.size());
@@ -133,6 +139,22 @@ void BM_VerifyEmptyRegion(benchmark::State& state) {
   state.SetLabel(GeometricKindName(static_cast<GeometricKind>(state.range(0))));
 }
 BENCHMARK(BM_VerifyEmptyRegion)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+void BM_SeveralRobotProof(benchmark::State& state) {
+  const std::vector<Built>& cases = Cases(static_cast<int>(state.range(0)));
+  int proofs = 0;
+  for (auto _ : state) {
+    for (const Built& b : cases) proofs += realize_internal::ProveInfeasible(b.model, *b.map).proven();
+  }
+  state.SetItemsProcessed(state.iterations() * cases.size());
+  state.counters["proven"] = static_cast<double>(proofs) / state.iterations();
+  state.SetLabel(GeometricKindName(static_cast<GeometricKind>(state.range(0))));
+}
+BENCHMARK(BM_SeveralRobotProof)
+    ->Arg(static_cast<int>(GeometricKind::kPacking))
+    ->Arg(static_cast<int>(GeometricKind::kMonitorsAcrossWall))
+    ->Arg(static_cast<int>(GeometricKind::kPocketPacking))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mtmr

@@ -103,6 +103,28 @@ TEST(GeometricCertificates, EverySingleRobotCaseOfTheSetIsProvenByItsEmptyRegion
   EXPECT_EQ(proven, cases);
 }
 
+// The table of docs/realize.md ("The set of scenarios infeasible through
+// geometry"): every case of every kind proven by the certificate built for
+// it, printed one row a kind.
+TEST(GeometricCertificates, EveryCaseOfTheSetIsProvenByTheCertificateBuiltForIt) {
+  std::cout << "| kind | cases | proven | certificate |\n|---|---:|---:|---|\n";
+  for (int k = 0; k < kGeometricKindCount; ++k) {
+    int proven = 0;
+    std::string expected;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      const GeometricCase c = GenerateGeometricCase(static_cast<GeometricKind>(k), seed);
+      expected = c.expected_certificate;
+      const Realization r = Realize(c.scenario, ProofOnly(), nullptr);
+      EXPECT_EQ(r.certificate, c.expected_certificate) << c.yaml << r;
+      proven += r.status == RealizeStatus::kProvenInfeasible &&
+                r.certificate == c.expected_certificate;
+    }
+    std::cout << "| " << GeometricKindName(static_cast<GeometricKind>(k)) << " | " << kSeeds
+              << " | " << proven << " | " << expected << " |\n";
+    EXPECT_EQ(proven, kSeeds);
+  }
+}
+
 TEST(GeometricCertificates, PackingCasesAreProvenByDiskPackingNamingEveryRobot) {
   for (int seed = 0; seed < kSeeds; ++seed) {
     const GeometricCase c = GenerateGeometricCase(GeometricKind::kPacking, seed);

@@ -248,8 +248,8 @@ TEST(Realize, RobotTooWideForTheOnlyPlaceThatSeesItsTargetIsProvenByItsEmptyRegi
 }
 
 // v1 and v2 watch targets on either side of a wall across the workspace;
-// v3 must see both: no positions exist, but no certificate of ours shows it
-// (each robot alone has room).
+// v3 must see both: no positions exist, and though each robot alone has room
+// the wall keeps v1 and v2 on its two sides (sight_separation).
 Builder ThreeRobotsAcrossAWall() {
   Builder b;
   b.Workspace({0, 0}, {20, 20});
@@ -261,11 +261,37 @@ Builder ThreeRobotsAcrossAWall() {
   return b;
 }
 
-TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsNotFoundWithoutProof) {
+// Eight robots 1 m wide within 1.05 m of one target: 8 points in a disk of
+// radius R are at most 2 sin(pi / 7) R = 0.91 m apart (Fejes Toth), so they
+// do not fit, but neither the tabulated bound (up to 7) nor the area bound
+// shows it: no certificate of ours covers it.
+Builder EightRobotsInADisk() {
+  Builder b;
+  b.Workspace({0, 0}, {20, 20});
+  b.Target("t", {10, 10});
+  for (int i = 0; i < 8; ++i) {
+    const std::string id = "v" + std::to_string(i + 1);
+    b.Robot(id, Vec2{2.0 + 2.0 * i, 2.0}, 0.5);
+    b.Monitor("m" + std::to_string(i + 1), id, "t", 1.05, false);
+  }
+  return b;
+}
+
+TEST(Realize, InfeasibleOnlyThroughThreeRobotsTogetherIsProvenBySightSeparation) {
+  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), RealizeOptions{}, nullptr);
+  EXPECT_EQ(r.status, RealizeStatus::kProvenInfeasible) << r;
+  EXPECT_EQ(r.certificate, "sight_separation");
+  EXPECT_EQ(r.certificate_constraints,
+            (std::vector<std::string>{"m1/sight", "r1/relay_sight", "m2/sight",
+                                      "v1/workspace", "v3/workspace", "v2/workspace"}));
+  EXPECT_EQ(r.cross_check, CrossCheck::kEnvironmentBlocks);
+}
+
+TEST(Realize, InfeasibleBeyondOurCertificatesIsNotFoundWithoutProof) {
   // Not found, and the cross-check does not claim that the environment
   // blocks it.
   RealizeSummary summary;
-  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), RealizeOptions{}, &summary);
+  const Realization r = Realize(EightRobotsInADisk().scenario(), RealizeOptions{}, &summary);
   EXPECT_FALSE(r) << r;
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(r.certificate, "");
@@ -582,7 +608,7 @@ TEST(Realize, FailingSearchGoesOnUntilTheTimeLimitAndReportsWhatItTried) {
   options.time_limit = 0.2;
   options.symbolic_cross_check = false;
   RealizeSummary summary;
-  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
+  const Realization r = Realize(EightRobotsInADisk().scenario(), options, &summary);
   EXPECT_EQ(r.status, RealizeStatus::kNotFound) << r;
   EXPECT_EQ(summary.stopped_by, "time_limit");
   EXPECT_GE(summary.seconds, 0.2);
@@ -602,7 +628,7 @@ TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
   options.time_limit = 1e9;  // Only the count stops it.
   options.symbolic_cross_check = false;
   RealizeSummary summary;
-  const Realization r = Realize(ThreeRobotsAcrossAWall().scenario(), options, &summary);
+  const Realization r = Realize(EightRobotsInADisk().scenario(), options, &summary);
   EXPECT_EQ(r.status, RealizeStatus::kNotFound);
   EXPECT_EQ(summary.starts_tried, 7);
   EXPECT_EQ(summary.stopped_by, "max_starts");
@@ -610,7 +636,7 @@ TEST(Realize, MaxStartsBoundsTheSearchToTheSameResultEveryTime) {
   EXPECT_NE(summary.starts_by_origin.find("random"), std::string::npos)
       << summary.starts_by_origin;
   RealizeSummary again_summary;
-  EXPECT_EQ(Realize(ThreeRobotsAcrossAWall().scenario(), options, &again_summary), r);
+  EXPECT_EQ(Realize(EightRobotsInADisk().scenario(), options, &again_summary), r);
   EXPECT_EQ(again_summary.starts_by_origin, summary.starts_by_origin);
 }
 

@@ -186,10 +186,11 @@ struct Realization {
   // "workspace_too_small", "fixed_constraint_off", "target_inside_obstacle",
   // "disjoint_range_disks", "range_outside_workspace",
   // "range_inside_obstacle", "inconsistent_values", "convex_farkas",
-  // "disk_packing", "empty_region" (docs/realize.md, "Certificates").  ""
-  // otherwise.
+  // "disk_packing", "region_packing", "empty_region", "sight_separation"
+  // (docs/realize.md, "Geometric certificates").  "" otherwise.
   std::string certificate;
-  // kProvenInfeasible with "empty_region" or "disk_packing": the constraints
+  // kProvenInfeasible with "empty_region", "disk_packing", "region_packing"
+  // or "sight_separation" (the geometric certificates): the constraints
   // the certificate rests on, named as ViolatedConstraints names them
   // ("m1/range", "m1/sight", "v1/clearance", "v1/workspace",
   // "v1/separation").  Empty otherwise (the other certificates name theirs

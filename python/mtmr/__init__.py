@@ -673,8 +673,9 @@ class Realization:
             positions exist).
         certificate: the kind of certificate when "proven_infeasible"
             ("disjoint_range_disks", "convex_farkas", "empty_region", ...), else "".
-        certificate_constraints: the constraints an "empty_region" or
-            "disk_packing" certificate rests on (["m1/range", "m1/sight",
+        certificate_constraints: the constraints a geometric certificate
+            ("empty_region", "disk_packing", "region_packing",
+            "sight_separation") rests on (["m1/range", "m1/sight",
             "v1/clearance"]), else [].
         robot_ids: the robots, in the scenario's order.
         positions: {robot id: numpy array of shape (2,)}, in robot_ids order

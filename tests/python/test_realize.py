@@ -16,8 +16,8 @@ from conftest import PLAIN_SCENARIOS, SOURCE_DIR, cli_json, run_cli
 
 
 # v1 and v2 watch targets on either side of a wall across the workspace and
-# v3 must see both: no positions exist, but no certificate of ours shows it
-# (each robot alone has room).
+# v3 must see both: no positions exist; each robot alone has room, but the
+# wall keeps v1 and v2 apart (certificate sight_separation).
 THREE_ACROSS_A_WALL = {
     "workspace": {"min": [0, 0], "max": [20, 20]},
     "robots": [{"id": "v1", "start": [2, 10], "radius": 0.3},
@@ -28,6 +28,17 @@ THREE_ACROSS_A_WALL = {
     "tasks": [{"type": "monitor", "robot": "v1", "target": "a", "range": 2},
               {"type": "monitor", "robot": "v2", "target": "b", "range": 2},
               {"type": "relay", "robot": "v3", "between": ["v1", "v2"], "range": 40}]}
+
+# Eight robots 1 m wide within 1.05 m of one target: they do not fit (8
+# points in a disk of radius R are at most 2 sin(pi / 7) R apart), but no
+# certificate of ours shows it (the tabulated bound stops at 7, the area
+# bound leaves room).
+EIGHT_IN_A_DISK = {
+    "workspace": {"min": [0, 0], "max": [20, 20]},
+    "robots": [{"id": f"v{i + 1}", "start": [2 + 2 * i, 2], "radius": 0.5} for i in range(8)],
+    "targets": [{"id": "t", "position": [10, 10]}],
+    "tasks": [{"type": "monitor", "robot": f"v{i + 1}", "target": "t", "range": 1.05,
+               "line_of_sight": False} for i in range(8)]}
 
 
 def cli_like(r):
@@ -168,7 +179,7 @@ def test_warm_start_options_and_time_budget_reach_the_cpp_options():
     assert np.linalg.norm(free.positions["v1"]) < np.linalg.norm((17, 2)) - 1.0
     # No positions exist and no certificate shows it: the search goes on
     # until time_limit, or max_starts, and says what it tried.
-    room = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
+    room = mtmr.Scenario.from_dict(EIGHT_IN_A_DISK)
     timed = mtmr.realize(room, time_limit=0.5, symbolic_cross_check=False)
     assert timed.status == "not_found" and timed.summary["stopped_by"] == "time_limit"
     assert timed.summary["starts_tried"] > 4 and "random" in timed.summary["starts_by_origin"]
@@ -204,8 +215,15 @@ def test_robot_wider_than_the_only_room_that_sees_its_target_has_an_empty_region
     assert r.to_dict()["certificate_constraints"] == r.certificate_constraints
 
 
+def test_relay_across_a_spanning_wall_is_proven_by_sight_separation():
+    r = mtmr.realize(mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL))
+    assert r.status == "proven_infeasible" and r.certificate == "sight_separation"
+    assert any(c.endswith("/relay_sight") for c in r.certificate_constraints)
+    assert r.cross_check == "environment_blocks"
+
+
 def test_failed_search_is_not_found_without_a_certificate():
-    s = mtmr.Scenario.from_dict(THREE_ACROSS_A_WALL)
+    s = mtmr.Scenario.from_dict(EIGHT_IN_A_DISK)
     r = mtmr.realize(s)
     assert r.status == "not_found" and r.certificate == "" and not r.realized
     assert r.certificate_constraints == []
