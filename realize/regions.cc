@@ -294,7 +294,8 @@ std::optional<PackingCertificate> FindPacking(const Model& model) {
 }
 
 std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
-                                                          const geometry::ObstacleMap& map) {
+                                                          const geometry::ObstacleMap& map,
+                                                          bool screen) {
   const double tol = model.feasibility_tolerance;
   for (const auto& [point, members] : RangeGroups(model)) {
     const int n = static_cast<int>(members.size());
@@ -331,7 +332,7 @@ std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
       }
     }
     const geometry::Ring estimate = geometry::ConvexHull(free);
-    if (estimate.size() >= 3) {
+    if (screen && estimate.size() >= 3) {
       const auto [area, perimeter] = AreaPerimeter(estimate);
       if (!TooMany(2 * n, d, area, perimeter)) continue;
     }
@@ -366,7 +367,7 @@ std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
     certificate.region = geometry::ConvexHull(vertices);
     if (certificate.region.size() < 3) continue;
     const auto [area, perimeter] = AreaPerimeter(certificate.region);
-    if (TooMany(n, d, area, perimeter)) return certificate;
+    if (!screen || TooMany(n, d, area, perimeter)) return certificate;
   }
   return std::nullopt;
 }

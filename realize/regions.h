@@ -61,8 +61,11 @@ Proof ProvePacking(const Model& model);
 // the free part is small: each robot's feasible region from its range to
 // that point, its clearance and the workspace (ObstacleMap::FeasibleRegion),
 // their union's convex hull grown by 2 % of the separation.  Not verified.
+// With `screen` false (for tests of the verifier) neither the gate nor the
+// bound is applied: the first group's hull, whatever the bound says.
 std::optional<RegionPackingCertificate> FindRegionPacking(const Model& model,
-                                                          const geometry::ObstacleMap& map);
+                                                          const geometry::ObstacleMap& map,
+                                                          bool screen = true);
 
 // A verified region_packing certificate, or an empty Proof.
 Proof ProveRegionPacking(const Model& model, const geometry::ObstacleMap& map);

@@ -21,6 +21,7 @@
 #include "realize/model.h"
 #include "realize/planted.h"
 #include "realize/proofs.h"
+#include "realize/recheck.h"
 #include "realize/region_verifier.h"
 #include "realize/regions.h"
 
@@ -366,6 +367,53 @@ TEST(SeparationVerifier, RejectsForgedSightSeparationCertificates) {
   }
 }
 
+// The wall with a door where the segment a-b crosses it (1.5 m of room
+// above and below): v1 and v2 a step from their targets toward each other
+// and v3 halfway between see each other through the door.  Feasible (the
+// positions pass the exact re-check), so never proven, and the certificate
+// of the wall without a door is rejected on it.
+TEST(SeparationVerifier, TheWallWithADoorIsNeverProvenAndItsOldCertificateIsRejected) {
+  for (int seed = 0; seed < 6; ++seed) {
+    const GeometricCase c = GenerateGeometricCase(GeometricKind::kMonitorsAcrossWall, seed);
+    const Model closed = BuildOrDie(c.scenario);
+    const SeparationCertificate old =
+        VerifiedSeparation(closed, geometry::ObstacleMap(closed.polygons));
+    Scenario open = c.scenario;
+    const std::vector<Vec2> wall = open.obstacles[0].polygon;  // (x1,-1) (x1+t,-1) (x2+t,h+1) (x2,h+1)
+    const Vec2 a = *open.targets[0].position, b = *open.targets[1].position;
+    const double west = std::min(wall[0].x, wall[3].x) - 0.1;
+    const double east = std::max(wall[1].x, wall[2].x) + 0.1;
+    auto y_at = [&](double x) { return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x); };
+    const double lo = std::min(y_at(west), y_at(east)) - 1.5;
+    const double hi = std::max(y_at(west), y_at(east)) + 1.5;
+    auto edge = [&](Vec2 p, Vec2 q, double y) {  // The point of edge p-q at height y.
+      return p + ((y - p.y) / (q.y - p.y)) * (q - p);
+    };
+    Obstacle lower = open.obstacles[0], upper = open.obstacles[0];
+    lower.id = "lower";
+    lower.polygon = {wall[0], wall[1], edge(wall[1], wall[2], lo), edge(wall[0], wall[3], lo)};
+    upper.id = "upper";
+    upper.polygon = {edge(wall[0], wall[3], hi), edge(wall[1], wall[2], hi), wall[2], wall[3]};
+    open.obstacles = {lower, upper};
+    const Model model = BuildOrDie(open);
+    const geometry::ObstacleMap map(model.polygons);
+    const Vec2 toward = (1.0 / Norm(b - a)) * (b - a);
+    std::vector<Vec2> positions = {a + 0.9 * toward, b - 0.9 * toward, 0.5 * (a + b)};
+    for (const auto& checked : realize_internal::Recheck(model, map, positions)) {
+      ASSERT_TRUE(checked.report.satisfied) << checked.report << "\n" << c.yaml;
+    }
+    EXPECT_FALSE(realize_internal::ProveInfeasible(model, map).proven()) << c.yaml;
+    for (const SeparationCertificate& candidate : realize_internal::FindSightSeparation(model, map)) {
+      EXPECT_FALSE(realize_internal::VerifySightSeparation(model, candidate, nullptr, 50000));
+    }
+    SeparationCertificate moved = old;
+    moved.obstacles.assign(moved.obstacles.size(), 0);  // Its segments now in "lower".
+    EXPECT_FALSE(realize_internal::VerifySightSeparation(model, moved, nullptr, 50000));
+    moved.obstacles.assign(moved.obstacles.size(), 1);
+    EXPECT_FALSE(realize_internal::VerifySightSeparation(model, moved, nullptr, 50000));
+  }
+}
+
 // A closed barrier: the target in a walled room (four overlapping walls),
 // one monitor sees it from inside, the relay between that monitor and one
 // outside must see both.  With a door in the north wall there is none.
@@ -403,6 +451,40 @@ TEST(GeometricCertificates, ARoomOfOverlappingWallsIsAClosedBarrier) {
   const Model door = BuildOrDie(Parse(RoomRelay(true)));
   EXPECT_FALSE(realize_internal::VerifySightSeparation(door, c, nullptr));
   EXPECT_TRUE(Realize(Parse(RoomRelay(true)), RealizeOptions{}, nullptr)) << "v3 at the door";
+}
+
+// The pocket with as many robots as fit in one file along its axis, 2r
+// apart: feasible (the positions pass the exact re-check), so never proven;
+// the hull of their regions, offered unscreened, holds them and the bound
+// fails.
+TEST(RegionPackingVerifier, APocketFilledAsFarAsItFitsIsNeverProven) {
+  int by_bound = 0;
+  for (int seed = 0; seed < 6; ++seed) {
+    const GeometricCase c = GenerateGeometricCase(GeometricKind::kPocketPacking, seed);
+    Scenario fits = c.scenario;
+    const std::vector<Vec2>& block = fits.obstacles[0].polygon;  // Pocket: vertices 4..7.
+    const Vec2 bottom = 0.5 * (block[5] + block[6]);
+    const Vec2 u = (1.0 / Norm(block[5] - block[4])) * (block[5] - block[4]);
+    const double r = fits.robots[0].radius, range = *fits.tasks[0].range;
+    const int k = 1 + static_cast<int>(std::floor(range / (2.0002 * r)));
+    ASSERT_LT(k, static_cast<int>(fits.robots.size()));
+    fits.robots.resize(k);
+    fits.tasks.resize(k);
+    const Model model = BuildOrDie(fits);
+    const geometry::ObstacleMap map(model.polygons);
+    std::vector<Vec2> positions;
+    for (int j = 0; j < k; ++j) positions.push_back(bottom - (1.0001 * r + 2.0002 * r * j) * u);
+    for (const auto& checked : realize_internal::Recheck(model, map, positions)) {
+      ASSERT_TRUE(checked.report.satisfied) << checked.report << "\n" << c.yaml;
+    }
+    EXPECT_FALSE(realize_internal::ProveInfeasible(model, map).proven());
+    const auto hull = realize_internal::FindRegionPacking(model, map, /*screen=*/false);
+    ASSERT_TRUE(hull);
+    std::string why;
+    EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, *hull, &why));
+    by_bound += why == "they may fit";
+  }
+  EXPECT_EQ(by_bound, 6) << "containment holds, the bound fails";
 }
 
 TEST(RegionPackingVerifier, RejectsForgedRegionPackingCertificates) {
@@ -486,7 +568,7 @@ TEST(FeasibleRegion, IsTheBoxAndDisksMinusGrownObstaclesWhereTheTargetIsSeen) {
 // off the region finder still finds no robot's region empty (the planted
 // position is in it).
 void ExpectNoGeometricProof(std::uint64_t seed, int count, int max_robots, int max_obstacles) {
-  int robots = 0, region_candidates = 0, separation_candidates = 0;
+  int robots = 0, region_candidates = 0, separation_candidates = 0, unscreened = 0, may_fit = 0;
   for (int i = 0; i < count; ++i) {
     const PlantedScenario p = GeneratePlanted(PlantedMix(seed, i, max_robots, max_obstacles));
     const Model model = BuildOrDie(p.scenario);
@@ -501,6 +583,15 @@ void ExpectNoGeometricProof(std::uint64_t seed, int count, int max_robots, int m
       EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, *region, nullptr))
           << "scenario " << i << "\n" << p.yaml;
     }
+    // Unscreened (no gate, no bound): the hull of the first group's
+    // regions, which holds the planted positions, so the bound must fail.
+    if (const auto hull = realize_internal::FindRegionPacking(model, map, /*screen=*/false)) {
+      ++unscreened;
+      std::string why;
+      EXPECT_FALSE(realize_internal::VerifyRegionPacking(model, *hull, &why, 20000))
+          << "scenario " << i << "\n" << p.yaml;
+      may_fit += why == "they may fit";
+    }
     for (const SeparationCertificate& c : realize_internal::FindSightSeparation(model, map)) {
       ++separation_candidates;
       EXPECT_FALSE(realize_internal::VerifySightSeparation(model, c, nullptr))
@@ -513,7 +604,9 @@ void ExpectNoGeometricProof(std::uint64_t seed, int count, int max_robots, int m
   }
   std::cout << count << " planted scenarios, " << robots << " robots: no geometric proof ("
             << region_candidates << " region_packing and " << separation_candidates
-            << " sight_separation candidates rejected)\n";
+            << " sight_separation candidates rejected; " << unscreened
+            << " unscreened region_packing hulls rejected, " << may_fit
+            << " of them by the bound after containment held)\n";
 }
 
 TEST(PlantedGeometric, NoGeometricCertificateOnPlantedScenarios) {
