@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -556,6 +557,46 @@ TEST(SeedsSeeing, NoSeedsWhenQueryInsideObstacle) {
                   .empty());
   EXPECT_TRUE(map.SeedsSeeing({8, 8}, 5, 0.1, {0, 0}, 0, {-10, -10}, {10, 10})
                   .empty());
+}
+
+// A wall from below the box to above it: an open barrier, from below the
+// box through the wall to above it, that the segment across the wall
+// crosses an odd number of times.  Two walls that only leave a gap make none.
+TEST(SeparatingBarrier, AWallAcrossTheBoxIsAnOpenBarrierAndAGapMakesNone) {
+  const Vec2 lo{0, 0}, hi{20, 20};
+  const ObstacleMap wall({{{{9, -1}, {11, -1}, {11, 21}, {9, 21}}, {}}});
+  const std::optional<Barrier> b = wall.SeparatingBarrier({3, 10}, {17, 10}, &lo, &hi);
+  ASSERT_TRUE(b);
+  EXPECT_FALSE(b->closed);
+  ASSERT_EQ(b->points.size(), 3u);
+  EXPECT_EQ(b->obstacles, (std::vector<int>{0, 0}));
+  EXPECT_TRUE(b->points.front().y < 0 || b->points.front().y > 20);
+  EXPECT_TRUE(b->points.back().y < 0 || b->points.back().y > 20);
+  EXPECT_NE(b->points.front().y < 0, b->points.back().y < 0) << "below to above";
+  EXPECT_FALSE(wall.SeparatingBarrier({3, 10}, {7, 12}, &lo, &hi)) << "same side";
+  const ObstacleMap gap({{{{9, -1}, {11, -1}, {11, 8}, {9, 8}}, {}},
+                         {{{9, 12}, {11, 12}, {11, 21}, {9, 21}}, {}}});
+  EXPECT_FALSE(gap.SeparatingBarrier({3, 10}, {17, 10}, &lo, &hi));
+  // Without the box only closed barriers count: none here.
+  EXPECT_FALSE(wall.SeparatingBarrier({3, 10}, {17, 10}, nullptr, nullptr));
+}
+
+TEST(SeparatingBarrier, FourOverlappingWallsMakeAClosedBarrier) {
+  const ObstacleMap room({{{{-5, -5}, {5, -5}, {5, -4}, {-5, -4}}, {}},
+                          {{{4, -5}, {5, -5}, {5, 5}, {4, 5}}, {}},
+                          {{{-5, 4}, {5, 4}, {5, 5}, {-5, 5}}, {}},
+                          {{{-5, -5}, {-4, -5}, {-4, 5}, {-5, 5}}, {}}});
+  const std::optional<Barrier> b = room.SeparatingBarrier({0, 0}, {20, 0}, nullptr, nullptr);
+  ASSERT_TRUE(b);
+  EXPECT_TRUE(b->closed);
+  EXPECT_EQ(b->points.size(), b->obstacles.size());
+  EXPECT_FALSE(room.SeparatingBarrier({20, 0}, {30, 1}, nullptr, nullptr)) << "both outside";
+}
+
+TEST(ConvexHull, IsCounterClockwiseWithoutInnerOrCollinearPoints) {
+  const Ring hull = ConvexHull({{0, 0}, {2, 0}, {1, 0}, {2, 2}, {0, 2}, {1, 1}});
+  EXPECT_EQ(hull, (Ring{{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
+  EXPECT_TRUE(ConvexHull({}).empty());
 }
 
 }  // namespace
