@@ -579,10 +579,10 @@ bool VerifySightSeparation(const Model& model, const SeparationCertificate& cert
     }
   }
   if (why != nullptr) {
-    *why = std::string("a ") + (c.closed ? "closed" : "workspace-spanning") + " barrier of " +
-           std::to_string(c.points.size()) + " points inside the obstacles puts " +
-           model.ids[c.first.robot] + " and " + model.ids[c.second.robot] +
-           " on different sides, and sight lines cannot cross it";
+    *why = "verified: the barrier's " + std::to_string(c.points.size()) +
+           " points make segments inside the obstacles' interiors" +
+           (c.closed ? std::string() : ", its ends outside the workspace") +
+           ", and each side is shown";
   }
   return true;
 }
@@ -646,8 +646,10 @@ bool VerifyRegionPacking(const Model& model, const RegionPackingCertificate& cer
   if (!(disks > room * (1.0L + 1e-9L))) return say("they may fit");
   if (why != nullptr) {
     *why = std::to_string(n) + " disks of radius " + FormatNumber(static_cast<double>(d / 2)) +
-           " (total area " + FormatNumber(static_cast<double>(disks)) +
-           ") do not fit in the region grown by that radius (area at most " +
+           " around them (total area " + FormatNumber(static_cast<double>(disks)) +
+           ") do not fit in the polygon grown by that radius (area " +
+           FormatNumber(static_cast<double>(area)) + " + perimeter " +
+           FormatNumber(static_cast<double>(perimeter)) + " x radius + pi radius^2 = " +
            FormatNumber(static_cast<double>(room)) + ")";
   }
   return true;

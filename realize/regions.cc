@@ -379,9 +379,17 @@ Proof ProveRegionPacking(const Model& model, const geometry::ObstacleMap& map) {
   Proof proof;
   proof.certificate = "region_packing";
   proof.constraints = CertificateConstraintNames(model, *found);
-  proof.reason = "the robots of " + Join(proof.constraints) +
-                 " cannot all hold: their feasible regions lie in one convex polygon of " +
-                 std::to_string(found->region.size()) + " vertices (CGAL), and " + why;
+  std::vector<std::string> robots, own;
+  for (const RegionCertificate& r : found->robots) {
+    robots.push_back(model.ids[r.robot]);
+    for (const std::string& name : CertificateConstraintNames(model, r)) own.push_back(name);
+  }
+  proof.reason = std::to_string(robots.size()) + " robots (" + Join(robots) +
+                 ") must be pairwise separated, but their own constraints (" + Join(own) +
+                 ") keep them in one convex polygon of " +
+                 std::to_string(found->region.size()) +
+                 " vertices (the hull of their regions, CGAL; each robot's containment "
+                 "verified), and " + why;
   return proof;
 }
 

@@ -217,16 +217,34 @@ Proof ProveSightSeparation(const Model& model, const geometry::ObstacleMap& map)
       }
     }
     const std::string a = model.ids[c.first.robot], b = model.ids[c.second.robot];
-    std::vector<std::string> chain;
+    // The robots along the chain, and its tasks once each.
+    std::string path = a;
+    std::vector<std::string> tasks;
+    int at = c.first.robot;
     for (int k : c.chain) {
-      chain.push_back(model.constraints[k].task_id + "/" + KindName(model.constraints[k].kind));
+      const TaskConstraint& t = model.constraints[k];
+      at = t.robot == at ? t.other.robot : t.robot;
+      path += " - " + model.ids[at];
+      const std::string name = t.task_id + "/" + KindName(t.kind);
+      if (std::find(tasks.begin(), tasks.end(), name) == tasks.end()) tasks.push_back(name);
     }
-    proof.reason = (c.chain.empty() ? "robot " + a + " is kept on both sides"
-                                    : "robots " + a + " and " + b + ", joined by the sight lines " +
-                                          Join(chain) + ", are kept on opposite sides") +
-                   " of a barrier through obstacle" + (obstacles.size() == 1 ? " " : "s ") +
-                   Join(obstacles) + ", which no sight line crosses (" +
-                   Join(proof.constraints) + "): " + why;
+    auto forcing = [&](const SeparationCertificate::Forcing& f, const char* which) {
+      if (f.sight >= 0) {
+        const TaskConstraint& t = model.constraints[f.sight];
+        return t.task_id + "/" + KindName(t.kind) + " keeps " + model.ids[f.robot] +
+               " on the side of " + t.other.id + " (" + which + ")";
+      }
+      return Join(CertificateConstraintNames(model, f.region)) + " keep " + model.ids[f.robot] +
+             " on " + which;
+    };
+    proof.reason =
+        (c.chain.empty() ? "robot " + a
+                         : a + " and " + b + " are joined by the sight lines " + path + " (" +
+                               Join(tasks) + "), so they are on one side") +
+        " of the " + (c.closed ? "closed " : "workspace-spanning ") +
+        "barrier through obstacle" + (obstacles.size() == 1 ? " " : "s ") + Join(obstacles) +
+        " that no sight line crosses, but " + forcing(c.first, "one side") + " and " +
+        forcing(c.second, "the other") + " (" + why + ")";
     return proof;
   }
   return {};
