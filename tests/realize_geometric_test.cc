@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <random>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -412,6 +415,107 @@ TEST(SeparationVerifier, TheWallWithADoorIsNeverProvenAndItsOldCertificateIsReje
     moved.obstacles.assign(moved.obstacles.size(), 1);
     EXPECT_FALSE(realize_internal::VerifySightSeparation(model, moved, nullptr, 50000));
   }
+}
+
+// Random feasible scenes rich in barriers: 1-4 walls (thin rotated
+// rectangles, some crossing the whole workspace, some overlapping), robots
+// at random clear places, each monitoring a target nearby with a range
+// that may reach across a wall, relays with sight lines between robots that
+// see each other.  The positions pass the exact re-check, so no proof may
+// exist: ProveInfeasible proves nothing and the verifier rejects every
+// sight_separation candidate the finder proposes (there must be some).
+TEST(SeparationVerifier, RandomFeasibleScenesWithWallsAreNeverProven) {
+  std::mt19937_64 rng(2024);
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  int scenes = 0, candidates = 0;
+  for (int trial = 0; trial < 400 && scenes < 150; ++trial) {
+    std::ostringstream yaml;
+    yaml << std::setprecision(17) << "workspace: {min: [0, 0], max: [40, 40]}\nobstacles:\n";
+    std::vector<geometry::PolygonWithHoles> walls;
+    const int wall_count = 1 + static_cast<int>(rng() % 4);
+    for (int w = 0; w < wall_count; ++w) {
+      const Vec2 c{uniform(5, 35), uniform(5, 35)};
+      const double a = uniform(0, 3.14159), len = uniform(10, 60), t = uniform(0.5, 2.0);
+      const Vec2 u{std::cos(a), std::sin(a)}, n{-u.y, u.x};
+      geometry::Ring ring = {c - 0.5 * len * u - 0.5 * t * n, c + 0.5 * len * u - 0.5 * t * n,
+                             c + 0.5 * len * u + 0.5 * t * n, c - 0.5 * len * u + 0.5 * t * n};
+      walls.push_back({ring, {}});
+      yaml << "  - {id: w" << w << ", polygon: [";
+      for (int k = 0; k < 4; ++k) yaml << (k ? ", " : "") << "[" << ring[k].x << ", " << ring[k].y << "]";
+      yaml << "]}\n";
+    }
+    const geometry::ObstacleMap walls_map(walls);
+    const int robots = 3 + static_cast<int>(rng() % 4);
+    std::vector<Vec2> at;
+    while (static_cast<int>(at.size()) < robots) {
+      const Vec2 p{uniform(1, 39), uniform(1, 39)};
+      if (walls_map.SignedDistance(p, nullptr, nullptr) < 0.5) continue;
+      bool apart = true;
+      for (const Vec2& q : at) apart = apart && Norm(p - q) > 1.0;
+      if (apart) at.push_back(p);
+    }
+    yaml << "robots:\n";
+    for (int i = 0; i < robots; ++i) {
+      yaml << "  - {id: v" << i << ", start: [" << uniform(1, 39) << ", " << uniform(1, 39)
+           << "], radius: 0.3}\n";
+    }
+    yaml << "targets:\n";
+    std::vector<std::string> tasks;
+    for (int i = 0; i < robots; ++i) {
+      Vec2 t = at[i] + uniform(1, 8) * Vec2{std::cos(uniform(0, 6.3)), std::sin(uniform(0, 6.3))};
+      t = {std::clamp(t.x, 0.5, 39.5), std::clamp(t.y, 0.5, 39.5)};
+      yaml << "  - {id: t" << i << ", position: [" << t.x << ", " << t.y << "]}\n";
+      const bool sees = !walls_map.SegmentBlocked(at[i], t, nullptr) && rng() % 2 == 0;
+      std::ostringstream task;
+      task << std::setprecision(17) << "{id: m" << i << ", type: monitor, robot: v" << i
+           << ", target: t" << i << ", range: " << Norm(at[i] - t) + uniform(0.1, 6.0)
+           << ", line_of_sight: " << (sees ? "true" : "false") << "}";
+      tasks.push_back(task.str());
+    }
+    int relays = 0;
+    for (int j = 0; j < robots; ++j) {
+      for (int i = 0; i < robots; ++i) {
+        for (int k = i + 1; k < robots; ++k) {
+          if (i == j || k == j || rng() % 3 != 0) continue;
+          if (walls_map.SegmentBlocked(at[j], at[i], nullptr) ||
+              walls_map.SegmentBlocked(at[j], at[k], nullptr)) {
+            continue;
+          }
+          std::ostringstream task;
+          task << std::setprecision(17) << "{id: r" << relays++ << ", type: relay, robot: v" << j
+               << ", between: [v" << i << ", v" << k << "], range: "
+               << std::max(Norm(at[j] - at[i]), Norm(at[j] - at[k])) + 1.0
+               << ", line_of_sight: true}";
+          tasks.push_back(task.str());
+        }
+      }
+    }
+    if (relays == 0) continue;
+    yaml << "tasks:\n";
+    for (const std::string& t : tasks) yaml << "  - " << t << "\n";
+    const Model model = BuildOrDie(Parse(yaml.str()));
+    const geometry::ObstacleMap map(model.polygons);
+    bool feasible = true;
+    for (const auto& checked : realize_internal::Recheck(model, map, at)) {
+      feasible = feasible && checked.report.satisfied;
+    }
+    if (!feasible) continue;  // Two robots too close, a robot off the workspace.
+    ++scenes;
+    const realize_internal::Proof proof = realize_internal::ProveInfeasible(model, map);
+    EXPECT_FALSE(proof.proven()) << proof.certificate << ": " << proof.reason << "\n" << yaml.str();
+    for (const SeparationCertificate& c : realize_internal::FindSightSeparation(model, map)) {
+      ++candidates;
+      std::string why;
+      EXPECT_FALSE(realize_internal::VerifySightSeparation(model, c, &why, 50000)) << yaml.str();
+      EXPECT_NE(why.find("is not kept on its side"), std::string::npos) << why;
+    }
+  }
+  std::cout << scenes << " feasible scenes with walls, " << candidates
+            << " sight_separation candidates, all rejected\n";
+  EXPECT_GE(scenes, 100);
+  EXPECT_GT(candidates, 10);
 }
 
 // A closed barrier: the target in a walled room (four overlapping walls),
