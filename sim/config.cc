@@ -92,7 +92,8 @@ class ConfigParser {
                               "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
                               "prediction_step", "prediction_centre_speed", "single_tasking",
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
-                              "plan_centre_speed", "offer_max_starts"},
+                              "plan_centre_speed", "offer_max_starts",
+                              "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -117,8 +118,12 @@ class ConfigParser {
     };
     fraction("range_plan_fraction", &options->range_plan_fraction);
     fraction("tolerance_plan_fraction", &options->tolerance_plan_fraction);
+    fraction("relaxed_range_plan_fraction", &options->relaxed_range_plan_fraction);
     if (node["reoffer_period"].IsDefined())
       options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
+    if (node["relaxed_obstacle_plan_margin"].IsDefined())
+      options->relaxed_obstacle_plan_margin =
+          reader_.NonNegative(node["relaxed_obstacle_plan_margin"], "relaxed_obstacle_plan_margin");
     if (node["obstacle_plan_margin"].IsDefined())
       options->obstacle_plan_margin =
           reader_.NonNegative(node["obstacle_plan_margin"], "obstacle_plan_margin");

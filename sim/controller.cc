@@ -225,6 +225,10 @@ bool ControllerOptions::IsValid(std::string* error) const {
   if (!(goal_rate >= 0.0) || !std::isfinite(goal_rate))
     return fail("goal_rate must not be negative");
   if (offer_max_starts < 0) return fail("offer_max_starts must not be negative");
+  if (!(relaxed_range_plan_fraction >= 0.0 && relaxed_range_plan_fraction <= 1.0))
+    return fail("relaxed_range_plan_fraction must lie in [0, 1]");
+  if (!(relaxed_obstacle_plan_margin >= 0.0) || !std::isfinite(relaxed_obstacle_plan_margin))
+    return fail("relaxed_obstacle_plan_margin must not be negative");
   if (!(goal_jump_speed >= 0.0) || !std::isfinite(goal_jump_speed) ||
       !(plan_centre_speed >= 0.0) || !std::isfinite(plan_centre_speed))
     return fail("goal_jump_speed and plan_centre_speed must not be negative");
@@ -309,6 +313,10 @@ struct Controller::Impl {
     base.obstacles = config.obstacles;
     for (Obstacle& o : base.obstacles) o = Inflate(o, config.controller.obstacle_plan_margin);
     base.workspace = config.area;
+    base_relaxed = base;
+    base_relaxed.obstacles = config.obstacles;
+    for (Obstacle& o : base_relaxed.obstacles)
+      o = Inflate(o, config.controller.relaxed_obstacle_plan_margin);
   }
 
   int RobotIndex(const std::string& id) const {
@@ -321,6 +329,14 @@ struct Controller::Impl {
   double OrbitMargin() const {
     return config.controller.motion == Motion::kOrbit ? config.controller.orbit_radius : 0.0;
   }
+
+  // The range fraction of plans: range_plan_fraction, or while `relaxed`
+  // relaxed_range_plan_fraction (the last try of a tick with no plan).
+  double RangeFraction() const {
+    return relaxed ? config.controller.relaxed_range_plan_fraction
+                   : config.controller.range_plan_fraction;
+  }
+  bool relaxed = false;
 
   // The offer `held` is; ranges and tolerances scaled by the plan fractions
   // when `plan`.
@@ -335,7 +351,7 @@ struct Controller::Impl {
       offer.kind = OfferKind::kMonitoring;
       offer.coalition_size = 1;
       offer.target = held.target;
-      offer.range = config.monitoring.range * (plan ? o.range_plan_fraction : 1.0) -
+      offer.range = config.monitoring.range * (plan ? RangeFraction() : 1.0) -
                     (plan ? OrbitMargin() : 0.0);
       offer.line_of_sight = config.monitoring.line_of_sight;
     } else if (held.type == TaskType::kCentroid) {
@@ -346,7 +362,7 @@ struct Controller::Impl {
     } else {
       offer.kind = OfferKind::kRelay;
       offer.between = held.spec->between;
-      offer.range = held.spec->range * (plan ? o.range_plan_fraction : 1.0) -
+      offer.range = held.spec->range * (plan ? RangeFraction() : 1.0) -
                     (plan ? OrbitMargin() : 0.0);
       offer.line_of_sight = held.spec->line_of_sight;
     }
@@ -362,7 +378,7 @@ struct Controller::Impl {
   // positions.
   Scenario MakeScenario(const WorldState& observed, bool plan, const Held* extra,
                         const std::vector<int>* extra_coalition) const {
-    Scenario s = base;
+    Scenario s = relaxed ? base_relaxed : base;
     for (const VehicleSpec& v : config.vehicles) {
       const EntityState* e = observed.Find(v.id);
       if (v.controlled) {
@@ -824,6 +840,7 @@ struct Controller::Impl {
   VelocityEstimator velocities;  // of every entity, from its positions
   std::vector<Held> tasks;
   Scenario base;
+  Scenario base_relaxed;  // obstacles grown by relaxed_obstacle_plan_margin
   Scenario scenario;                 // real ranges, of the last Step
   std::optional<Realization> last;   // last Realize result (warm start)
   std::map<std::string, Vec2> feasible_goals;
@@ -903,6 +920,18 @@ const TickRecord& Controller::Step(const WorldState& observed) {
       if (!solved) record.plan_bound = "unbounded";
     }
     if (!solved) r = solve(plan);
+    if (!r && m.config.controller.relaxed_range_plan_fraction > 0.0) {
+      // The last try: the relay and monitoring ranges planned with the
+      // relaxed fraction (still less the orbit radius).
+      m.relaxed = true;
+      const Scenario relaxed = m.MakeScenario(observed, true, nullptr, nullptr);
+      m.relaxed = false;
+      Realization attempt = solve(relaxed);
+      if (attempt) {
+        r = std::move(attempt);
+        record.plan_bound += record.plan_bound.empty() ? "relaxed" : "+relaxed";
+      }
+    }
     record.realize_status = RealizeStatusName(r.status);
     if (r) {
       // Pacing restarts when the plan's tasks changed; a decline (one event

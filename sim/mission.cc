@@ -222,6 +222,8 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  offer_max_starts: " << c.offer_max_starts << "\n"
      << "  monitor_offer_range: " << G(c.monitor_offer_range) << "\n"
      << "  monitor_release_range: " << G(c.monitor_release_range) << "\n"
+     << "  relaxed_range_plan_fraction: " << G(c.relaxed_range_plan_fraction) << "\n"
+     << "  relaxed_obstacle_plan_margin: " << G(c.relaxed_obstacle_plan_margin) << "\n"
      << "vehicle_model:\n"
      << "  type: " << VehicleKindName(m.kind) << "\n"
      << "  min_speed: " << G(m.min_speed) << "\n"
@@ -562,6 +564,8 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.offer_max_starts = 16;
   c.monitor_offer_range = 600;
   c.monitor_release_range = 650;
+  c.relaxed_range_plan_fraction = 1;
+  c.relaxed_obstacle_plan_margin = 30;
   return c;
 }
 

@@ -39,6 +39,7 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->monitor_offer_range = 0.0;
   o->monitor_release_range = 0.0;
   o->offer_max_starts = 0;
+  o->relaxed_range_plan_fraction = 0.0;
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -168,6 +169,7 @@ TEST(ReachablePlans, MoveNoGoalFasterThanTheBoundAllows) {
   EXPECT_GE(bounded, static_cast<int>(0.8 * bounded_run.ticks.size()));
   // The same mission without the bound: some goal moves more in one tick.
   config.controller.plan_centre_speed = 0;
+  config.controller.relaxed_range_plan_fraction = 0;
   const SimulationResult free_run = RunSimulation(config, options);
   double largest = 0.0;
   for (size_t k = 1; k < free_run.ticks.size(); ++k) {
@@ -245,6 +247,42 @@ TEST(OfferTest, MoreStartsGiveTheRelayToTheFreeAircraft) {
   config.controller.offer_max_starts = 0;
   ASSERT_EQ(config.controller.realize.max_starts, 4);
   EXPECT_EQ(relay_robots(), std::vector<std::string>{"v3"});
+}
+
+// relaxed_range_plan_fraction / relaxed_obstacle_plan_margin: on generated
+// mission 12 the relay has no plan on about a quarter of the ticks under
+// the planning margins (range x 0.9 less the orbit, obstacles grown by 90 m,
+// which swallow the convoy's road near o3); the relaxed last try plans
+// those ticks, and the relay holds on more of them.
+TEST(RelaxedPlans, PlanTheTicksTheMarginsLeaveWithout) {
+  SimulationConfig config = Generated(12);
+  config.controller.relaxed_range_plan_fraction = 0;
+  auto run = [&](int* unplanned, int* relaxed) {
+    const SimulationResult result = RunSimulation(config, {});
+    *unplanned = *relaxed = 0;
+    for (const TickRecord& tick : result.ticks) {
+      *unplanned += tick.realize_status != "realized";
+      if (tick.plan_bound.size() >= 7 &&
+          tick.plan_bound.compare(tick.plan_bound.size() - 7, 7, "relaxed") == 0) {
+        ++*relaxed;
+        EXPECT_EQ(tick.realize_status, "realized") << tick.time;
+      }
+    }
+    for (const TaskHeld& t : HeldFractions(result.ticks))
+      if (t.id == "relay") return t.held;
+    return -1;
+  };
+  int unplanned_off = 0, relaxed_off = 0;
+  const int held_off = run(&unplanned_off, &relaxed_off);
+  EXPECT_EQ(relaxed_off, 0);
+  EXPECT_GT(unplanned_off, 80);
+  config.controller.relaxed_range_plan_fraction = 1.0;
+  config.controller.relaxed_obstacle_plan_margin = 30;
+  int unplanned_on = 0, relaxed_on = 0;
+  const int held_on = run(&unplanned_on, &relaxed_on);
+  EXPECT_GT(relaxed_on, 50);
+  EXPECT_LT(unplanned_on, unplanned_off - 50);
+  EXPECT_GT(held_on, held_off);
 }
 
 }  // namespace

@@ -110,6 +110,8 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.offer_max_starts, b.offer_max_starts);
   EXPECT_EQ(a.monitor_offer_range, b.monitor_offer_range);
   EXPECT_EQ(a.monitor_release_range, b.monitor_release_range);
+  EXPECT_EQ(a.relaxed_range_plan_fraction, b.relaxed_range_plan_fraction);
+  EXPECT_EQ(a.relaxed_obstacle_plan_margin, b.relaxed_obstacle_plan_margin);
   EXPECT_GT(a.plan_centre_speed, 0.0);
   // Not written (convoy.yaml does not set them): the defaults on both sides.
   EXPECT_EQ(a.adaptive_circling, b.adaptive_circling);

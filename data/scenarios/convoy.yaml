@@ -29,6 +29,8 @@ controller:
   offer_max_starts: 16           # the offer test tries 16 starts
   monitor_offer_range: 600       # an intruder gets its monitoring task within 600 m of the convoy
   monitor_release_range: 650     # ... and loses it beyond 650 m
+  relaxed_range_plan_fraction: 1 # a tick with no plan tries the full ranges (less the orbit)
+  relaxed_obstacle_plan_margin: 30  # ... and obstacles grown by 30 m
 vehicle_model:          # every controlled vehicle: OpenAMASE's aircraft (KinematicFlight)
   type: amase
   min_speed: 15         # m/s (AirVehicleConfiguration MinimumSpeed)

@@ -224,6 +224,14 @@ struct ControllerOptions {
   // Realize() plans with ranges times this fraction, so that the vehicles,
   // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
   double range_plan_fraction = 0.85;
+  // When no plan is found with it, a last plan of the tick with ranges times
+  // this fraction (still less orbit_radius): a formation that holds on part
+  // of its orbits rather than the last feasible goals.  Default 0 = off.
+  // In [0, 1].
+  double relaxed_range_plan_fraction = 0.0;
+  // ... and with obstacles grown by this many metres instead of
+  // obstacle_plan_margin.  Default 0.  Must be >= 0.
+  double relaxed_obstacle_plan_margin = 0.0;
   // ... and with centroid tolerances times this one.  Default 0.3.  In (0, 1].
   double tolerance_plan_fraction = 0.3;
   // Realize() plans with every obstacle grown by this many metres (holes
