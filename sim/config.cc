@@ -118,7 +118,13 @@ class ConfigParser {
     };
     fraction("range_plan_fraction", &options->range_plan_fraction);
     fraction("tolerance_plan_fraction", &options->tolerance_plan_fraction);
-    fraction("relaxed_range_plan_fraction", &options->relaxed_range_plan_fraction);
+    if (node["relaxed_range_plan_fraction"].IsDefined()) {
+      options->relaxed_range_plan_fraction =
+          reader_.NonNegative(node["relaxed_range_plan_fraction"], "relaxed_range_plan_fraction");
+      if (options->relaxed_range_plan_fraction > 1.0)
+        reader_.Fail(node["relaxed_range_plan_fraction"],
+                     "relaxed_range_plan_fraction must be at most 1");
+    }
     if (node["reoffer_period"].IsDefined())
       options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
     if (node["relaxed_obstacle_plan_margin"].IsDefined())

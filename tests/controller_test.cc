@@ -83,6 +83,17 @@ TEST(ControllerOptions, AReleaseRangeBelowTheOfferRangeIsLocatedInTheFile) {
       "simulation: {area: {min: [0, 0], max: [10, 10]}}\ncontroller: {offer_max_starts: 2.5}\n",
       "bad.yaml", &error));
   EXPECT_EQ(error.ToString(), "bad.yaml:2:32: offer_max_starts must be an integer, not '2.5'");
+  // 0 turns the relaxed plans off; above 1 is an error.
+  EXPECT_TRUE(ParseSimulationConfig(
+      "simulation: {area: {min: [0, 0], max: [10, 10]}}\n"
+      "controller: {relaxed_range_plan_fraction: 0, relaxed_obstacle_plan_margin: 0}\n"
+      "vehicles: [{id: a, start: [1, 1]}]\n",
+      "ok.yaml", &error))
+      << error;
+  EXPECT_FALSE(ParseSimulationConfig(
+      "simulation: {area: {min: [0, 0], max: [10, 10]}}\ncontroller: {relaxed_range_plan_fraction: 1.5}\n",
+      "bad.yaml", &error));
+  EXPECT_EQ(error.ToString(), "bad.yaml:2:43: relaxed_range_plan_fraction must be at most 1");
 }
 
 // A monitoring task exists only while its intruder is within the release
