@@ -93,7 +93,8 @@ class ConfigParser {
                               "prediction_step", "prediction_centre_speed", "single_tasking",
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
                               "plan_centre_speed", "offer_max_starts",
-                              "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin"},
+                              "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin",
+                              "slow_turn_angle"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -127,6 +128,11 @@ class ConfigParser {
     }
     if (node["reoffer_period"].IsDefined())
       options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
+    if (node["slow_turn_angle"].IsDefined()) {
+      options->slow_turn_angle = reader_.NonNegative(node["slow_turn_angle"], "slow_turn_angle");
+      if (options->slow_turn_angle > 3.1415927)
+        reader_.Fail(node["slow_turn_angle"], "slow_turn_angle must be at most pi");
+    }
     if (node["relaxed_obstacle_plan_margin"].IsDefined())
       options->relaxed_obstacle_plan_margin =
           reader_.NonNegative(node["relaxed_obstacle_plan_margin"], "relaxed_obstacle_plan_margin");

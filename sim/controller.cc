@@ -225,6 +225,8 @@ bool ControllerOptions::IsValid(std::string* error) const {
   if (!(goal_rate >= 0.0) || !std::isfinite(goal_rate))
     return fail("goal_rate must not be negative");
   if (offer_max_starts < 0) return fail("offer_max_starts must not be negative");
+  if (!(slow_turn_angle >= 0.0 && slow_turn_angle <= 3.1415927))
+    return fail("slow_turn_angle must lie in [0, pi]");
   if (!(relaxed_range_plan_fraction >= 0.0 && relaxed_range_plan_fraction <= 1.0))
     return fail("relaxed_range_plan_fraction must lie in [0, 1]");
   if (!(relaxed_obstacle_plan_margin >= 0.0) || !std::isfinite(relaxed_obstacle_plan_margin))
@@ -683,7 +685,7 @@ struct Controller::Impl {
   // the plan (and the convoy) exactly.
   std::map<std::string, Vec2> Pace(const Scenario& plan, const std::map<std::string, Vec2>& target,
                                    bool changed, const Realization* previous) {
-    const double step = config.controller.goal_rate * config.time_step;
+    const double step = config.controller.goal_rate * tick_dt;
     if (step <= 0.0) return target;
     // Groups: union-find over robot indices of the plan's tasks.
     std::vector<int> parent(plan.robots.size());
@@ -724,7 +726,7 @@ struct Controller::Impl {
       for (const auto& [id, d] : motion) {
         const auto& m = mean[root(index(id))];
         if (Norm(d - (1.0 / m.second) * m.first) >
-            config.controller.goal_jump_speed * config.time_step)
+            config.controller.goal_jump_speed * tick_dt)
           jumped[root(index(id))] = true;
       }
       for (const auto& [id, d] : motion) {
@@ -757,7 +759,7 @@ struct Controller::Impl {
         if (last == goals.end() || p == target.end()) continue;
         const VehicleSpec& spec = config.vehicles[config.FindVehicle(id)];
         const double s =
-            config.controller.goal_speed_fraction * spec.model.max_speed * config.time_step;
+            config.controller.goal_speed_fraction * spec.model.max_speed * tick_dt;
         const Vec2 b = p->second - last->second;
         const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
         if (aa <= 1e-12) continue;
@@ -778,7 +780,7 @@ struct Controller::Impl {
       // pacing) as far as needed for no goal to move more than
       // plan_centre_speed x time_step in the world frame, where some
       // fraction allows it for every robot of the group.
-      const double s = config.controller.plan_centre_speed * config.time_step;
+      const double s = config.controller.plan_centre_speed * tick_dt;
       std::map<int, std::pair<double, double>> window;  // group -> [lo, hi]
       for (const auto& [id, o] : offsets) {
         const auto last = goals.find(id);
@@ -820,6 +822,11 @@ struct Controller::Impl {
     return paced;
   }
 
+  // The time since the last tick (observed times), time_step on the first
+  // tick or when the clock did not move forward: live, AMASE's ticks come
+  // 0.50-0.53 s apart, and per-tick speeds must follow the real clock.
+  double tick_dt = 0.0;
+  std::optional<double> last_tick_time;
   std::map<std::string, Vec2> offsets;  // goal pacing
   OrbitPlanner orbits;
   std::map<std::string, FlightCommand> commands;
@@ -870,6 +877,10 @@ const TickRecord& Controller::Step(const WorldState& observed) {
   record.tick = m.tick++;
   record.time = observed.time;
   record.observed = observed;
+  m.tick_dt = m.config.time_step;
+  if (m.last_tick_time && observed.time > *m.last_tick_time)
+    m.tick_dt = std::min(observed.time - *m.last_tick_time, 4.0 * m.config.time_step);
+  m.last_tick_time = observed.time;
   m.velocities.Observe(observed);
   m.AddSeenTargets(observed);
   m.UpdateTasks(observed, &record);
@@ -906,7 +917,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     Realization r;
     bool solved = false;
     if (m.config.controller.plan_centre_speed > 0.0 && !m.goals.empty()) {
-      const double reach = m.config.controller.plan_centre_speed * m.config.time_step;
+      const double reach = m.config.controller.plan_centre_speed * m.tick_dt;
       r = solve(m.Reachable(plan, reach, false));
       record.plan_bound = "reachable";
       if (!r) {
@@ -962,7 +973,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
       // With plan_centre_speed, the others get a bounded plan of the tasks
       // that did not fail (or the attempt where it is within reach), so
       // that a blocked relay does not make the escort jump either.
-      const double reach = m.config.controller.plan_centre_speed * m.config.time_step;
+      const double reach = m.config.controller.plan_centre_speed * m.tick_dt;
       std::map<std::string, Vec2> bounded;
       if (reach > 0.0 && !m.goals.empty()) {
         std::set<std::string> failed_tasks;

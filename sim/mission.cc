@@ -210,6 +210,7 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  orbit_radius: " << G(c.orbit_radius) << "\n"
      << "  orbit_speed: " << G(c.orbit_speed) << "\n"
      << "  orbit_gain: " << G(c.orbit_gain) << "\n"
+     << "  slow_turn_angle: " << G(c.slow_turn_angle) << "\n"
      << "  range_plan_fraction: " << G(c.range_plan_fraction) << "\n"
      << "  tolerance_plan_fraction: " << G(c.tolerance_plan_fraction) << "\n"
      << "  reoffer_period: " << G(c.reoffer_period) << "\n"
@@ -552,6 +553,7 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.orbit_radius = 100;
   c.orbit_speed = 25;
   c.orbit_gain = 0.25;
+  c.slow_turn_angle = 0.2618;  // 15 degrees
   c.range_plan_fraction = 0.9;
   c.tolerance_plan_fraction = 0.3;
   c.reoffer_period = 5;

@@ -69,7 +69,7 @@ Vec2 OrbitReference::Acceleration(double t) const {
 
 FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
                          const OrbitReference& reference, double t, double hold, double gain,
-                         double max_correction) {
+                         double max_correction, double slow_turn_angle) {
   // Aim at the middle of the interval the command is held for.
   const double tau = 0.5 * hold;
   const Vec2 ahead = state.position + Vec2{tau * state.speed * std::cos(state.heading),
@@ -98,6 +98,14 @@ FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
   // error, within what max_bank allows.
   const double feedforward = Dot(v, v) > 1.0 ? (1.0 - far) * Cross(v, a) / Dot(v, v) : 0.0;
   command.heading = HeadingForRate(state, model, feedforward, heading, hold);
+  // Slow turns: a heading error beyond slow_turn_angle brings the airspeed
+  // down towards min_speed (all the way 60 degrees further), so that the
+  // aircraft turns round on a small circle instead of a 160 m one at 40 m/s.
+  if (slow_turn_angle > 0.0) {
+    const double error = std::abs(WrapAngle(heading - state.heading));
+    const double f = std::clamp((error - slow_turn_angle) / (kPi / 3.0), 0.0, 1.0);
+    command.speed -= f * (command.speed - model.min_speed);
+  }
   return command;
 }
 
@@ -313,7 +321,8 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         // At orbit_speed towards the corner (gain 1/s: full speed until
         // within orbit_speed metres of it).
         commands[id] =
-            TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, o.orbit_speed);
+            TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, o.orbit_speed,
+                       o.slow_turn_angle);
         continue;
       }
     }
@@ -325,7 +334,7 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     reference.omega = omegas.at(key);
     reference.theta = clocks_.at(key).phase + a.slot - reference.omega * t;
     commands[id] = TrackOrbit(state, a.spec->model, reference, t, config_.time_step,
-                              o.orbit_gain, o.orbit_speed);
+                              o.orbit_gain, o.orbit_speed, o.slow_turn_angle);
   }
   return commands;
 }

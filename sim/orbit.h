@@ -35,10 +35,12 @@ struct OrbitReference {
 // The tracking law: the flight command that takes an AMASE aircraft at
 // `state` onto `reference`, held for `hold` seconds (one tick).  Inverts
 // AMASE's bank law (bank = max_bank (1 - exp(-8 |heading error|))) so that
-// the aircraft banks as much as the turn needs.
+// the aircraft banks as much as the turn needs.  With slow_turn_angle > 0
+// (ControllerOptions::slow_turn_angle) a heading error beyond it lowers the
+// airspeed towards min_speed, reached 60 degrees further.
 FlightCommand TrackOrbit(const EntityState& state, const VehicleModel& model,
                          const OrbitReference& reference, double t, double hold,
-                         double gain, double max_correction);
+                         double gain, double max_correction, double slow_turn_angle = 0.0);
 
 // The speed relative to a centre moving at `centre_speed` at which an
 // aircraft of `model` circles it, closest to `preferred`, with its airspeed

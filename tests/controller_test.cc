@@ -13,6 +13,7 @@
 
 #include "mtmr/mission.h"
 #include "mtmr/simulation.h"
+#include "sim/orbit.h"
 
 namespace mtmr {
 namespace sim {
@@ -40,6 +41,7 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->monitor_release_range = 0.0;
   o->offer_max_starts = 0;
   o->relaxed_range_plan_fraction = 0.0;
+  o->slow_turn_angle = 0.0;
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -294,6 +296,57 @@ TEST(RelaxedPlans, PlanTheTicksTheMarginsLeaveWithout) {
   EXPECT_GT(relaxed_on, 50);
   EXPECT_LT(unplanned_on, unplanned_off - 50);
   EXPECT_GT(held_on, held_off);
+}
+
+// Per-tick speeds follow the observed clock, not time_step: live, AMASE's
+// ticks come 0.50-0.53 s apart.  Driven at 1 s ticks (the file says 0.5 s),
+// the convoy moves 12 m per tick, more than plan_centre_speed x time_step
+// (8 m): with the bound taken from time_step no plan of the escort would be
+// reachable; with the observed 1 s nearly all are.
+TEST(ReachablePlans, FollowTheObservedClock) {
+  Error error;
+  const std::optional<SimulationConfig> config = LoadSimulationConfig(kConvoy, &error);
+  ASSERT_TRUE(config) << error;
+  ASSERT_EQ(config->time_step, 0.5);
+  ASSERT_GT(config->controller.plan_centre_speed * 1.0, 12.0);
+  ASSERT_LT(config->controller.plan_centre_speed * config->time_step, 12.0);
+  KinematicWorld world(*config);
+  Controller controller(*config);
+  int reachable = 0, ticks = 0;
+  for (int k = 0; k < 60; ++k) {
+    const TickRecord& tick = controller.Step(world.State());
+    ++ticks;
+    reachable += tick.plan_bound == "reachable";
+    world.Advance(controller.goals(), controller.commands(), 1.0);
+  }
+  EXPECT_GE(reachable, ticks * 8 / 10) << reachable << " of " << ticks;
+}
+
+// Slow turns: an aircraft at 40 m/s whose reference is behind it is
+// commanded min_speed with slow_turn_angle, and keeps a high airspeed
+// without it; a small heading error changes nothing.
+TEST(SlowTurns, AnAircraftTurningRoundSlowsDown) {
+  VehicleModel model;
+  model.kind = VehicleKind::kAmase;
+  model.min_speed = 15;
+  model.max_speed = 40;
+  EntityState state;
+  state.id = "v2";
+  state.position = {0, 0};
+  state.heading = 0.0;  // east
+  state.speed = 40;
+  OrbitReference behind;
+  behind.centre = {-400, 0};  // west
+  behind.radius = 100;
+  behind.omega = 0.25;
+  const double kAngle = 0.2618;
+  EXPECT_NEAR(TrackOrbit(state, model, behind, 0.0, 0.5, 0.25, 25.0, kAngle).speed, 15.0, 1e-9);
+  EXPECT_GE(TrackOrbit(state, model, behind, 0.0, 0.5, 0.25, 25.0, 0.0).speed, 25.0);
+  OrbitReference ahead = behind;
+  ahead.centre = {400, 0};
+  ahead.theta = -1.5707963;  // the reference point south of the centre, ahead
+  EXPECT_EQ(TrackOrbit(state, model, ahead, 0.0, 0.5, 0.25, 25.0, kAngle).speed,
+            TrackOrbit(state, model, ahead, 0.0, 0.5, 0.25, 25.0, 0.0).speed);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ controller:
   orbit_radius: 100              # on circles of 100 m around them
   orbit_speed: 25                # at 25 m/s relative to the centre (period 25 s)
   orbit_gain: 0.25               # tracking: 0.25 m/s per metre of lag
+  slow_turn_angle: 0.2618        # 15 deg: turning round, slow down (to 15 m/s at 75 deg)
   range_plan_fraction: 0.9       # plan with 90 % of each range, less orbit_radius
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5

@@ -221,6 +221,12 @@ struct ControllerOptions {
   // reference's + gain x position error, the correction capped at
   // orbit_speed).  Default 0.25.  Positive.
   double orbit_gain = 0.25;
+  // kOrbit: slow turns (docs/simulation.md, "Slow turns"): when the heading
+  // the tracking law wants differs from the aircraft's by more than this
+  // many radians, the commanded airspeed falls towards min_speed (reached
+  // 60 degrees further), so that an aircraft turning round to a goal behind
+  // it does so on a small circle.  Default 0 = off.  Must be >= 0.
+  double slow_turn_angle = 0.0;
   // Realize() plans with ranges times this fraction, so that the vehicles,
   // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
   double range_plan_fraction = 0.85;
