@@ -3,7 +3,7 @@
 # goals), the log and the pictures; the mission generator and the batch
 # runner (mission.cc, batch.cc, docs/missions.md).
 find_package(Threads REQUIRED)
-add_library(mtmr_sim STATIC config.cc world.cc controller.cc orbit.cc simulation.cc outputs.cc
+add_library(mtmr_sim STATIC config.cc world.cc controller.cc orbit.cc avoidance.cc simulation.cc outputs.cc
   velocity.cc mission.cc batch.cc)
 target_include_directories(mtmr_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(mtmr_sim

@@ -90,7 +90,9 @@ class ConfigParser {
                               "reoffer_period", "numeric_offer_test", "obstacle_plan_margin",
                               "goal_rate", "goal_speed_fraction", "motion", "orbit_radius",
                               "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
-                              "prediction_step", "prediction_centre_speed", "single_tasking"},
+                              "prediction_step", "prediction_centre_speed", "single_tasking",
+                              "avoidance", "separation_distance", "avoidance_margin",
+                              "avoidance_horizon"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -140,6 +142,18 @@ class ConfigParser {
     if (node["prediction_centre_speed"].IsDefined())
       options->prediction_centre_speed =
           reader_.Positive(node["prediction_centre_speed"], "prediction_centre_speed");
+    if (node["avoidance"].IsDefined())
+      options->avoidance = reader_.Bool(node["avoidance"], "avoidance");
+    if (node["separation_distance"].IsDefined())
+      options->separation_distance =
+          reader_.NonNegative(node["separation_distance"], "separation_distance");
+    if (node["avoidance_margin"].IsDefined())
+      options->avoidance_margin = reader_.NonNegative(node["avoidance_margin"], "avoidance_margin");
+    if (node["avoidance_horizon"].IsDefined()) {
+      options->avoidance_horizon = reader_.Positive(node["avoidance_horizon"], "avoidance_horizon");
+      if (options->avoidance_horizon > 30.0)
+        reader_.Fail(node["avoidance_horizon"], "avoidance_horizon must be at most 30 seconds");
+    }
     if (node["adaptive_circling"].IsDefined())
       options->adaptive_circling = reader_.Bool(node["adaptive_circling"], "adaptive_circling");
   }

@@ -14,6 +14,7 @@
 #include "mtmr/assignment.h"
 #include "mtmr/info.h"
 #include "mtmr/simulation.h"
+#include "sim/avoidance.h"
 #include "sim/orbit.h"
 #include "sim/velocity.h"
 
@@ -230,6 +231,11 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("reoffer_period must be positive");
   if (!(prediction_horizon >= 0.0) || !std::isfinite(prediction_horizon))
     return fail("prediction_horizon must not be negative");
+  if (!(separation_distance >= 0.0) || !std::isfinite(separation_distance) ||
+      !(avoidance_margin >= 0.0) || !std::isfinite(avoidance_margin))
+    return fail("separation_distance and avoidance_margin must not be negative");
+  if (!(avoidance_horizon > 0.0 && avoidance_horizon <= 30.0))
+    return fail("avoidance_horizon must lie in (0, 30] seconds");
   if (!(prediction_step > 0.0) || !std::isfinite(prediction_step) ||
       !(prediction_centre_speed > 0.0) || !std::isfinite(prediction_centre_speed))
     return fail("prediction_step and prediction_centre_speed must be positive");
@@ -255,7 +261,7 @@ bool operator==(const TickRecord& a, const TickRecord& b) {
          a.declined == b.declined &&
          a.compatible == b.compatible && a.realize_status == b.realize_status &&
          a.violated == b.violated && a.reason == b.reason && a.goals_kept == b.goals_kept && a.goals_kept_by == b.goals_kept_by &&
-         a.goals == b.goals && a.commands == b.commands && a.observed == b.observed && a.holds == b.holds &&
+         a.goals == b.goals && a.commands == b.commands && a.avoided == b.avoided && a.observed == b.observed && a.holds == b.holds &&
          a.realize_solves == b.realize_solves;
 }
 
@@ -280,7 +286,7 @@ struct Controller::Impl {
   };
 
   explicit Impl(const SimulationConfig& c)
-      : orbits(c), config(c), map(Polygons(c.obstacles)) {
+      : orbits(c), avoidance(c), config(c), map(Polygons(c.obstacles)) {
     for (const VehicleSpec& v : config.vehicles) {
       (v.controlled ? robots : targets).push_back(v.id);
     }
@@ -661,6 +667,7 @@ struct Controller::Impl {
 
   std::map<std::string, Vec2> offsets;  // goal pacing
   OrbitPlanner orbits;
+  CollisionAvoidance avoidance;  // filters `commands` (ControllerOptions::avoidance)
   std::map<std::string, FlightCommand> commands;
   bool last_failed = false;
   const SimulationConfig& config;
@@ -782,6 +789,8 @@ const TickRecord& Controller::Step(const WorldState& observed) {
   record.goals = m.goals;
   if (m.config.controller.motion == Motion::kOrbit)
     m.commands = m.orbits.Commands(observed, plan.tasks, m.goals);
+  if (m.config.controller.avoidance)
+    record.avoided = m.avoidance.Filter(observed, m.velocities, &m.commands);
   record.commands = m.commands;
   record.holds = Evaluate(m.scenario, m.config, observed, m.map);
   m.record = std::move(record);

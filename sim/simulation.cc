@@ -159,6 +159,7 @@ std::string TickToJson(const TickRecord& t) {
   for (const DeclinedTask& d : t.declined)
     declined.push_back({{"task", d.task}, {"reason", d.reason}});
   doc["declined"] = declined;
+  if (!t.avoided.empty()) doc["avoided"] = t.avoided;
   doc["verdict"] = {{"compatible", t.compatible},
                     {"realize", t.realize_status},
                     {"violated", t.violated},

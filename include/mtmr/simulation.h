@@ -266,6 +266,25 @@ struct ControllerOptions {
   double prediction_horizon = 0.0;
   double prediction_step = 5.0;           // s, > 0
   double prediction_centre_speed = 14.0;  // m/s, > 0
+  // Collision avoidance (sim/avoidance.h, docs/simulation.md
+  // "Separation"): every tick the flight commands (kOrbit) are filtered so
+  // that no two aircraft (vehicles not marked `ground`, the uncontrolled
+  // ones included) are predicted closer than their radii plus
+  // separation_distance plus avoidance_margin within avoidance_horizon
+  // seconds: each aircraft predicted too close takes the sampled command
+  // nearest the guidance's that keeps the separation, sharing it with a
+  // controlled aircraft and taking all of it against an uncontrolled one.
+  // Default false.
+  bool avoidance = false;
+  // The separation the avoidance keeps between two aircraft beyond their
+  // radii, metres.  Default 10.  >= 0.
+  double separation_distance = 10.0;
+  // Added to separation_distance in the predictions, for what they get
+  // wrong (an intruder turning, the guidance's next commands), metres.
+  // Default 5.  >= 0.
+  double avoidance_margin = 5.0;
+  // How far ahead the avoidance predicts, seconds.  Default 6.  In (0, 30].
+  double avoidance_horizon = 6.0;
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible), hold_warm_start = false (the plan follows the orbit
@@ -433,6 +452,9 @@ struct TickRecord {
   std::map<std::string, Vec2> goals;
   // Orbit motion (ControllerOptions::motion): each vehicle's flight command.
   std::map<std::string, FlightCommand> commands;
+  // The vehicles whose command the collision avoidance changed on this
+  // tick (ControllerOptions::avoidance), in configuration order.
+  std::vector<std::string> avoided;
   WorldState observed;               // the positions the tick started from
   // The tasks' constraints evaluated at the observed positions (what holds
   // now), then one "separation" report per present vehicle.

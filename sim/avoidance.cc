@@ -1,0 +1,417 @@
+// Collision avoidance by sampled, rolled-out commands (avoidance.h).
+#include "sim/avoidance.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <utility>
+
+namespace mtmr {
+namespace sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Seconds between predicted positions (3 AMASE frames).
+constexpr double kStep = 0.1;
+// The bank levels tried, as changes of the guidance's bank in fractions of
+// max_bank (clamped to [-1, 1]; negative = to the right, clockwise): small
+// changes first, right before left, so that ties go to the gentlest, right
+// turn.
+constexpr double kBankChanges[] = {-0.1, 0.1, -0.25, 0.25, -0.5, 0.5, -1.0, 1.0, -2.0, 2.0};
+// Turns onto a heading this far (rad) right and left of the guidance's
+// command, held.
+constexpr double kHeadingChanges[] = {-0.25, 0.25, -0.6, 0.6, -1.2, 1.2};
+// Airspeed changes tried, m/s (clamped to the model's range), and the
+// model's min_speed and max_speed.
+constexpr double kSpeedChanges[] = {-5.0, 5.0};
+// A nominal heading error at least this large (rad; AMASE banks 94 % of
+// max_bank there) is a turn onto a new heading, predicted as such, not a
+// bank held for ever.
+constexpr double kTurnOntoHeading = 0.35;
+// Verification rounds with full responsibility.
+constexpr int kRounds = 3;
+// Cost, in metres of mean deviation, of a turn to the left of the
+// guidance's: right of way on ties.
+constexpr double kLeftBias = 0.01;
+// Cost, in metres, of avoiding to the other side than on the last tick: an
+// avoidance does not swing from one side to the other.
+constexpr double kSwitchCost = 3.0;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+// The heading error (command - heading) at which AMASE banks `fraction` of
+// max_bank (bank = max_bank (1 - exp(-8 |error|))); a right angle for a
+// full bank.
+double ErrorForBank(double fraction) {
+  const double f = std::abs(fraction);
+  if (f <= 0.0) return 0.0;
+  const double e = f >= 0.999 ? 0.5 * kPi : -std::log(1.0 - f) / VehicleModel::kAmaseHeadingGain;
+  return fraction > 0.0 ? e : -e;
+}
+
+// The inverse: the fraction of max_bank AMASE banks at heading error `error`.
+double BankForError(double error) {
+  const double f = 1.0 - std::exp(-VehicleModel::kAmaseHeadingGain * std::abs(error));
+  return error >= 0.0 ? f : -f;
+}
+
+// The smallest |a + s (b - a)| over s in [0, 1].
+double SegmentMinimum(Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double dd = Dot(d, d);
+  const double s = dd > 0.0 ? std::clamp(-Dot(a, d) / dd, 0.0, 1.0) : 0.0;
+  return Norm(a + s * d);
+}
+
+using Path = std::vector<Vec2>;  // positions at 0, kStep, 2 kStep, ...
+
+// The smallest distance between two paths from kStep on (the present is
+// what it is), the positions between samples interpolated linearly.
+double PathDistance(const Path& a, const Path& b) {
+  double best = kInfinity;
+  for (size_t k = 1; k + 1 < a.size(); ++k)
+    best = std::min(best, SegmentMinimum(a[k] - b[k], a[k + 1] - b[k + 1]));
+  return best;
+}
+
+// One manoeuvre: a heading error held (a bank) and an airspeed; or, with
+// `fixed_heading`, the command heading heading0 + error held (a turn onto
+// it, then straight on).
+struct Manoeuvre {
+  double error = 0.0;
+  double speed = 0.0;
+  bool fixed_heading = false;
+};
+
+// The path of an AMASE aircraft at `state`, banked `bank`, flying `acting`
+// for `delay` seconds, then heading0 + error for `hold` seconds (the tick
+// the command is held for), then (unless fixed_heading) its own heading +
+// error: the manoeuvre continued.  `steps` steps of kStep.
+Path Predict(const EntityState& state, double bank, const VehicleModel& model,
+             const FlightCommand& acting, double delay, double hold, const Manoeuvre& m,
+             int steps) {
+  Path path;
+  path.reserve(steps + 1);
+  path.push_back(state.position);
+  EntityState s = state;
+  AmaseFlight flight;
+  flight.bank = bank;
+  flight.initialized = true;
+  const double first = WrapAngle(state.heading + m.error);
+  auto command = [&](double t) {
+    if (t < delay - 1e-9) {
+      flight.command_heading = acting.heading;
+      flight.command_speed = acting.speed;
+    } else {
+      flight.command_heading =
+          t < hold - 1e-9 || m.fixed_heading ? first : WrapAngle(s.heading + m.error);
+      flight.command_speed = m.speed;
+    }
+  };
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * kStep;
+    if (delay > t + 1e-9 && delay < t + kStep - 1e-9) {
+      // The delay ends inside this step: split it.
+      command(t);
+      s = AmaseFrame(s, model, &flight, delay - t);
+      command(delay);
+      s = AmaseFrame(s, model, &flight, t + kStep - delay);
+    } else {
+      command(t);
+      s = AmaseFrame(s, model, &flight, kStep);
+    }
+    path.push_back(s.position);
+  }
+  return path;
+}
+
+// One vehicle the filter sees.
+struct Body {
+  const VehicleSpec* spec = nullptr;
+  const EntityState* state = nullptr;
+  bool steerable = false;  // a controlled AMASE aircraft with a command
+  double bank = 0.0;
+  FlightCommand acting;    // steerable: flying until command_delay passed
+  FlightCommand nominal;   // steerable: the guidance's command
+  Vec2 velocity;           // others: extrapolated
+  double reach = 0.0;      // the farthest it can fly over the horizon, m
+  Path nominal_path;       // the guidance's command (others: extrapolated)
+  Path path;               // the chosen one
+  std::vector<Manoeuvre> candidates;  // steerable, [0] = the guidance's
+  std::vector<Path> paths;            // their paths, computed on demand
+  int chosen = 0;
+  int last_side = 0;  // the side it avoided to on the last tick (Side)
+};
+
+// The side of the guidance's command a manoeuvre turns to: -1 right, +1
+// left, 0 neither (a change of speed only).
+int Side(const Manoeuvre& m, const Manoeuvre& guidance) {
+  if (m.error > guidance.error + 1e-9) return 1;
+  if (m.error < guidance.error - 1e-9) return -1;
+  return 0;
+}
+
+}  // namespace
+
+CollisionAvoidance::CollisionAvoidance(const SimulationConfig& config) : config_(config) {}
+
+double CollisionAvoidance::EstimateBank(const VehicleSpec& spec, const EntityState& now,
+                                        double time, FlightCommand* acting) const {
+  const auto it = memory_.find(spec.id);
+  const double dt = it == memory_.end() ? 0.0 : time - it->second.time;
+  if (it == memory_.end() || !(dt > 0.0) || dt > 5.0) {
+    // First seen (or a gap): level, flying its present heading and speed,
+    // as an AMASE autopilot before its first command.
+    acting->heading = now.heading;
+    acting->speed = now.speed;
+    return 0.0;
+  }
+  // The last tick again, frame by frame, as the world flew it.
+  const Memory& m = it->second;
+  const double delay = spec.model.command_delay;
+  EntityState s = m.state;
+  AmaseFlight flight;
+  flight.bank = m.bank;
+  flight.initialized = true;
+  const int frames = static_cast<int>(std::ceil(dt / VehicleModel::kAmaseFrame - 1e-9));
+  for (int k = 0; k < frames; ++k) {
+    const bool sent = k * (dt / frames) >= delay - 1e-6;
+    const FlightCommand& c = sent ? m.sent : m.acting;
+    flight.command_heading = c.heading;
+    flight.command_speed = c.speed;
+    s = AmaseFrame(s, spec.model, &flight, dt / frames);
+  }
+  *acting = delay < dt ? m.sent : m.acting;
+  return flight.bank;
+}
+
+std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
+                                                    const VelocityEstimator& velocities,
+                                                    std::map<std::string, FlightCommand>* commands) {
+  assert(commands != nullptr);
+  const ControllerOptions& o = config_.controller;
+  const double horizon = o.avoidance_horizon;
+  const int steps = std::max(2, static_cast<int>(std::ceil(horizon / kStep - 1e-9)));
+  const double required = o.separation_distance + o.avoidance_margin;
+  const double hold = config_.time_step;
+
+  // The aircraft present (ground entities are flown over).
+  std::vector<Body> bodies;
+  for (const VehicleSpec& spec : config_.vehicles) {
+    if (spec.ground) continue;
+    const EntityState* state = observed.Find(spec.id);
+    if (state == nullptr) continue;
+    Body b;
+    b.spec = &spec;
+    b.state = state;
+    const auto command = commands->find(spec.id);
+    b.steerable =
+        spec.controlled && spec.model.kind == VehicleKind::kAmase && command != commands->end();
+    if (b.steerable) {
+      b.nominal = command->second;
+      b.bank = EstimateBank(spec, *state, observed.time, &b.acting);
+      b.reach = std::max(spec.model.max_speed, state->speed) * horizon;
+      Manoeuvre guidance;
+      guidance.error = WrapAngle(b.nominal.heading - state->heading);
+      guidance.speed = b.nominal.speed;
+      guidance.fixed_heading = std::abs(guidance.error) >= kTurnOntoHeading;
+      b.candidates.push_back(guidance);
+      // Speeds: the guidance's, a little slower and faster, the extremes.
+      const VehicleModel& model = spec.model;
+      std::vector<double> speeds = {b.nominal.speed};
+      auto add_speed = [&](double u) {
+        u = std::clamp(u, model.min_speed, model.max_speed);
+        for (double v : speeds)
+          if (std::abs(u - v) < 1.0) return;
+        speeds.push_back(u);
+      };
+      for (double du : kSpeedChanges) add_speed(b.nominal.speed + du);
+      add_speed(model.min_speed);
+      add_speed(model.max_speed);
+      const double bank = BankForError(guidance.error);
+      const double heading_error = guidance.error;
+      for (double u : speeds) {
+        if (u != b.nominal.speed) b.candidates.push_back({guidance.error, u, guidance.fixed_heading});
+        for (double df : kBankChanges)
+          b.candidates.push_back({ErrorForBank(std::clamp(bank + df, -1.0, 1.0)), u, false});
+        for (double dh : kHeadingChanges)
+          b.candidates.push_back({std::clamp(heading_error + dh, -3.0, 3.0), u, true});
+      }
+      // Without duplicates (clamped banks and headings), in order.
+      std::vector<Manoeuvre> unique;
+      for (const Manoeuvre& m : b.candidates) {
+        bool seen = false;
+        for (const Manoeuvre& u : unique)
+          seen = seen || (u.error == m.error && u.speed == m.speed && u.fixed_heading == m.fixed_heading);
+        if (!seen) unique.push_back(m);
+      }
+      b.candidates = std::move(unique);
+      const auto last = memory_.find(spec.id);
+      if (last != memory_.end()) b.last_side = last->second.side;
+      b.nominal_path = Predict(*state, b.bank, spec.model, b.acting, spec.model.command_delay,
+                               hold, guidance, steps);
+    } else {
+      // Controlled but not commanded: on as it flies; uncontrolled: at the
+      // velocity of its observed positions.
+      b.velocity = spec.controlled ? Vec2{state->speed * std::cos(state->heading),
+                                          state->speed * std::sin(state->heading)}
+                                   : velocities.Velocity(spec.id);
+      b.reach = Norm(b.velocity) * horizon;
+      b.nominal_path.reserve(steps + 1);
+      for (int k = 0; k <= steps; ++k)
+        b.nominal_path.push_back(state->position + (k * kStep) * b.velocity);
+    }
+    b.path = b.nominal_path;
+    bodies.push_back(std::move(b));
+  }
+  const size_t n = bodies.size();
+
+  // Pairs that can come near within the horizon, and those predicted too
+  // close on the guidance's commands.
+  std::vector<std::vector<bool>> near(n, std::vector<bool>(n, false));
+  std::vector<std::vector<bool>> conflict(n, std::vector<bool>(n, false));
+  bool any = false;
+  auto radii = [&](size_t i, size_t j) { return bodies[i].spec->radius + bodies[j].spec->radius; };
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      if (!bodies[i].steerable && !bodies[j].steerable) continue;
+      const double gap = Norm(bodies[i].state->position - bodies[j].state->position);
+      if (gap > bodies[i].reach + bodies[j].reach + radii(i, j) + required) continue;
+      near[i][j] = near[j][i] = true;
+      if (PathDistance(bodies[i].nominal_path, bodies[j].nominal_path) - radii(i, j) < required) {
+        conflict[i][j] = conflict[j][i] = true;
+        any = true;
+      }
+    }
+  }
+
+  auto path_of = [&](Body& b, int c) -> const Path& {
+    if (b.paths.empty()) b.paths.resize(b.candidates.size());
+    if (c == 0) return b.nominal_path;
+    Path& p = b.paths[c];
+    if (p.empty())
+      p = Predict(*b.state, b.bank, b.spec->model, b.acting, b.spec->model.command_delay, hold,
+                  b.candidates[c], steps);
+    return p;
+  };
+  // The shortfall of aircraft i's path `p` against the others (negative:
+  // closer than required somewhere), reciprocal against the controlled
+  // aircraft of a predicted conflict: its deviation from the guidance's path
+  // doubled against their guidance paths.
+  auto shortfall = [&](size_t i, const Path& p, bool reciprocal) {
+    double worst = kInfinity;
+    Path doubled;
+    for (size_t j = 0; j < n; ++j) {
+      if (!near[i][j]) continue;
+      double d;
+      if (reciprocal && bodies[j].steerable && conflict[i][j]) {
+        if (doubled.empty()) {
+          doubled.resize(p.size());
+          for (size_t k = 0; k < p.size(); ++k)
+            doubled[k] = p[k] + (p[k] - bodies[i].nominal_path[k]);
+        }
+        d = PathDistance(doubled, bodies[j].nominal_path);
+      } else {
+        d = PathDistance(p, reciprocal ? bodies[j].nominal_path : bodies[j].path);
+      }
+      worst = std::min(worst, d - radii(i, j) - required);
+    }
+    return worst;
+  };
+  // The candidate nearest the guidance's among those that keep the
+  // separation, or the one that comes least close.
+  auto choose = [&](size_t i, bool reciprocal) {
+    Body& b = bodies[i];
+    int best = 0;
+    double best_short = -kInfinity, best_cost = kInfinity;
+    for (int c = 0; c < static_cast<int>(b.candidates.size()); ++c) {
+      const Path& p = path_of(b, c);
+      const double s = std::min(0.0, shortfall(i, p, reciprocal));
+      if (s < best_short - 1e-9) continue;
+      double cost = 0.0;
+      for (size_t k = 1; k < p.size(); ++k) cost += Norm(p[k] - b.nominal_path[k]);
+      cost /= static_cast<double>(p.size() - 1);
+      const int side = Side(b.candidates[c], b.candidates[0]);
+      if (side > 0) cost += kLeftBias;
+      if (side != 0 && side == -b.last_side) cost += kSwitchCost;
+      if (s > best_short + 1e-9 || cost < best_cost) {
+        best = c;
+        best_short = s;
+        best_cost = cost;
+      }
+    }
+    return best;
+  };
+
+  if (any) {
+    // Shared responsibility: each aircraft in a predicted conflict against
+    // the others' guidance paths.
+    std::vector<int> choice(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+      if (!bodies[i].steerable) continue;
+      bool involved = false;
+      for (size_t j = 0; j < n; ++j) involved = involved || conflict[i][j];
+      if (involved) choice[i] = choose(i, true);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (!bodies[i].steerable) continue;
+      bodies[i].chosen = choice[i];
+      bodies[i].path = path_of(bodies[i], choice[i]);
+    }
+    // Whoever is still too close to another's chosen path chooses again,
+    // taking all of it.
+    for (int round = 0; round < kRounds; ++round) {
+      bool changed = false;
+      for (size_t i = 0; i < n; ++i) {
+        Body& b = bodies[i];
+        if (!b.steerable || shortfall(i, b.path, false) >= 0.0) continue;
+        const int c = choose(i, false);
+        if (c == b.chosen) continue;
+        b.chosen = c;
+        b.path = path_of(b, c);
+        changed = true;
+      }
+      if (!changed) break;
+    }
+  }
+
+  std::vector<std::string> avoided;
+  static const bool debug = std::getenv("MTMR_AVOID_DEBUG") != nullptr;
+  for (const Body& b : bodies) {
+    if (!b.steerable) continue;
+    if (debug && b.chosen != 0) {
+      const Manoeuvre& m = b.candidates[b.chosen];
+      const Manoeuvre& g = b.candidates[0];
+      double cost = 0.0;
+      for (size_t k = 1; k < b.path.size(); ++k) cost += Norm(b.path[k] - b.nominal_path[k]);
+      cost /= static_cast<double>(b.path.size() - 1);
+      std::fprintf(stderr, "%.1f %s bank %.2f nominal %.2f/%.1f%s -> %.2f/%.1f%s bank %.2f cost %.1f\n",
+                   observed.time, b.spec->id.c_str(), b.bank, g.error, g.speed,
+                   g.fixed_heading ? "F" : "", m.error, m.speed, m.fixed_heading ? "F" : "",
+                   BankForError(m.error), cost);
+    }
+    FlightCommand sent = b.nominal;
+    if (b.chosen != 0) {
+      const Manoeuvre& m = b.candidates[b.chosen];
+      sent.heading = WrapAngle(b.state->heading + m.error);
+      sent.speed = m.speed;
+      (*commands)[b.spec->id] = sent;
+      avoided.push_back(b.spec->id);
+    }
+    Memory& memory = memory_[b.spec->id];
+    memory.state = *b.state;
+    memory.time = observed.time;
+    memory.bank = b.bank;
+    memory.acting = b.acting;
+    memory.sent = sent;
+    memory.side = b.chosen != 0 ? Side(b.candidates[b.chosen], b.candidates[0]) : 0;
+  }
+  return avoided;
+}
+
+}  // namespace sim
+}  // namespace mtmr
