@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -21,16 +19,19 @@ constexpr double kStep = 0.1;
 // max_bank (clamped to [-1, 1]; negative = to the right, clockwise): small
 // changes first, right before left, so that ties go to the gentlest, right
 // turn.
-constexpr double kBankChanges[] = {-0.1, 0.1, -0.25, 0.25, -0.5, 0.5, -1.0, 1.0, -2.0, 2.0};
+constexpr double kBankChanges[] = {-0.25, 0.25, -0.5, 0.5, -1.0, 1.0, -2.0, 2.0};
 // Turns onto a heading this far (rad) right and left of the guidance's
 // command, held.
-constexpr double kHeadingChanges[] = {-0.25, 0.25, -0.6, 0.6, -1.2, 1.2};
+constexpr double kHeadingChanges[] = {-0.6, 0.6, -1.2, 1.2};
 // Airspeed changes tried, m/s (clamped to the model's range), and the
 // model's min_speed and max_speed.
 constexpr double kSpeedChanges[] = {-5.0, 5.0};
+// How long a manoeuvre is flown before the guidance takes over again, in
+// ticks (the whole horizon when the guidance is not known).
+constexpr int kDurations[] = {1, 3, 6};
 // A nominal heading error at least this large (rad; AMASE banks 94 % of
 // max_bank there) is a turn onto a new heading, predicted as such, not a
-// bank held for ever.
+// bank held for ever (when the guidance is not known).
 constexpr double kTurnOntoHeading = 0.35;
 // Verification rounds with full responsibility.
 constexpr int kRounds = 3;
@@ -80,49 +81,112 @@ double PathDistance(const Path& a, const Path& b) {
 
 // One manoeuvre: a heading error held (a bank) and an airspeed; or, with
 // `fixed_heading`, the command heading heading0 + error held (a turn onto
-// it, then straight on).
+// it, then straight on); flown for `ticks` ticks, then the guidance again
+// (0 = the guidance's own command).
 struct Manoeuvre {
   double error = 0.0;
   double speed = 0.0;
   bool fixed_heading = false;
+  int ticks = 0;
 };
 
-// The path of an AMASE aircraft at `state`, banked `bank`, flying `acting`
-// for `delay` seconds, then heading0 + error for `hold` seconds (the tick
-// the command is held for), then (unless fixed_heading) its own heading +
-// error: the manoeuvre continued.  `steps` steps of kStep.
-Path Predict(const EntityState& state, double bank, const VehicleModel& model,
-             const FlightCommand& acting, double delay, double hold, const Manoeuvre& m,
-             int steps) {
+bool operator==(const Manoeuvre& a, const Manoeuvre& b) {
+  return a.error == b.error && a.speed == b.speed && a.fixed_heading == b.fixed_heading &&
+         a.ticks == b.ticks;
+}
+
+// The side of the guidance's command a manoeuvre turns to: -1 right, +1
+// left, 0 neither (a change of speed only, or the guidance itself).
+int Side(const Manoeuvre& m, double guidance_error) {
+  if (m.ticks == 0) return 0;
+  if (m.error > guidance_error + 1e-9) return 1;
+  if (m.error < guidance_error - 1e-9) return -1;
+  return 0;
+}
+
+// What a prediction starts from.
+struct Start {
+  const EntityState* state = nullptr;
+  const VehicleModel* model = nullptr;
+  double bank = 0.0;
+  FlightCommand acting;  // flying until the delay has passed
+  double time = 0.0;     // of the observation
+  double hold = 0.0;     // s, one tick
+  const OrbitGuidance* guidance = nullptr;  // null: not known
+  FlightCommand nominal;                    // the guidance's command now
+};
+
+// The path of an AMASE aircraft flying manoeuvre `m` from `start` for
+// `steps` steps of kStep: the command acting now until command_delay has
+// passed, then the manoeuvre's command each tick for m.ticks ticks (the
+// first tick heading0 + error held; then, unless fixed_heading, the
+// heading + error of each step: the bank held), then the guidance's command
+// of each tick (TrackOrbit on its reference; not known: the manoeuvre goes
+// on).  m.ticks == 0 is the guidance's own command, then the guidance.
+Path Predict(const Start& start, const Manoeuvre& m, int steps) {
+  const VehicleModel& model = *start.model;
+  const double delay = model.command_delay;
+  const double hold = start.hold;
   Path path;
   path.reserve(steps + 1);
-  path.push_back(state.position);
-  EntityState s = state;
+  path.push_back(start.state->position);
+  EntityState s = *start.state;
   AmaseFlight flight;
-  flight.bank = bank;
+  flight.bank = start.bank;
   flight.initialized = true;
-  const double first = WrapAngle(state.heading + m.error);
-  auto command = [&](double t) {
-    if (t < delay - 1e-9) {
-      flight.command_heading = acting.heading;
-      flight.command_speed = acting.speed;
-    } else {
-      flight.command_heading =
-          t < hold - 1e-9 || m.fixed_heading ? first : WrapAngle(s.heading + m.error);
-      flight.command_speed = m.speed;
-    }
+  flight.command_heading = start.acting.heading;
+  flight.command_speed = start.acting.speed;
+  // The command issued on the current tick and when it acts.
+  FlightCommand issued = start.acting;
+  double acts = 0.0;
+  int tick = -1;
+  bool following = m.ticks == 0;  // the guidance's commands
+  const bool guided = start.guidance != nullptr;
+  auto step = [&](double seconds) {
+    s = AmaseFrame(s, model, &flight, seconds);
   };
   for (int k = 0; k < steps; ++k) {
     const double t = k * kStep;
-    if (delay > t + 1e-9 && delay < t + kStep - 1e-9) {
-      // The delay ends inside this step: split it.
-      command(t);
-      s = AmaseFrame(s, model, &flight, delay - t);
-      command(delay);
-      s = AmaseFrame(s, model, &flight, t + kStep - delay);
+    const int this_tick = static_cast<int>(std::floor(t / hold + 1e-9));
+    if (this_tick != tick) {
+      // A tick: a new command, acting after the delay.
+      tick = this_tick;
+      if (tick == 0) {
+        issued = m.ticks == 0 ? start.nominal
+                              : FlightCommand{WrapAngle(s.heading + m.error), m.speed};
+      } else if (following || (guided && tick >= m.ticks)) {
+        following = true;
+        if (guided) {
+          const OrbitGuidance& g = *start.guidance;
+          issued = TrackOrbit(s, model, g.reference, start.time + t, hold, g.gain,
+                              g.max_correction);
+        } else if (m.ticks == 0) {
+          // Not known: the guidance's turn continued (a bank held), or its
+          // new heading held.
+          const double e = WrapAngle(start.nominal.heading - start.state->heading);
+          if (std::abs(e) < kTurnOntoHeading) issued.heading = WrapAngle(s.heading + e);
+        }
+      }
+      acts = start.time + tick * hold + delay;
+    }
+    // Within a manoeuvre that holds its bank, the command follows the
+    // heading every step once its first tick is over.
+    if (!following && tick >= 1 && !m.fixed_heading) {
+      issued.heading = WrapAngle(s.heading + m.error);
+      issued.speed = m.speed;
+    }
+    const double now = start.time + t;
+    if (acts > now + 1e-9 && acts < now + kStep - 1e-9) {
+      step(acts - now);  // the previous command until the new one acts
+      flight.command_heading = issued.heading;
+      flight.command_speed = issued.speed;
+      step(now + kStep - acts);
     } else {
-      command(t);
-      s = AmaseFrame(s, model, &flight, kStep);
+      if (acts <= now + 1e-9) {
+        flight.command_heading = issued.heading;
+        flight.command_speed = issued.speed;
+      }
+      step(kStep);
     }
     path.push_back(s.position);
   }
@@ -134,26 +198,18 @@ struct Body {
   const VehicleSpec* spec = nullptr;
   const EntityState* state = nullptr;
   bool steerable = false;  // a controlled AMASE aircraft with a command
-  double bank = 0.0;
-  FlightCommand acting;    // steerable: flying until command_delay passed
-  FlightCommand nominal;   // steerable: the guidance's command
+  Start start;             // steerable
   Vec2 velocity;           // others: extrapolated
+  double extra = 0.0;      // uncontrolled: avoidance_intruder_margin
   double reach = 0.0;      // the farthest it can fly over the horizon, m
   Path nominal_path;       // the guidance's command (others: extrapolated)
   Path path;               // the chosen one
   std::vector<Manoeuvre> candidates;  // steerable, [0] = the guidance's
   std::vector<Path> paths;            // their paths, computed on demand
+  double guidance_error = 0.0;        // heading error of the guidance's command
   int chosen = 0;
   int last_side = 0;  // the side it avoided to on the last tick (Side)
 };
-
-// The side of the guidance's command a manoeuvre turns to: -1 right, +1
-// left, 0 neither (a change of speed only).
-int Side(const Manoeuvre& m, const Manoeuvre& guidance) {
-  if (m.error > guidance.error + 1e-9) return 1;
-  if (m.error < guidance.error - 1e-9) return -1;
-  return 0;
-}
 
 }  // namespace
 
@@ -189,15 +245,16 @@ double CollisionAvoidance::EstimateBank(const VehicleSpec& spec, const EntitySta
   return flight.bank;
 }
 
-std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
-                                                    const VelocityEstimator& velocities,
-                                                    std::map<std::string, FlightCommand>* commands) {
+std::vector<std::string> CollisionAvoidance::Filter(
+    const WorldState& observed, const VelocityEstimator& velocities,
+    const std::map<std::string, OrbitGuidance>& guidance,
+    std::map<std::string, FlightCommand>* commands) {
   assert(commands != nullptr);
   const ControllerOptions& o = config_.controller;
   const double horizon = o.avoidance_horizon;
   const int steps = std::max(2, static_cast<int>(std::ceil(horizon / kStep - 1e-9)));
+  const int horizon_ticks = static_cast<int>(std::ceil(horizon / config_.time_step));
   const double required = o.separation_distance + o.avoidance_margin;
-  const double hold = config_.time_step;
 
   // The aircraft present (ground entities are flown over).
   std::vector<Body> bodies;
@@ -212,54 +269,60 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
     b.steerable =
         spec.controlled && spec.model.kind == VehicleKind::kAmase && command != commands->end();
     if (b.steerable) {
-      b.nominal = command->second;
-      b.bank = EstimateBank(spec, *state, observed.time, &b.acting);
+      Start& start = b.start;
+      start.state = state;
+      start.model = &spec.model;
+      start.bank = EstimateBank(spec, *state, observed.time, &start.acting);
+      start.time = observed.time;
+      start.hold = config_.time_step;
+      const auto g = guidance.find(spec.id);
+      start.guidance = g != guidance.end() ? &g->second : nullptr;
+      start.nominal = command->second;
       b.reach = std::max(spec.model.max_speed, state->speed) * horizon;
-      Manoeuvre guidance;
-      guidance.error = WrapAngle(b.nominal.heading - state->heading);
-      guidance.speed = b.nominal.speed;
-      guidance.fixed_heading = std::abs(guidance.error) >= kTurnOntoHeading;
-      b.candidates.push_back(guidance);
-      // Speeds: the guidance's, a little slower and faster, the extremes.
+      b.guidance_error = WrapAngle(start.nominal.heading - state->heading);
+      // Candidates: the guidance's command, then each speed (the
+      // guidance's, a little slower and faster, the extremes) with the
+      // guidance's heading, banks changed and headings changed, each flown
+      // for a few ticks (known guidance) or throughout.
       const VehicleModel& model = spec.model;
-      std::vector<double> speeds = {b.nominal.speed};
+      std::vector<double> speeds = {start.nominal.speed};
       auto add_speed = [&](double u) {
         u = std::clamp(u, model.min_speed, model.max_speed);
         for (double v : speeds)
           if (std::abs(u - v) < 1.0) return;
         speeds.push_back(u);
       };
-      for (double du : kSpeedChanges) add_speed(b.nominal.speed + du);
+      for (double du : kSpeedChanges) add_speed(start.nominal.speed + du);
       add_speed(model.min_speed);
       add_speed(model.max_speed);
-      const double bank = BankForError(guidance.error);
-      const double heading_error = guidance.error;
+      const double bank = BankForError(b.guidance_error);
+      std::vector<Manoeuvre> manoeuvres;
       for (double u : speeds) {
-        if (u != b.nominal.speed) b.candidates.push_back({guidance.error, u, guidance.fixed_heading});
+        if (u != start.nominal.speed) manoeuvres.push_back({b.guidance_error, u, true, 0});
         for (double df : kBankChanges)
-          b.candidates.push_back({ErrorForBank(std::clamp(bank + df, -1.0, 1.0)), u, false});
+          manoeuvres.push_back({ErrorForBank(std::clamp(bank + df, -1.0, 1.0)), u, false, 0});
         for (double dh : kHeadingChanges)
-          b.candidates.push_back({std::clamp(heading_error + dh, -3.0, 3.0), u, true});
+          manoeuvres.push_back({std::clamp(b.guidance_error + dh, -3.0, 3.0), u, true, 0});
       }
-      // Without duplicates (clamped banks and headings), in order.
-      std::vector<Manoeuvre> unique;
-      for (const Manoeuvre& m : b.candidates) {
-        bool seen = false;
-        for (const Manoeuvre& u : unique)
-          seen = seen || (u.error == m.error && u.speed == m.speed && u.fixed_heading == m.fixed_heading);
-        if (!seen) unique.push_back(m);
+      b.candidates.push_back(Manoeuvre{});
+      for (const int ticks : kDurations) {
+        if (start.guidance == nullptr && ticks != kDurations[0]) continue;
+        for (Manoeuvre m : manoeuvres) {
+          m.ticks = start.guidance != nullptr ? ticks : horizon_ticks + 1;
+          if (std::find(b.candidates.begin(), b.candidates.end(), m) == b.candidates.end())
+            b.candidates.push_back(m);
+        }
       }
-      b.candidates = std::move(unique);
       const auto last = memory_.find(spec.id);
       if (last != memory_.end()) b.last_side = last->second.side;
-      b.nominal_path = Predict(*state, b.bank, spec.model, b.acting, spec.model.command_delay,
-                               hold, guidance, steps);
+      b.nominal_path = Predict(start, b.candidates[0], steps);
     } else {
       // Controlled but not commanded: on as it flies; uncontrolled: at the
       // velocity of its observed positions.
       b.velocity = spec.controlled ? Vec2{state->speed * std::cos(state->heading),
                                           state->speed * std::sin(state->heading)}
                                    : velocities.Velocity(spec.id);
+      if (!spec.controlled) b.extra = o.avoidance_intruder_margin;
       b.reach = Norm(b.velocity) * horizon;
       b.nominal_path.reserve(steps + 1);
       for (int k = 0; k <= steps; ++k)
@@ -275,14 +338,19 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
   std::vector<std::vector<bool>> near(n, std::vector<bool>(n, false));
   std::vector<std::vector<bool>> conflict(n, std::vector<bool>(n, false));
   bool any = false;
-  auto radii = [&](size_t i, size_t j) { return bodies[i].spec->radius + bodies[j].spec->radius; };
+  // Beyond the radii: the separation, the margin, and against an
+  // uncontrolled aircraft the intruder margin.
+  auto clearance = [&](size_t i, size_t j) {
+    return bodies[i].spec->radius + bodies[j].spec->radius + required + bodies[i].extra +
+           bodies[j].extra;
+  };
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
       if (!bodies[i].steerable && !bodies[j].steerable) continue;
       const double gap = Norm(bodies[i].state->position - bodies[j].state->position);
-      if (gap > bodies[i].reach + bodies[j].reach + radii(i, j) + required) continue;
+      if (gap > bodies[i].reach + bodies[j].reach + clearance(i, j)) continue;
       near[i][j] = near[j][i] = true;
-      if (PathDistance(bodies[i].nominal_path, bodies[j].nominal_path) - radii(i, j) < required) {
+      if (PathDistance(bodies[i].nominal_path, bodies[j].nominal_path) < clearance(i, j)) {
         conflict[i][j] = conflict[j][i] = true;
         any = true;
       }
@@ -293,9 +361,7 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
     if (b.paths.empty()) b.paths.resize(b.candidates.size());
     if (c == 0) return b.nominal_path;
     Path& p = b.paths[c];
-    if (p.empty())
-      p = Predict(*b.state, b.bank, b.spec->model, b.acting, b.spec->model.command_delay, hold,
-                  b.candidates[c], steps);
+    if (p.empty()) p = Predict(b.start, b.candidates[c], steps);
     return p;
   };
   // The shortfall of aircraft i's path `p` against the others (negative:
@@ -318,7 +384,7 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
       } else {
         d = PathDistance(p, reciprocal ? bodies[j].nominal_path : bodies[j].path);
       }
-      worst = std::min(worst, d - radii(i, j) - required);
+      worst = std::min(worst, d - clearance(i, j));
     }
     return worst;
   };
@@ -335,7 +401,7 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
       double cost = 0.0;
       for (size_t k = 1; k < p.size(); ++k) cost += Norm(p[k] - b.nominal_path[k]);
       cost /= static_cast<double>(p.size() - 1);
-      const int side = Side(b.candidates[c], b.candidates[0]);
+      const int side = Side(b.candidates[c], b.guidance_error);
       if (side > 0) cost += kLeftBias;
       if (side != 0 && side == -b.last_side) cost += kSwitchCost;
       if (s > best_short + 1e-9 || cost < best_cost) {
@@ -380,21 +446,9 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
   }
 
   std::vector<std::string> avoided;
-  static const bool debug = std::getenv("MTMR_AVOID_DEBUG") != nullptr;
   for (const Body& b : bodies) {
     if (!b.steerable) continue;
-    if (debug && b.chosen != 0) {
-      const Manoeuvre& m = b.candidates[b.chosen];
-      const Manoeuvre& g = b.candidates[0];
-      double cost = 0.0;
-      for (size_t k = 1; k < b.path.size(); ++k) cost += Norm(b.path[k] - b.nominal_path[k]);
-      cost /= static_cast<double>(b.path.size() - 1);
-      std::fprintf(stderr, "%.1f %s bank %.2f nominal %.2f/%.1f%s -> %.2f/%.1f%s bank %.2f cost %.1f\n",
-                   observed.time, b.spec->id.c_str(), b.bank, g.error, g.speed,
-                   g.fixed_heading ? "F" : "", m.error, m.speed, m.fixed_heading ? "F" : "",
-                   BankForError(m.error), cost);
-    }
-    FlightCommand sent = b.nominal;
+    FlightCommand sent = b.start.nominal;
     if (b.chosen != 0) {
       const Manoeuvre& m = b.candidates[b.chosen];
       sent.heading = WrapAngle(b.state->heading + m.error);
@@ -405,10 +459,10 @@ std::vector<std::string> CollisionAvoidance::Filter(const WorldState& observed,
     Memory& memory = memory_[b.spec->id];
     memory.state = *b.state;
     memory.time = observed.time;
-    memory.bank = b.bank;
-    memory.acting = b.acting;
+    memory.bank = b.start.bank;
+    memory.acting = b.start.acting;
     memory.sent = sent;
-    memory.side = b.chosen != 0 ? Side(b.candidates[b.chosen], b.candidates[0]) : 0;
+    memory.side = b.chosen != 0 ? Side(b.candidates[b.chosen], b.guidance_error) : 0;
   }
   return avoided;
 }

@@ -3,21 +3,27 @@
 // orbit tracking law, sim/orbit.cc) and the aircraft.  Internal to mtmr_sim.
 //
 // Every tick, for each controlled OpenAMASE aircraft with a flight command,
-// the law predicts where the command takes it over the next
-// `avoidance_horizon` seconds with the aircraft's own model (AmaseFrame:
-// bank law, roll rate, speed lag, command_delay), and where every other
-// aircraft goes: a controlled one on its own command, an uncontrolled one
-// (an intruder) straight on at the velocity VelocityEstimator fitted to its
-// observed positions (never its route, never its reported speed).  Vehicles
-// marked `ground` are flown over and ignored.  When a predicted pair comes
-// closer than their radii + separation_distance + avoidance_margin, the
-// aircraft involved choose among sampled commands (a sampled velocity
-// obstacle: seven bank levels from full right to full left, each at the
-// guidance's airspeed, min_speed and max_speed, and the guidance's heading
-// at those speeds), each rolled forward the same way, the one nearest the
-// guidance's (the smallest mean distance between the two predicted paths)
-// among those that keep the predicted separation; none does: the one that
-// comes least close.
+// the law predicts where the guidance takes it over the next
+// `avoidance_horizon` seconds: its model (AmaseFrame: bank law, roll rate,
+// speed lag, command_delay; the present bank estimated by flying the last
+// tick again with the commands it was sent) flying the tracking law on its
+// orbit reference tick after tick (OrbitGuidance).  Every other aircraft: a
+// controlled one on its own guidance, an uncontrolled one (an intruder)
+// straight on at the velocity VelocityEstimator fitted to its observed
+// positions (never its route, never its reported speed).  Vehicles marked
+// `ground` are flown over and ignored.  When a predicted pair comes closer
+// than their radii + separation_distance + avoidance_margin, the aircraft
+// involved choose among sampled manoeuvres (a sampled velocity obstacle):
+// the guidance's bank changed by 1/4, 1/2, 1 or 2 times max_bank either way
+// (clamped), or a turn 0.6 or 1.2 rad right or left of the guidance's
+// heading, each at the guidance's airspeed, 5 m/s slower or faster,
+// min_speed or max_speed (and the guidance's heading at those speeds),
+// flown for 1, 3 or 6 ticks before the guidance takes over again, each
+// rolled forward the same way.  The one chosen is the nearest the
+// guidance's (the smallest mean distance between its predicted path and the
+// guidance's) among those that keep the predicted separation; when none
+// does, the one that comes least close.  Only the first tick of it is sent;
+// the next tick chooses again.
 //
 // Responsibility: between two controlled aircraft it is shared
 // (reciprocal, as in reciprocal velocity obstacles: each checks its own
@@ -37,15 +43,17 @@
 //   CollisionAvoidance avoidance(config);            // config outlives it
 //   velocities.Observe(observed);                    // every tick
 //   std::vector<std::string> changed =
-//       avoidance.Filter(observed, velocities, &commands);
+//       avoidance.Filter(observed, velocities, orbits.guidance(), &commands);
 #ifndef MTMR_SIM_AVOIDANCE_H_
 #define MTMR_SIM_AVOIDANCE_H_
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mtmr/simulation.h"
+#include "sim/orbit.h"
 #include "sim/velocity.h"
 
 namespace mtmr {
@@ -63,7 +71,13 @@ class CollisionAvoidance {
   // aircraft that must give way and returns their ids in configuration
   // order.  Remembers the commands it leaves, to estimate each aircraft's
   // bank on the next call.
+  // `guidance` (OrbitPlanner::guidance(), may be empty) is what the
+  // tracking law of each aircraft follows: with it, a manoeuvre's prediction
+  // hands back to the guidance after the manoeuvre, and the guidance's own
+  // command is predicted as the guidance flown on; without it, a command is
+  // predicted held.
   std::vector<std::string> Filter(const WorldState& observed, const VelocityEstimator& velocities,
+                                  const std::map<std::string, OrbitGuidance>& guidance,
                                   std::map<std::string, FlightCommand>* commands);
 
  private:

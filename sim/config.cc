@@ -92,7 +92,7 @@ class ConfigParser {
                               "orbit_speed", "orbit_gain", "adaptive_circling", "prediction_horizon",
                               "prediction_step", "prediction_centre_speed", "single_tasking",
                               "avoidance", "separation_distance", "avoidance_margin",
-                              "avoidance_horizon"},
+                              "avoidance_horizon", "avoidance_intruder_margin"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -149,6 +149,9 @@ class ConfigParser {
           reader_.NonNegative(node["separation_distance"], "separation_distance");
     if (node["avoidance_margin"].IsDefined())
       options->avoidance_margin = reader_.NonNegative(node["avoidance_margin"], "avoidance_margin");
+    if (node["avoidance_intruder_margin"].IsDefined())
+      options->avoidance_intruder_margin =
+          reader_.NonNegative(node["avoidance_intruder_margin"], "avoidance_intruder_margin");
     if (node["avoidance_horizon"].IsDefined()) {
       options->avoidance_horizon = reader_.Positive(node["avoidance_horizon"], "avoidance_horizon");
       if (options->avoidance_horizon > 30.0)

@@ -231,9 +231,11 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("reoffer_period must be positive");
   if (!(prediction_horizon >= 0.0) || !std::isfinite(prediction_horizon))
     return fail("prediction_horizon must not be negative");
-  if (!(separation_distance >= 0.0) || !std::isfinite(separation_distance) ||
-      !(avoidance_margin >= 0.0) || !std::isfinite(avoidance_margin))
-    return fail("separation_distance and avoidance_margin must not be negative");
+  for (double v : {separation_distance, avoidance_margin, avoidance_intruder_margin})
+    if (!(v >= 0.0) || !std::isfinite(v))
+      return fail(
+          "separation_distance, avoidance_margin and avoidance_intruder_margin must not be "
+          "negative");
   if (!(avoidance_horizon > 0.0 && avoidance_horizon <= 30.0))
     return fail("avoidance_horizon must lie in (0, 30] seconds");
   if (!(prediction_step > 0.0) || !std::isfinite(prediction_step) ||
@@ -790,7 +792,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
   if (m.config.controller.motion == Motion::kOrbit)
     m.commands = m.orbits.Commands(observed, plan.tasks, m.goals);
   if (m.config.controller.avoidance)
-    record.avoided = m.avoidance.Filter(observed, m.velocities, &m.commands);
+    record.avoided = m.avoidance.Filter(observed, m.velocities, m.orbits.guidance(), &m.commands);
   record.commands = m.commands;
   record.holds = Evaluate(m.scenario, m.config, observed, m.map);
   m.record = std::move(record);

@@ -294,6 +294,7 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
   }
   clocks_ = std::move(clocks);
   std::map<std::string, FlightCommand> commands;
+  guidance_.clear();
   for (const auto& [id, a] : aircraft) {
     const std::string& key = group_of.at(id);
     const Orbit& orbit = *a.orbit;
@@ -314,6 +315,7 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         // within orbit_speed metres of it).
         commands[id] =
             TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, o.orbit_speed);
+        guidance_[id] = {transit, 1.0, o.orbit_speed};
         continue;
       }
     }
@@ -326,6 +328,7 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     reference.theta = clocks_.at(key).phase + a.slot - reference.omega * t;
     commands[id] = TrackOrbit(state, a.spec->model, reference, t, config_.time_step,
                               o.orbit_gain, o.orbit_speed);
+    guidance_[id] = {reference, o.orbit_gain, o.orbit_speed};
   }
   return commands;
 }

@@ -68,6 +68,16 @@ Obstacle Inflate(const Obstacle& obstacle, double margin);
 Vec2 TransitWaypoint(const geometry::ObstacleMap& map, const std::vector<Vec2>& corners, Vec2 from,
                      Vec2 to);
 
+// What the tracking law of one aircraft follows on a tick: TrackOrbit(state,
+// model, reference, t, time_step, gain, max_correction) gives its command at
+// any time t, so that a prediction can fly the guidance forward
+// (sim/avoidance.h).
+struct OrbitGuidance {
+  OrbitReference reference;
+  double gain = 0.0;
+  double max_correction = 0.0;
+};
+
 class OrbitPlanner {
  public:
   explicit OrbitPlanner(const SimulationConfig& config);
@@ -76,6 +86,8 @@ class OrbitPlanner {
   std::map<std::string, FlightCommand> Commands(const WorldState& observed,
                                                 const std::vector<Task>& tasks,
                                                 const std::map<std::string, Vec2>& centres);
+  // The guidance of each aircraft of the last Commands() (by id).
+  const std::map<std::string, OrbitGuidance>& guidance() const { return guidance_; }
 
  private:
   struct Orbit {
@@ -93,6 +105,7 @@ class OrbitPlanner {
   const SimulationConfig& config_;
   std::map<std::string, Orbit> orbits_;
   std::map<std::string, Clock> clocks_;
+  std::map<std::string, OrbitGuidance> guidance_;
   // Transits (an aircraft more than two radii from its centre) go round the
   // obstacles grown by obstacle_plan_margin, over the corners of those grown
   // a little more.

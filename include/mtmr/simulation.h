@@ -274,8 +274,8 @@ struct ControllerOptions {
   // seconds: each aircraft predicted too close takes the sampled command
   // nearest the guidance's that keeps the separation, sharing it with a
   // controlled aircraft and taking all of it against an uncontrolled one.
-  // Default false.
-  bool avoidance = false;
+  // Default true.
+  bool avoidance = true;
   // The separation the avoidance keeps between two aircraft beyond their
   // radii, metres.  Default 10.  >= 0.
   double separation_distance = 10.0;
@@ -285,6 +285,10 @@ struct ControllerOptions {
   double avoidance_margin = 5.0;
   // How far ahead the avoidance predicts, seconds.  Default 6.  In (0, 30].
   double avoidance_horizon = 6.0;
+  // Added to the predicted separation from an uncontrolled aircraft, which
+  // may turn where its straight extrapolation does not, metres.  Default 0.
+  // >= 0.
+  double avoidance_intruder_margin = 0.0;
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible), hold_warm_start = false (the plan follows the orbit
