@@ -4,6 +4,11 @@ if(TARGET mtmr_sim)
   target_link_libraries(sim_test PRIVATE mtmr_sim GTest::gtest_main)
   target_compile_definitions(sim_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   mtmr_gtest(sim_test)
+  # Collision avoidance (issue 28 item 6, sim/avoidance.h).
+  add_executable(avoidance_test avoidance_test.cc)
+  target_link_libraries(avoidance_test PRIVATE mtmr_sim GTest::gtest_main)
+  target_compile_definitions(avoidance_test PRIVATE MTMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  mtmr_gtest(avoidance_test)
 endif()
 
 # `mtmr simulate --out DIR` writes DIR/summary.json (issue 14).
