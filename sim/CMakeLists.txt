@@ -1,7 +1,7 @@
 # mtmr_sim: the convoy simulation (issue 6, docs/simulation.md): the file
 # format, the kinematic world, the controller (tasks, assignment, realize,
-# goals), the log and the pictures; the mission generator and the batch
-# runner (mission.cc, batch.cc, docs/missions.md).
+# goals, orbits, collision avoidance), the log and the pictures; the mission
+# generator and the batch runner (mission.cc, batch.cc, docs/missions.md).
 find_package(Threads REQUIRED)
 add_library(mtmr_sim STATIC config.cc world.cc controller.cc orbit.cc avoidance.cc simulation.cc outputs.cc
   velocity.cc mission.cc batch.cc)

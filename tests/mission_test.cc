@@ -110,6 +110,11 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.prediction_horizon, b.prediction_horizon);
   EXPECT_EQ(a.prediction_step, b.prediction_step);
   EXPECT_EQ(a.prediction_centre_speed, b.prediction_centre_speed);
+  EXPECT_EQ(a.avoidance, b.avoidance);
+  EXPECT_EQ(a.separation_distance, b.separation_distance);
+  EXPECT_EQ(a.avoidance_margin, b.avoidance_margin);
+  EXPECT_EQ(a.avoidance_horizon, b.avoidance_horizon);
+  EXPECT_EQ(a.avoidance_intruder_margin, b.avoidance_intruder_margin);
   EXPECT_TRUE(mission.vehicles[0].ground);
   EXPECT_EQ(mission.vehicles.back().ground, convoy->vehicles.back().ground);
   EXPECT_EQ(mission.vehicles[1].model, convoy->vehicles[1].model);
