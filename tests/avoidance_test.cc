@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mtmr/mission.h"
 #include "mtmr/simulation.h"
 #include "sim/avoidance.h"
 #include "sim/velocity.h"
@@ -21,17 +22,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-VehicleModel Aircraft() {
-  VehicleModel m;
-  m.kind = VehicleKind::kAmase;
-  m.min_speed = 15;
-  m.nominal_speed = 25;
-  m.max_speed = 40;
-  m.max_bank = 0.7853982;
-  m.command_delay = 0.0667;
-  return m;
-}
-
 VehicleSpec Controlled(const std::string& id, Vec2 start, double heading) {
   VehicleSpec v;
   v.id = id;
@@ -39,7 +29,7 @@ VehicleSpec Controlled(const std::string& id, Vec2 start, double heading) {
   v.heading = heading;
   v.speed = 25.0;
   v.radius = 3.0;
-  v.model = Aircraft();
+  v.model = MissionGeneratorOptions::ConvoyAircraft();  // OpenAMASE's, as convoy.yaml
   return v;
 }
 
