@@ -12,7 +12,8 @@
 // straight on at the velocity VelocityEstimator fitted to its observed
 // positions (never its route, never its reported speed).  Vehicles marked
 // `ground` are flown over and ignored.  When a predicted pair comes closer
-// than their radii + separation_distance + avoidance_margin, the aircraft
+// than their radii + separation_distance + avoidance_margin (+
+// avoidance_intruder_margin against an uncontrolled one), the aircraft
 // involved choose among sampled manoeuvres (a sampled velocity obstacle):
 // the guidance's bank changed by 1/4, 1/2, 1 or 2 times max_bank either way
 // (clamped), or a turn 0.6 or 1.2 rad right or left of the guidance's
@@ -31,11 +32,13 @@
 // half); then every aircraft still predicted too close to another's chosen
 // path chooses again against the chosen paths (full responsibility), at
 // most three rounds.  Against an uncontrolled aircraft, which does not
-// cooperate, an aircraft takes all of it.  Ties go to the right turn.
+// cooperate, an aircraft takes all of it.  Ties go to the right turn, and
+// avoiding to the other side than on the last tick costs 3 m of deviation.
 // Deterministic: configuration order, no randomness, no clock.
 //
 // Inputs: the observation of the tick (WorldState), the velocities of the
-// uncontrolled entities (VelocityEstimator) and the guidance's commands.
+// uncontrolled entities (VelocityEstimator), the orbit guidance of the tick
+// and the guidance's commands.
 // Output: the commands, changed only for aircraft predicted to come too
 // close; the ids changed.  It never fails; nothing near: no change.
 //
