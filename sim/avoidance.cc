@@ -390,7 +390,7 @@ std::vector<std::string> CollisionAvoidance::Filter(
   };
   // The candidate nearest the guidance's among those that keep the
   // separation, or the one that comes least close.
-  auto choose = [&](size_t i, bool reciprocal) {
+  auto choose = [&](size_t i, bool reciprocal, double* chosen_cost = nullptr) {
     Body& b = bodies[i];
     int best = 0;
     double best_short = -kInfinity, best_cost = kInfinity;
@@ -410,29 +410,44 @@ std::vector<std::string> CollisionAvoidance::Filter(
         best_cost = cost;
       }
     }
+    if (chosen_cost != nullptr) *chosen_cost = best_cost;
     return best;
   };
 
   if (any) {
-    // Shared responsibility: each aircraft in a predicted conflict against
-    // the others' guidance paths.
-    std::vector<int> choice(n, 0);
+    if (o.avoidance_reciprocal) {
+      // Shared responsibility: each aircraft in a predicted conflict
+      // against the others' guidance paths, its deviation doubled.
+      std::vector<int> choice(n, 0);
+      for (size_t i = 0; i < n; ++i) {
+        if (!bodies[i].steerable) continue;
+        bool involved = false;
+        for (size_t j = 0; j < n; ++j) involved = involved || conflict[i][j];
+        if (involved) choice[i] = choose(i, true);
+      }
+      for (size_t i = 0; i < n; ++i) {
+        if (!bodies[i].steerable) continue;
+        bodies[i].chosen = choice[i];
+        bodies[i].path = path_of(bodies[i], choice[i]);
+      }
+    }
+    // The aircraft that can keep the separation at the smallest cost (its
+    // best candidate against the others' present paths) goes first.
+    std::vector<double> fix(n, 0.0);
     for (size_t i = 0; i < n; ++i) {
-      if (!bodies[i].steerable) continue;
       bool involved = false;
       for (size_t j = 0; j < n; ++j) involved = involved || conflict[i][j];
-      if (involved) choice[i] = choose(i, true);
+      if (bodies[i].steerable && involved) choose(i, false, &fix[i]);
     }
-    for (size_t i = 0; i < n; ++i) {
-      if (!bodies[i].steerable) continue;
-      bodies[i].chosen = choice[i];
-      bodies[i].path = path_of(bodies[i], choice[i]);
-    }
-    // Whoever is still too close to another's chosen path chooses again,
-    // taking all of it.
+    std::vector<size_t> order;
+    for (size_t i = 0; i < n; ++i) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return fix[a] < fix[b]; });
+    // Whoever is too close to another's chosen path (the guidance's, until
+    // it chose another) chooses again, taking all of it.
     for (int round = 0; round < kRounds; ++round) {
       bool changed = false;
-      for (size_t i = 0; i < n; ++i) {
+      for (size_t i : order) {
         Body& b = bodies[i];
         if (!b.steerable || shortfall(i, b.path, false) >= 0.0) continue;
         const int c = choose(i, false);

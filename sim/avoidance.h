@@ -26,12 +26,15 @@
 // does, the one that comes least close.  Only the first tick of it is sent;
 // the next tick chooses again.
 //
-// Responsibility: between two controlled aircraft it is shared
-// (reciprocal, as in reciprocal velocity obstacles: each checks its own
-// deviation doubled against the other's guidance path, so that each takes
-// half); then every aircraft still predicted too close to another's chosen
-// path chooses again against the chosen paths (full responsibility), at
-// most three rounds.  Against an uncontrolled aircraft, which does not
+// Responsibility: the aircraft of a conflict are taken in the order of the
+// deviation their best candidate needs (against the others' guidance
+// paths); each one still predicted too close to another's path (the
+// guidance's, or the one it chose) chooses against them, at most three
+// rounds: so between two controlled aircraft the one that can give way at
+// less cost does, and the other only adds what is missing.  With
+// avoidance_reciprocal both first take half, as in reciprocal velocity
+// obstacles (each checks its own deviation doubled against the other's
+// guidance path).  Against an uncontrolled aircraft, which does not
 // cooperate, an aircraft takes all of it.  Ties go to the right turn, and
 // avoiding to the other side than on the last tick costs 3 m of deviation.
 // Deterministic: configuration order, no randomness, no clock.

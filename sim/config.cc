@@ -94,7 +94,7 @@ class ConfigParser {
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
                               "plan_centre_speed", "offer_max_starts", "avoidance",
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
-                              "avoidance_intruder_margin"},
+                              "avoidance_intruder_margin", "avoidance_reciprocal"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -174,6 +174,9 @@ class ConfigParser {
           reader_.NonNegative(node["separation_distance"], "separation_distance");
     if (node["avoidance_margin"].IsDefined())
       options->avoidance_margin = reader_.NonNegative(node["avoidance_margin"], "avoidance_margin");
+    if (node["avoidance_reciprocal"].IsDefined())
+      options->avoidance_reciprocal =
+          reader_.Bool(node["avoidance_reciprocal"], "avoidance_reciprocal");
     if (node["avoidance_intruder_margin"].IsDefined())
       options->avoidance_intruder_margin =
           reader_.NonNegative(node["avoidance_intruder_margin"], "avoidance_intruder_margin");

@@ -95,16 +95,20 @@ Flown Fly(const SimulationConfig& config, bool avoid, double seconds) {
   return flown;
 }
 
-TEST(CollisionAvoidance, HeadOnPairKeepsRadiiPlusSeparationAndSharesTheManoeuvre) {
-  const SimulationConfig config =
+TEST(CollisionAvoidance, HeadOnPairKeepsRadiiPlusSeparationBothWaysOfSharing) {
+  SimulationConfig config =
       Encounter({Controlled("v2", {-500, 0}, 0.0), Controlled("v3", {500, 0}, kPi)});
   const Flown unfiltered = Fly(config, false, 40.0);
   EXPECT_LT(unfiltered.closest, 0.0);  // they collide without it
-  const Flown filtered = Fly(config, true, 40.0);
-  EXPECT_GE(filtered.closest, config.controller.separation_distance);
-  EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2", "v3"}));
-  // Measured: a few seconds of manoeuvre, not the whole encounter.
-  EXPECT_LT(filtered.changed_ticks, 20);
+  for (const bool reciprocal : {false, true}) {
+    config.controller.avoidance_reciprocal = reciprocal;
+    const Flown filtered = Fly(config, true, 40.0);
+    EXPECT_GE(filtered.closest, config.controller.separation_distance) << reciprocal;
+    // Head on, one giving way alone cannot make it in time: both do.
+    EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2", "v3"})) << reciprocal;
+    // Measured: a few seconds of manoeuvre, not the whole encounter.
+    EXPECT_LT(filtered.changed_ticks, 20) << reciprocal;
+  }
 }
 
 TEST(CollisionAvoidance, AvoidsAnUncontrolledIntruderCrossingAlone) {
@@ -190,7 +194,8 @@ TEST(CollisionAvoidance, OptionsAreReadFromTheControllerBlockAndChecked) {
   Error error;
   std::optional<SimulationConfig> c = ParseSimulationConfig(
       head + "controller: {avoidance: false, separation_distance: 20, avoidance_margin: 2,\n"
-             "             avoidance_horizon: 8, avoidance_intruder_margin: 5}\n",
+             "             avoidance_horizon: 8, avoidance_intruder_margin: 5,\n"
+             "             avoidance_reciprocal: true}\n",
       "ok.yaml", &error);
   ASSERT_TRUE(c.has_value()) << error;
   EXPECT_FALSE(c->controller.avoidance);
@@ -198,6 +203,7 @@ TEST(CollisionAvoidance, OptionsAreReadFromTheControllerBlockAndChecked) {
   EXPECT_EQ(c->controller.avoidance_margin, 2.0);
   EXPECT_EQ(c->controller.avoidance_horizon, 8.0);
   EXPECT_EQ(c->controller.avoidance_intruder_margin, 5.0);
+  EXPECT_TRUE(c->controller.avoidance_reciprocal);
   auto expect_error = [&](const std::string& controller, const std::string& expected) {
     Error e;
     EXPECT_FALSE(ParseSimulationConfig(head + controller, "bad.yaml", &e).has_value());

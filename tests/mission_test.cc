@@ -121,6 +121,7 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.avoidance_margin, b.avoidance_margin);
   EXPECT_EQ(a.avoidance_horizon, b.avoidance_horizon);
   EXPECT_EQ(a.avoidance_intruder_margin, b.avoidance_intruder_margin);
+  EXPECT_EQ(a.avoidance_reciprocal, b.avoidance_reciprocal);
   EXPECT_TRUE(mission.vehicles[0].ground);
   EXPECT_EQ(mission.vehicles.back().ground, convoy->vehicles.back().ground);
   EXPECT_EQ(mission.vehicles[1].model, convoy->vehicles[1].model);

@@ -12,7 +12,7 @@ set(MTMR_MISSION_GATE_ESCORT_HELD 8)        # missions with the escort held >= 0
 set(MTMR_MISSION_GATE_RELAY_HELD 3)         # missions with the relay held >= 0.90
 set(MTMR_MISSION_GATE_MONITORS_HELD 21)     # accepted monitoring tasks held >= 0.85
 set(MTMR_MISSION_GATE_COVERAGE 0.70)        # pooled monitoring coverage
-set(MTMR_MISSION_GATE_CLOSE_MISSIONS 9)     # at most this many missions closer than radii + 10 m
+set(MTMR_MISSION_GATE_CLOSE_MISSIONS 1)     # at most this many missions closer than radii + 10 m
 if(TARGET mtmr_sim)
   add_executable(mission_test mission_test.cc)
   target_link_libraries(mission_test PRIVATE mtmr_sim GTest::gtest_main)

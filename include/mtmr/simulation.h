@@ -306,9 +306,10 @@ struct ControllerOptions {
   // that no two aircraft (vehicles not marked `ground`, the uncontrolled
   // ones included) are predicted closer than their radii plus
   // separation_distance plus avoidance_margin within avoidance_horizon
-  // seconds: each aircraft predicted too close takes the sampled command
-  // nearest the guidance's that keeps the separation, sharing it with a
-  // controlled aircraft and taking all of it against an uncontrolled one.
+  // seconds: an aircraft predicted too close takes the sampled command
+  // nearest the guidance's that keeps the separation (between two
+  // controlled aircraft, see avoidance_reciprocal; against an uncontrolled
+  // one, all of it).
   // Default true.
   bool avoidance = true;
   // The separation the avoidance keeps between two aircraft beyond their
@@ -324,6 +325,12 @@ struct ControllerOptions {
   // may turn where its straight extrapolation does not, metres.  Default 0.
   // >= 0.
   double avoidance_intruder_margin = 0.0;
+  // How two controlled aircraft share an avoidance.  false: the one that
+  // can keep the separation at the smaller deviation from its guidance
+  // gives way, the other only when that is not enough.  true: both first
+  // take half (reciprocal: each checks its own deviation doubled against the
+  // other's guidance path), then as with false.  Default false.
+  bool avoidance_reciprocal = false;
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible), hold_warm_start = false (the plan follows the orbit
