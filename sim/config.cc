@@ -94,7 +94,9 @@ class ConfigParser {
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
                               "plan_centre_speed", "offer_max_starts",
                               "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin",
-                              "slow_turn_angle"},
+                              "slow_turn_angle", "avoidance",
+                              "separation_distance", "avoidance_margin", "avoidance_horizon",
+                              "avoidance_intruder_margin", "avoidance_reciprocal"},
                        "controller");
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
@@ -182,6 +184,24 @@ class ConfigParser {
     if (node["prediction_centre_speed"].IsDefined())
       options->prediction_centre_speed =
           reader_.Positive(node["prediction_centre_speed"], "prediction_centre_speed");
+    if (node["avoidance"].IsDefined())
+      options->avoidance = reader_.Bool(node["avoidance"], "avoidance");
+    if (node["separation_distance"].IsDefined())
+      options->separation_distance =
+          reader_.NonNegative(node["separation_distance"], "separation_distance");
+    if (node["avoidance_margin"].IsDefined())
+      options->avoidance_margin = reader_.NonNegative(node["avoidance_margin"], "avoidance_margin");
+    if (node["avoidance_reciprocal"].IsDefined())
+      options->avoidance_reciprocal =
+          reader_.Bool(node["avoidance_reciprocal"], "avoidance_reciprocal");
+    if (node["avoidance_intruder_margin"].IsDefined())
+      options->avoidance_intruder_margin =
+          reader_.NonNegative(node["avoidance_intruder_margin"], "avoidance_intruder_margin");
+    if (node["avoidance_horizon"].IsDefined()) {
+      options->avoidance_horizon = reader_.Positive(node["avoidance_horizon"], "avoidance_horizon");
+      if (options->avoidance_horizon > 30.0)
+        reader_.Fail(node["avoidance_horizon"], "avoidance_horizon must be at most 30 seconds");
+    }
     if (node["adaptive_circling"].IsDefined())
       options->adaptive_circling = reader_.Bool(node["adaptive_circling"], "adaptive_circling");
   }

@@ -315,6 +315,36 @@ struct ControllerOptions {
   double prediction_horizon = 0.0;
   double prediction_step = 5.0;           // s, > 0
   double prediction_centre_speed = 14.0;  // m/s, > 0
+  // Collision avoidance (sim/avoidance.h, docs/simulation.md
+  // "Separation"): every tick the flight commands (kOrbit) are filtered so
+  // that no two aircraft (vehicles not marked `ground`, the uncontrolled
+  // ones included) are predicted closer than their radii plus
+  // separation_distance plus avoidance_margin within avoidance_horizon
+  // seconds: an aircraft predicted too close takes the sampled command
+  // nearest the guidance's that keeps the separation (between two
+  // controlled aircraft, see avoidance_reciprocal; against an uncontrolled
+  // one, all of it).
+  // Default true.
+  bool avoidance = true;
+  // The separation the avoidance keeps between two aircraft beyond their
+  // radii, metres.  Default 10.  >= 0.
+  double separation_distance = 10.0;
+  // Added to separation_distance in the predictions, for what they get
+  // wrong (an intruder turning, the guidance's next commands), metres.
+  // Default 5.  >= 0.
+  double avoidance_margin = 5.0;
+  // How far ahead the avoidance predicts, seconds.  Default 6.  In (0, 30].
+  double avoidance_horizon = 6.0;
+  // Added to the predicted separation from an uncontrolled aircraft, which
+  // may turn where its straight extrapolation does not, metres.  Default 0.
+  // >= 0.
+  double avoidance_intruder_margin = 0.0;
+  // How two controlled aircraft share an avoidance.  false: the one that
+  // can keep the separation at the smaller deviation from its guidance
+  // gives way, the other only when that is not enough.  true: both first
+  // take half (reciprocal: each checks its own deviation doubled against the
+  // other's guidance path), then as with false.  Default false.
+  bool avoidance_reciprocal = false;
   // Options of every Realize() call.  Default: RealizeOptions{} with
   // symbolic_cross_check = false (the assigner already keeps the setting
   // compatible), hold_warm_start = false (the plan follows the orbit
@@ -486,6 +516,9 @@ struct TickRecord {
   std::map<std::string, Vec2> goals;
   // Orbit motion (ControllerOptions::motion): each vehicle's flight command.
   std::map<std::string, FlightCommand> commands;
+  // The vehicles whose command the collision avoidance changed on this
+  // tick (ControllerOptions::avoidance), in configuration order.
+  std::vector<std::string> avoided;
   WorldState observed;               // the positions the tick started from
   // The tasks' constraints evaluated at the observed positions (what holds
   // now), then one "separation" report per present vehicle.
