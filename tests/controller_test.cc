@@ -12,6 +12,7 @@
 #include <string>
 
 #include "mtmr/mission.h"
+#include "generated_mission.h"
 #include "mtmr/simulation.h"
 #include "sim/orbit.h"
 
@@ -20,17 +21,6 @@ namespace sim {
 namespace {
 
 const std::string kConvoy = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/convoy.yaml";
-
-SimulationConfig Generated(uint64_t seed) {
-  std::string error;
-  const std::optional<GeneratedMission> mission = GenerateMission(seed, {}, &error);
-  EXPECT_TRUE(mission.has_value()) << error;
-  Error parse_error;
-  const std::optional<SimulationConfig> config =
-      ParseSimulationConfig(mission->yaml, mission->name + ".yaml", &parse_error);
-  EXPECT_TRUE(config.has_value()) << parse_error;
-  return *config;
-}
 
 // The motion options off: the controller of convoy.yaml before issue 28's
 // reachable plans.

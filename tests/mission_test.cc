@@ -1,6 +1,7 @@
 // The mission generator, its plausibility check and the batch runner
 // (include/mtmr/mission.h, docs/missions.md).
 #include "mtmr/mission.h"
+#include "generated_mission.h"
 
 #include <gtest/gtest.h>
 
@@ -15,17 +16,6 @@ namespace sim {
 namespace {
 
 const std::string kConvoy = std::string(MTMR_SOURCE_DIR) + "/data/scenarios/convoy.yaml";
-
-SimulationConfig Generated(uint64_t seed) {
-  std::string error;
-  const std::optional<GeneratedMission> mission = GenerateMission(seed, {}, &error);
-  EXPECT_TRUE(mission.has_value()) << error;
-  Error parse_error;
-  const std::optional<SimulationConfig> config =
-      ParseSimulationConfig(mission->yaml, mission->name + ".yaml", &parse_error);
-  EXPECT_TRUE(config.has_value()) << parse_error;
-  return *config;
-}
 
 VehicleSpec& Vehicle(SimulationConfig& config, const std::string& id) {
   const int index = config.FindVehicle(id);
