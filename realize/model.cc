@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <string>
+#include <unordered_map>
 
 namespace mtmr {
 namespace realize_internal {
@@ -49,9 +52,13 @@ const char* KindName(Kind kind) {
 
 std::string FormatNumber(double value) {
   if (value == 0.0) value = 0.0;  // No "-0".
+  // std::to_chars with a precision prints exactly what printf's "%.6g" does
+  // (the C++17 standard defines it so), several times faster than snprintf:
+  // the re-check's sentences format a few numbers per constraint.
   char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
+  const std::to_chars_result r =
+      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::general, 6);
+  return std::string(buffer, r.ptr);
 }
 
 std::string FormatPoint(Vec2 p) {
@@ -153,7 +160,16 @@ class TaskResolver {
  public:
   TaskResolver(const Scenario& scenario, const RealizeOptions& options, Model* model,
                Error* error)
-      : scenario_(scenario), options_(options), m_(*model), error_(error) {}
+      : scenario_(scenario), options_(options), m_(*model), error_(error) {
+    // Id -> index, the first of equal ids as Scenario::FindRobot gives it
+    // (a linear search per lookup was a good part of the model's cost).
+    for (size_t i = 0; i < scenario.robots.size(); ++i) {
+      robot_index_.emplace(scenario.robots[i].id, static_cast<int>(i));
+    }
+    for (size_t i = 0; i < scenario.targets.size(); ++i) {
+      target_index_.emplace(scenario.targets[i].id, static_cast<int>(i));
+    }
+  }
 
   bool Add(int index) {
     const Task& task = scenario_.tasks[index];
@@ -171,6 +187,11 @@ class TaskResolver {
   double max_range() const { return max_range_; }
 
  private:
+  static int IndexOf(const std::unordered_map<std::string, int>& index, const std::string& id) {
+    const auto it = index.find(id);
+    return it == index.end() ? -1 : it->second;
+  }
+
   bool Fail(const Location& location, const std::string& message) {
     SetError(location, message, error_);
     return false;
@@ -182,12 +203,12 @@ class TaskResolver {
   // An entity id: a robot, or a target with a position.
   bool Resolve(const std::string& id, const Task& task, Anchor* anchor) {
     anchor->id = id;
-    const int robot = scenario_.FindRobot(id);
+    const int robot = IndexOf(robot_index_, id);
     if (robot >= 0) {
       anchor->robot = robot;
       return true;
     }
-    const int target = scenario_.FindTarget(id);
+    const int target = IndexOf(target_index_, id);
     if (target < 0) return Fail(task, "unknown entity '" + id + "'");
     if (!scenario_.targets[target].position) {
       return Fail(task, "target " + id + " has no position; realize needs one");
@@ -198,7 +219,7 @@ class TaskResolver {
   }
 
   bool FindRobot(const Task& task, int* robot) {
-    *robot = scenario_.FindRobot(task.robots[0]);
+    *robot = IndexOf(robot_index_, task.robots[0]);
     if (*robot < 0) return Fail(task, "'" + task.robots[0] + "' is not a robot");
     return true;
   }
@@ -337,6 +358,8 @@ class TaskResolver {
   Model& m_;
   Error* error_;
   double max_range_ = 0.0;
+  std::unordered_map<std::string, int> robot_index_;   // Robot id -> index.
+  std::unordered_map<std::string, int> target_index_;  // Target id -> index.
 };
 
 // Step: a box around everything (for sight seeds).

@@ -255,20 +255,68 @@ class Search {
   // to the starts) and lets Gauss-Newton see every row the change makes
   // binding at once (from a guess on the rows' margins the hinges alone
   // crawl: hundreds of iterations at 50 robots).
-  Attempt Repair(const std::vector<Vec2>& guess) {
+  //
+  // Before all that, a local repair: step 1 with every robot held at the
+  // guess except those of the constraints `at_guess` (the re-check of the
+  // guess) finds violated and those sharing a constraint with them, when
+  // they are at most half the team.  Ceres then skips every residual of
+  // held robots only, so a small change costs a small solve.  It is judged
+  // like the rest: when it fails the re-check, the repair of the whole team
+  // follows from the guess as before (its attempt is kept only if better).
+  Attempt Repair(const std::vector<Vec2>& guess, const std::vector<CheckedConstraint>& at_guess) {
     ++stats_.starts_tried;
     convex_.SetAnchors(guess);
+    Attempt best;
+    bool have_best = false;
+    const std::vector<bool> local = LocalRobots(at_guess);
+    const auto moving = std::count(local.begin(), local.end(), true);
+    if (moving > 0 && 2 * moving <= static_cast<long>(local.size())) {
+      convex_.HoldRobots(local);
+      const std::vector<Vec2> p = SolveConvex(guess, /*movement=*/true, nullptr);
+      convex_.HoldRobots({});
+      best = Judge(p);
+      have_best = true;
+      if (best.violated == 0) {
+        convex_.SetAnchors(model_.start);
+        return best;
+      }
+    }
     const std::vector<Vec2> convex = SolveConvex(guess, /*movement=*/true, nullptr);
     convex_.SetAnchors(model_.start);
-    Attempt best = Judge(convex);
+    Attempt next = Judge(convex);
+    if (!have_best || Better(next, best)) best = std::move(next);
     if (best.violated == 0) return best;
     std::vector<Vec2> sides = SolveSides(convex);
-    Attempt next = Judge(sides);
+    next = Judge(sides);
     if (Better(next, best)) best = std::move(next);
     if (best.violated == 0) return best;
     next = SolveAll(sides);
     if (Better(next, best)) best = std::move(next);
     return best;
+  }
+
+  // Per robot, whether it takes part in a constraint that `checks` finds
+  // violated, or shares a constraint of the model with such a robot.
+  std::vector<bool> LocalRobots(const std::vector<CheckedConstraint>& checks) const {
+    const size_t n = model_.ids.size();
+    std::vector<bool> core(n, false);
+    for (const CheckedConstraint& c : checks) {
+      if (c.report.satisfied) continue;
+      for (int robot : c.robots) {
+        if (robot >= 0 && static_cast<size_t>(robot) < n) core[robot] = true;
+      }
+    }
+    std::vector<bool> local = core;
+    std::vector<int> robots;
+    for (const TaskConstraint& c : model_.constraints) {
+      robots.clear();
+      if (c.robot >= 0) robots.push_back(c.robot);
+      if (c.other.is_robot()) robots.push_back(c.other.robot);
+      for (const auto& term : c.terms) robots.push_back(term.first);
+      if (std::none_of(robots.begin(), robots.end(), [&](int r) { return core[r]; })) continue;
+      for (int r : robots) local[r] = true;
+    }
+    return local;
   }
 
   // The starts (steps 1 to 4), until one passes the re-check, a proof is
@@ -277,7 +325,7 @@ class Search {
   // repaired first; when that fails the cold starts follow, from the robots'
   // starts.  `elapsed` gives the seconds since Realize began.
   template <typename Clock>
-  Attempt Run(const Clock& elapsed, Proof* proof) {
+  Attempt Run(const Clock& elapsed, Proof* proof, const std::vector<CheckedConstraint>& at_guess) {
     std::vector<Vec2> guess = model_.initial;
     Attempt best;
     bool have_best = false;
@@ -289,7 +337,7 @@ class Search {
     if (hold) {
       stats_.warm_start = "abandoned";  // Unless repaired below.
       if (!proof->proven() && n > 0) {
-        best = Repair(guess);
+        best = Repair(guess, at_guess);
         Tried("warm repair");
         if (best.violated == 0) {
           stats_.warm_start = "repaired";
@@ -778,25 +826,23 @@ Realization Realize(const Scenario& scenario, const RealizeOptions& options,
     return result;
   }
   const geometry::ObstacleMap map(model.polygons);
-  {
-    // The initial guesses as they are: when they pass the re-check there is
-    // nothing to solve (and no proof can exist); they are the answer.
-    Attempt initial = Score(model.initial, realize_internal::Recheck(
-                                               model, map, model.initial, /*details=*/false));
-    // (A warm start that does not hold is only the first iterate.)
-    if (initial.violated == 0 && (!model.warm || options.hold_warm_start)) {
-      if (model.warm) stats.warm_start = "accepted as is";
-      Realization result;
-      Classify(model, map, std::move(initial), Proof(), stats, &result);
-      if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
-      stats.seconds = elapsed();
-      return result;
-    }
+  // The initial guesses as they are: when they pass the re-check there is
+  // nothing to solve (and no proof can exist); they are the answer.
+  Attempt initial = Score(model.initial, realize_internal::Recheck(
+                                             model, map, model.initial, /*details=*/false));
+  // (A warm start that does not hold is only the first iterate.)
+  if (initial.violated == 0 && (!model.warm || options.hold_warm_start)) {
+    if (model.warm) stats.warm_start = "accepted as is";
+    Realization result;
+    Classify(model, map, std::move(initial), Proof(), stats, &result);
+    if (options.symbolic_cross_check) CrossCheckSymbolic(scenario, &result);
+    stats.seconds = elapsed();
+    return result;
   }
   Proof proof = realize_internal::ProveInfeasible(model, map);
 
   Search search(model, map, options, &stats);
-  Attempt best = search.Run(elapsed, &proof);
+  Attempt best = search.Run(elapsed, &proof, initial.checks);
 
   Realization result;
   Classify(model, map, std::move(best), proof, stats, &result);

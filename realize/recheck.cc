@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 #include <numeric>
+#include <string>
+#include <string_view>
 
 namespace mtmr {
 namespace realize_internal {
@@ -12,6 +15,17 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Distance(Vec2 a, Vec2 b) { return Norm(a - b); }
+
+// `parts` joined in one allocation (the sentences are built for every
+// constraint of every answer; chained operator+ made a temporary per part).
+std::string Cat(std::initializer_list<std::string_view> parts) {
+  size_t size = 0;
+  for (std::string_view part : parts) size += part.size();
+  std::string out;
+  out.reserve(size);
+  for (std::string_view part : parts) out.append(part);
+  return out;
+}
 
 Vec2 PositionOf(const Anchor& anchor, const std::vector<Vec2>& positions) {
   return anchor.is_robot() ? positions[anchor.robot] : anchor.point;
@@ -143,9 +157,9 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
         r.margin = c.range - d;
         r.satisfied = r.margin >= -tol;
         if (details) {
-          r.detail = model.ids[c.robot] + " to " + c.other.id + ": distance " +
-                     FormatNumber(d) + (r.satisfied ? " within" : " beyond") +
-                     " range " + FormatNumber(c.range);
+          r.detail = Cat({model.ids[c.robot], " to ", c.other.id, ": distance ", FormatNumber(d),
+                          r.satisfied ? " within" : " beyond", " range ",
+                          FormatNumber(c.range)});
         }
         checked.robots.push_back(c.robot);
         if (c.other.is_robot()) checked.robots.push_back(c.other.robot);
@@ -161,19 +175,22 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
           r.satisfied = false;
           r.margin = -std::max(0.0, map.SightViolation(a, b, nullptr, nullptr));
           if (details) {
-            r.detail = "sight line " + model.ids[c.robot] + " - " + c.other.id +
-                       " blocked by obstacle " +
-                       (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?"));
+            r.detail = Cat({"sight line ", model.ids[c.robot], " - ", c.other.id,
+                            " blocked by obstacle ",
+                            obstacle >= 0 ? std::string_view(model.obstacle_ids[obstacle])
+                                          : std::string_view("?")});
           }
+        } else if (!details) {
+          r.satisfied = true;  // Its margin (0 here) only informs: see recheck.h.
         } else {
           r.satisfied = true;
           const double clearance = SegmentClearance(model, a, b);
           r.margin = std::isfinite(clearance) ? clearance : model.extent;
           if (details) {
-            r.detail = model.ids[c.robot] + " sees " + c.other.id +
-                       (std::isfinite(clearance)
-                            ? " (clearance " + FormatNumber(clearance) + ")"
-                            : " (no obstacles)");
+            r.detail = std::isfinite(clearance)
+                           ? Cat({model.ids[c.robot], " sees ", c.other.id, " (clearance ",
+                                  FormatNumber(clearance), ")"})
+                           : Cat({model.ids[c.robot], " sees ", c.other.id, " (no obstacles)"});
           }
         }
         checked.robots.push_back(c.robot);
@@ -187,14 +204,14 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
           r.margin = c.tolerance - e;
           r.satisfied = r.margin >= -tol;
           if (details) {
-            r.detail = c.what + ": off by " + FormatNumber(e) + ", tolerance " +
-                       FormatNumber(c.tolerance);
+            r.detail = Cat({c.what, ": off by ", FormatNumber(e), ", tolerance ",
+                            FormatNumber(c.tolerance)});
           }
         } else {
           r.margin = -e;
           r.satisfied = e <= c.tolerance;
           if (details) {
-            r.detail = c.what + ": error " + FormatNumber(e);
+            r.detail = Cat({c.what, ": error ", FormatNumber(e)});
           }
         }
         for (const auto& term : c.terms) checked.robots.push_back(term.first);
@@ -217,9 +234,10 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
       r.margin = sd - model.radius[i];
       r.satisfied = r.margin >= -tol;
       if (details) {
-        r.detail = model.ids[i] + ": " + FormatNumber(sd) + " from obstacle " +
-                   (obstacle >= 0 ? model.obstacle_ids[obstacle] : std::string("?")) +
-                   ", radius " + FormatNumber(model.radius[i]);
+        r.detail = Cat({model.ids[i], ": ", FormatNumber(sd), " from obstacle ",
+                        obstacle >= 0 ? std::string_view(model.obstacle_ids[obstacle])
+                                      : std::string_view("?"),
+                        ", radius ", FormatNumber(model.radius[i])});
       }
       checked.robots.push_back(i);
       checked.violation = r.satisfied ? 0.0 : -r.margin;
@@ -238,8 +256,8 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
       r.satisfied = r.margin >= -tol;
       const int j = nearest[i];
       if (details) {
-        r.detail = model.ids[i] + ": nearest robot " + model.ids[j] +
-                   ", gap " + FormatNumber(margin[i]);
+        r.detail = Cat({model.ids[i], ": nearest robot ", model.ids[j], ", gap ",
+                        FormatNumber(margin[i])});
       }
       checked.robots = {i, j};
       checked.violation = r.satisfied ? 0.0 : -r.margin;
@@ -258,9 +276,9 @@ std::vector<CheckedConstraint> Recheck(const Model& model,
       r.margin = side - model.radius[i];
       r.satisfied = r.margin >= -tol;
       if (details) {
-        r.detail = model.ids[i] + ": " + FormatNumber(side) +
-                   " from the workspace boundary, radius " +
-                   FormatNumber(model.radius[i]);
+        r.detail = Cat({model.ids[i], ": ", FormatNumber(side),
+                        " from the workspace boundary, radius ",
+                        FormatNumber(model.radius[i])});
       }
       checked.robots.push_back(i);
       checked.violation = r.satisfied ? 0.0 : -r.margin;

@@ -27,8 +27,12 @@ struct CheckedConstraint {
 
 // Re-checks every constraint at `positions` with exact predicates, in the
 // order documented for Realization::constraints.  With `details` false the
-// reports' `detail` sentences are left empty (the search's own judging needs
-// only the verdicts and margins; formatting them is a good part of its cost).
+// reports' `detail` sentences are left empty, and a sight line that holds
+// gets margin 0 instead of its clearance from every obstacle edge (an
+// informational margin that costs a pass over all edges per line): the
+// search's own judging needs only the verdicts and the violations, and
+// formatting and the clearances were a good part of its cost.  Every report
+// that reaches a Realization comes from a call with `details` true.
 std::vector<CheckedConstraint> Recheck(const Model& model,
                                        const geometry::ObstacleMap& map,
                                        const std::vector<Vec2>& positions,

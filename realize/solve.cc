@@ -114,6 +114,17 @@ void Solver::SetPositions(const std::vector<Vec2>& positions) {
   }
 }
 
+void Solver::HoldRobots(const std::vector<bool>& free) {
+  assert(free.empty() || free.size() == x_.size() / 2);
+  for (size_t i = 0; i < x_.size() / 2; ++i) {
+    if (free.empty() || free[i]) {
+      problem_.SetParameterBlockVariable(&x_[2 * i]);
+    } else {
+      problem_.SetParameterBlockConstant(&x_[2 * i]);
+    }
+  }
+}
+
 std::vector<Vec2> Solver::Positions() const {
   std::vector<Vec2> out(x_.size() / 2);
   for (size_t i = 0; i < out.size(); ++i) out[i] = {x_[2 * i], x_[2 * i + 1]};

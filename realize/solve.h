@@ -38,6 +38,10 @@ class Solver {
   // the repair near it).  One entry per robot.
   void SetAnchors(const std::vector<Vec2>& anchors);
   std::vector<Vec2> Positions() const;
+  // Holds every robot with free[i] false where it is (Ceres constant
+  // parameter blocks: the solves then skip every residual of held robots
+  // only); an empty vector frees them all.  One entry per robot otherwise.
+  void HoldRobots(const std::vector<bool>& free);
 
   // Adds separation residuals for pairs near the current positions (kAll
   // only); returns how many were new.

@@ -568,6 +568,46 @@ TEST(Realize, PlantedAnswerAfterOneTargetMovedIsRepairedOrKept) {
   EXPECT_GE(repaired, 1);  // Not only moves that every answer survives.
 }
 
+TEST(Realize, WarmRepairAfterAnAddedTaskMovesOnlyTheRobotsNearIt) {
+  // Issue 24: a small change costs a small repair.  A monitor task of a new
+  // target 4.5 m from one robot's answer (range 4) is added to a 50-robot
+  // planted scenario: the local repair moves that robot and those sharing a
+  // task with it; every other robot keeps its previous position bit for bit.
+  const PlantedScenario p = GeneratePlanted({/*robots=*/50, /*obstacles=*/8, /*seed=*/3});
+  RealizeOptions options;
+  options.symbolic_cross_check = false;
+  const Realization previous = Realize(p.scenario, options, nullptr);
+  ASSERT_TRUE(previous) << previous;
+  const std::string robot = p.scenario.robots.front().id;
+  Builder b;
+  b.mutable_scenario() = p.scenario;
+  b.Target("t_added", previous.positions.at(robot) + Vec2{4.5, 0.0});
+  b.Monitor("k_added", robot, "t_added", 4.0, /*line_of_sight=*/false);
+  RealizeSummary summary;
+  const Realization r = Realize(b.scenario(), options, previous, &summary);
+  ASSERT_TRUE(r) << r;
+  EXPECT_EQ(summary.warm_start, "repaired");
+  EXPECT_EQ(summary.starts_tried, 1);
+  std::vector<std::string> near = {robot};
+  for (const Task& task : p.scenario.tasks) {
+    std::vector<std::string> ids = task.robots;
+    ids.insert(ids.end(), task.between.begin(), task.between.end());
+    ids.push_back(task.target);
+    ids.push_back(task.at_entity);
+    if (std::find(ids.begin(), ids.end(), robot) != ids.end()) {
+      near.insert(near.end(), ids.begin(), ids.end());
+    }
+  }
+  int kept = 0;
+  for (const auto& [id, position] : r.positions) {
+    if (std::find(near.begin(), near.end(), id) != near.end()) continue;
+    EXPECT_EQ(position, previous.positions.at(id)) << id;
+    ++kept;
+  }
+  EXPECT_GE(kept, 40);
+  EXPECT_GT(Norm(r.positions.at(robot) - previous.positions.at(robot)), 0.4) << r;
+}
+
 TEST(Realize, WarmStartThatCannotBeRepairedIsAbandonedForTheColdStarts) {
   // The guess is in range but shut in a walled room: no local repair sees
   // out.  The cold start, outside, is realized.

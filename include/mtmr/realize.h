@@ -80,8 +80,9 @@ struct RealizeOptions {
   int max_side_rounds = 3;
   // Problems with more robots than this use Ceres' sparse normal Cholesky
   // solver (Eigen's sparse Cholesky), smaller ones dense normal Cholesky.
-  // Default 64.
-  int dense_robot_limit = 64;
+  // Default 10 (docs/performance.md, "Dense or sparse": above about 10
+  // robots the sparse solver is as fast or faster; at 50 robots 2.4 times).
+  int dense_robot_limit = 10;
   // Ceres threads.  Default 1 (results do not depend on it).  Must be >= 1.
   int num_threads = 1;
   // The time budget in seconds: no further start begins after it (a start

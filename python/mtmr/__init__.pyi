@@ -155,7 +155,7 @@ def realize(scenario: Scenario, *, initial_positions: Optional[Positions] = None
             default_centroid_tolerance: float = 0.001, max_starts: int = 0,
             movement_iterations: int = 30, max_iterations: int = 100,
             separation_cutoff: float = -1.0, max_pair_rounds: int = 4, max_al_rounds: int = 8,
-            max_side_rounds: int = 3, dense_robot_limit: int = 64, num_threads: int = 1,
+            max_side_rounds: int = 3, dense_robot_limit: int = 10, num_threads: int = 1,
             time_limit: float = 1.0, solve_when_proven: bool = True,
             symbolic_cross_check: bool = True,
             hold_warm_start: bool = True) -> Realization: ...
