@@ -97,7 +97,7 @@ std::vector<SeparationCertificate> FindSightSeparation(const Model& model,
   std::vector<std::vector<std::pair<int, int>>> links(n);
   for (size_t k = 0; k < model.constraints.size(); ++k) {
     const TaskConstraint& c = model.constraints[k];
-    if (!IsSight(c) || !c.other.is_robot() || c.other.robot == c.robot) continue;
+    if (c.robot < 0 || !IsSight(c) || !c.other.is_robot() || c.other.robot == c.robot) continue;
     links[c.robot].push_back({static_cast<int>(k), c.other.robot});
     links[c.other.robot].push_back({static_cast<int>(k), c.robot});
   }
@@ -132,7 +132,8 @@ std::vector<SeparationCertificate> FindSightSeparation(const Model& model,
   std::vector<std::vector<Forcer>> anchors(components);
   for (size_t k = 0; k < model.constraints.size(); ++k) {
     const TaskConstraint& c = model.constraints[k];
-    if (c.other.is_robot() || component[c.robot] < 0 || !(IsSight(c) || IsRange(c))) continue;
+    if (c.robot < 0 || c.other.is_robot() || component[c.robot] < 0 || !(IsSight(c) || IsRange(c)))
+      continue;
     if (!in_box(c.other.point)) continue;
     anchors[component[c.robot]].push_back({c.robot, static_cast<int>(k), IsSight(c), c.other.point});
   }
