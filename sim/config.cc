@@ -94,7 +94,8 @@ class ConfigParser {
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
                               "plan_centre_speed", "offer_max_starts",
                               "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin",
-                              "slow_turn_angle", "avoidance",
+                              "slow_turn_angle", "free_orbit_radius", "free_orbit_speed",
+                              "avoidance",
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
                               "avoidance_intruder_margin", "avoidance_reciprocal"},
                        "controller");
@@ -130,6 +131,14 @@ class ConfigParser {
     }
     if (node["reoffer_period"].IsDefined())
       options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
+    if (node["free_orbit_radius"].IsDefined())
+      options->free_orbit_radius = reader_.NonNegative(node["free_orbit_radius"], "free_orbit_radius");
+    if (node["free_orbit_speed"].IsDefined())
+      options->free_orbit_speed = reader_.NonNegative(node["free_orbit_speed"], "free_orbit_speed");
+    if ((options->free_orbit_radius > 0.0) != (options->free_orbit_speed > 0.0)) {
+      const char* key = node["free_orbit_radius"].IsDefined() ? "free_orbit_radius" : "free_orbit_speed";
+      reader_.Fail(node[key], "free_orbit_radius and free_orbit_speed must be set together");
+    }
     if (node["slow_turn_angle"].IsDefined()) {
       options->slow_turn_angle = reader_.NonNegative(node["slow_turn_angle"], "slow_turn_angle");
       if (options->slow_turn_angle > 3.1415927)

@@ -211,6 +211,8 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  orbit_speed: " << G(c.orbit_speed) << "\n"
      << "  orbit_gain: " << G(c.orbit_gain) << "\n"
      << "  slow_turn_angle: " << G(c.slow_turn_angle) << "\n"
+     << "  free_orbit_radius: " << G(c.free_orbit_radius) << "\n"
+     << "  free_orbit_speed: " << G(c.free_orbit_speed) << "\n"
      << "  range_plan_fraction: " << G(c.range_plan_fraction) << "\n"
      << "  tolerance_plan_fraction: " << G(c.tolerance_plan_fraction) << "\n"
      << "  reoffer_period: " << G(c.reoffer_period) << "\n"
@@ -554,6 +556,8 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.orbit_speed = 25;
   c.orbit_gain = 0.25;
   c.slow_turn_angle = 0.2618;  // 15 degrees
+  c.free_orbit_radius = 50;
+  c.free_orbit_speed = 18;
   c.range_plan_fraction = 0.9;
   c.tolerance_plan_fraction = 0.3;
   c.reoffer_period = 5;

@@ -273,6 +273,12 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     for (const std::string& id : present) omega = std::max(omega, aircraft[id].speed / o.orbit_radius);
     std::vector<double> radii;
     for (const std::string& id : present) radii.push_back(aircraft[id].speed / omega);
+    // An aircraft of no centroid task (the relay aircraft) is not
+    // phase-locked: with free_orbit_radius it circles tighter and slower.
+    if (key[0] == '/' && o.free_orbit_radius > 0.0) {
+      omega = o.free_orbit_speed / o.free_orbit_radius;
+      radii = {o.free_orbit_radius};
+    }
     const std::vector<double> slots = CancellingSlots(radii);
     for (size_t k = 0; k < present.size(); ++k) {
       aircraft[present[k]].radius = radii[k];

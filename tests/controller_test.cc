@@ -32,6 +32,8 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->offer_max_starts = 0;
   o->relaxed_range_plan_fraction = 0.0;
   o->slow_turn_angle = 0.0;
+  o->free_orbit_radius = 0.0;
+  o->free_orbit_speed = 0.0;
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -310,6 +312,37 @@ TEST(ReachablePlans, FollowTheObservedClock) {
     world.Advance(controller.goals(), controller.commands(), 1.0);
   }
   EXPECT_GE(reachable, ticks * 8 / 10) << reachable << " of " << ticks;
+}
+
+// free_orbit_radius / free_orbit_speed: the relay aircraft v7 of convoy.yaml
+// (no centroid task, so not phase-locked) circles its centre on 50 m
+// instead of orbit_radius (100 m): the median distance to its goal over
+// 40-120 s is near each.
+TEST(FreeOrbits, TheRelayAircraftCirclesOnTheFreeRadius) {
+  Error error;
+  std::optional<SimulationConfig> config = LoadSimulationConfig(kConvoy, &error);
+  ASSERT_TRUE(config) << error;
+  ASSERT_EQ(config->controller.free_orbit_radius, 50.0);
+  SimulationOptions options;
+  options.seconds = 120.0;
+  auto median_distance = [&]() {
+    const SimulationResult result = RunSimulation(*config, options);
+    std::vector<double> d;
+    for (const TickRecord& tick : result.ticks) {
+      if (tick.time < 40.0 || !tick.goals.count("v7")) continue;
+      d.push_back(Norm(Observed(tick, "v7").position - tick.goals.at("v7")));
+    }
+    EXPECT_FALSE(d.empty());
+    if (d.empty()) return 0.0;
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    return d[d.size() / 2];
+  };
+  const double free_radius = median_distance();
+  EXPECT_NEAR(free_radius, 50.0, 15.0);
+  config->controller.free_orbit_radius = 0;
+  config->controller.free_orbit_speed = 0;
+  const double locked_radius = median_distance();
+  EXPECT_NEAR(locked_radius, 100.0, 15.0);
 }
 
 // Slow turns: an aircraft at 40 m/s whose reference is behind it is

@@ -18,6 +18,8 @@ controller:
   orbit_speed: 25                # at 25 m/s relative to the centre (period 25 s)
   orbit_gain: 0.25               # tracking: 0.25 m/s per metre of lag
   slow_turn_angle: 0.2618        # 15 deg: turning round, slow down (to 15 m/s at 75 deg)
+  free_orbit_radius: 50          # the relay aircraft (no centroid task) circles on 50 m
+  free_orbit_speed: 18           # ... at 18 m/s relative to its centre
   range_plan_fraction: 0.9       # plan with 90 % of each range, less orbit_radius
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5

@@ -227,6 +227,13 @@ struct ControllerOptions {
   // 60 degrees further), so that an aircraft turning round to a goal behind
   // it does so on a small circle.  Default 0 = off.  Must be >= 0.
   double slow_turn_angle = 0.0;
+  // kOrbit: an aircraft in no centroid task (not phase-locked, e.g. the
+  // relay aircraft) circles its centre on free_orbit_radius at
+  // free_orbit_speed relative to it, so that it strays less from the centre
+  // its sight lines were planned from (plans still keep orbit_radius of
+  // margin).  Default 0 = orbit_radius and orbit_speed.  Both > 0 or both 0.
+  double free_orbit_radius = 0.0;
+  double free_orbit_speed = 0.0;
   // Realize() plans with ranges times this fraction, so that the vehicles,
   // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
   double range_plan_fraction = 0.85;
