@@ -8,7 +8,9 @@
 #include <functional>
 #include <tuple>
 #include <limits>
+#include <optional>
 #include <set>
+#include <utility>
 
 #include "geometry/geometry.h"
 #include "mtmr/assignment.h"
@@ -42,6 +44,21 @@ double SegmentSegmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   };
   return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b),
                    point_segment(d, a, b)});
+}
+
+// The fractions f for which |b + f o| <= s: an interval (every f when o is
+// zero and |b| <= s), or nullopt when there is none.  Goal pacing's speed
+// windows.
+std::optional<std::pair<double, double>> FractionsWithin(Vec2 o, Vec2 b, double s) {
+  const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
+  if (aa <= 1e-12) {
+    if (bb > s * s) return std::nullopt;
+    return std::make_pair(-kInfinity, kInfinity);
+  }
+  const double discriminant = ab * ab - aa * (bb - s * s);
+  if (discriminant < 0.0) return std::nullopt;
+  const double root_d = std::sqrt(discriminant);
+  return std::make_pair((-ab - root_d) / aa, (-ab + root_d) / aa);
 }
 
 std::vector<geometry::PolygonWithHoles> Polygons(const std::vector<Obstacle>& obstacles) {
@@ -427,32 +444,37 @@ struct Controller::Impl {
     return s;
   }
 
-  // `plan` with the position of every robot of a centroid task (a
+  // `plan` without the tasks below its highest priority, whose robots'
+  // movement is then measured from their targets (so they still close in);
+  // *dropped says whether any task was left out.
+  Scenario Standing(const Scenario& plan, bool* dropped) const {
+    Scenario s = plan;
+    *dropped = false;
+    int top = std::numeric_limits<int>::min();
+    for (const Held& h : tasks)
+      if (!h.coalition.empty()) top = std::max(top, Priority(h));
+    s.tasks.clear();
+    for (const Task& task : plan.tasks) {
+      const int index = Find(task.id);
+      if (index < 0 || Priority(tasks[index]) >= top) {
+        s.tasks.push_back(task);
+        continue;
+      }
+      *dropped = true;
+      // A dropped monitoring task still pulls its robot towards its
+      // target: the movement cost is measured from there.
+      const int robot = task.robots.size() == 1 ? s.FindRobot(task.robots[0]) : -1;
+      const int target = task.target.empty() ? -1 : s.FindTarget(task.target);
+      if (robot >= 0 && target >= 0) s.robots[robot].start = s.targets[target].position;
+    }
+    return s;
+  }
+
+  // `s` with the position of every robot of a centroid task of `plan` (a
   // phase-locked orbit) bound to within `reach` of its last goal (a
   // monitoring-like task to a point there; a robot of its own, such as the
-  // relay aircraft, flies its transits freely); with `standing_only`,
-  // without the tasks below the plan's highest priority, whose robots'
-  // movement is then measured from their targets.
-  Scenario Reachable(const Scenario& plan, double reach, bool standing_only) const {
-    Scenario s = plan;
-    if (standing_only) {
-      int top = std::numeric_limits<int>::min();
-      for (const Held& h : tasks)
-        if (!h.coalition.empty()) top = std::max(top, Priority(h));
-      s.tasks.clear();
-      for (const Task& task : plan.tasks) {
-        const int index = Find(task.id);
-        if (index < 0 || Priority(tasks[index]) >= top) {
-          s.tasks.push_back(task);
-          continue;
-        }
-        // A dropped monitoring task still pulls its robot towards its
-        // target: the movement cost is measured from there.
-        const int robot = task.robots.size() == 1 ? s.FindRobot(task.robots[0]) : -1;
-        const int target = task.target.empty() ? -1 : s.FindTarget(task.target);
-        if (robot >= 0 && target >= 0) s.robots[robot].start = s.targets[target].position;
-      }
-    }
+  // relay aircraft, flies its transits freely).
+  Scenario Reachable(Scenario s, const Scenario& plan, double reach) const {
     std::set<std::string> locked;  // the robots of centroid tasks
     for (const Task& task : plan.tasks)
       if (task.type == TaskType::kCentroid) locked.insert(task.robots.begin(), task.robots.end());
@@ -734,19 +756,14 @@ struct Controller::Impl {
         m.first = m.first + motion[id];
         ++m.second;
       }
-      std::map<int, bool> jumped;
-      for (const auto& [id, d] : motion) {
+      std::set<int> jumped;
+      for (auto& [id, d] : motion) {
         const auto& m = mean[root(index(id))];
-        if (Norm(d - (1.0 / m.second) * m.first) >
-            config.controller.goal_jump_speed * tick_dt)
-          jumped[root(index(id))] = true;
+        d = d - (1.0 / m.second) * m.first;  // relative to the group's mean
+        if (Norm(d) > config.controller.goal_jump_speed * tick_dt) jumped.insert(root(index(id)));
       }
-      for (const auto& [id, d] : motion) {
-        const int group = root(index(id));
-        if (!jumped.count(group)) continue;
-        const auto& m = mean[group];
-        offsets[id] = offsets[id] - (d - (1.0 / m.second) * m.first);
-      }
+      for (const auto& [id, relative] : motion)
+        if (jumped.count(root(index(id)))) offsets[id] = offsets[id] - relative;
     }
     if (offsets.empty()) return target;
     std::map<int, double> largest;  // group -> largest offset
@@ -772,15 +789,12 @@ struct Controller::Impl {
         const VehicleSpec& spec = config.vehicles[config.FindVehicle(id)];
         const double s =
             config.controller.goal_speed_fraction * spec.model.max_speed * tick_dt;
-        const Vec2 b = p->second - last->second;
-        const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
-        if (aa <= 1e-12) continue;
-        const double discriminant = ab * ab - aa * (bb - s * s);
-        if (discriminant < 0.0) continue;
-        const double root_d = std::sqrt(discriminant);
+        if (Dot(o, o) <= 1e-12) continue;
+        const auto within = FractionsWithin(o, p->second - last->second, s);
+        if (!within) continue;
         auto& w = window.try_emplace(root(index(id)), -kInfinity, kInfinity).first->second;
-        w.first = std::max(w.first, (-ab - root_d) / aa);
-        w.second = std::min(w.second, (-ab + root_d) / aa);
+        w.first = std::max(w.first, within->first);
+        w.second = std::min(w.second, within->second);
       }
       for (const auto& [group, w] : window) {
         if (w.first > w.second || w.second < 0.0) continue;
@@ -798,21 +812,14 @@ struct Controller::Impl {
         const auto last = goals.find(id);
         const auto p = target.find(id);
         if (last == goals.end() || p == target.end()) continue;
-        const Vec2 b = p->second - last->second;
-        const double aa = Dot(o, o), ab = Dot(o, b), bb = Dot(b, b);
         auto& w = window.try_emplace(root(index(id)), 0.0, 1.0).first->second;
-        if (aa <= 1e-12) {
-          if (bb > s * s) w = {1.0, 0.0};  // no fraction helps
+        const auto within = FractionsWithin(o, p->second - last->second, s);
+        if (!within) {
+          w = {1.0, 0.0};  // no fraction helps
           continue;
         }
-        const double discriminant = ab * ab - aa * (bb - s * s);
-        if (discriminant < 0.0) {
-          w = {1.0, 0.0};
-          continue;
-        }
-        const double root_d = std::sqrt(discriminant);
-        w.first = std::max(w.first, (-ab - root_d) / aa);
-        w.second = std::min(w.second, (-ab + root_d) / aa);
+        w.first = std::max(w.first, within->first);
+        w.second = std::min(w.second, within->second);
       }
       for (const auto& [group, w] : window) {
         if (w.first > w.second) continue;
@@ -931,12 +938,13 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     bool solved = false;
     if (m.config.controller.plan_centre_speed > 0.0 && !m.goals.empty()) {
       const double reach = m.config.controller.plan_centre_speed * m.tick_dt;
-      r = solve(m.Reachable(plan, reach, false));
+      r = solve(m.Reachable(plan, plan, reach));
       record.plan_bound = "reachable";
+      bool dropped = false;
       if (!r) {
-        const Scenario standing = m.Reachable(plan, reach, true);
-        if (standing.tasks.size() < plan.tasks.size() + plan.robots.size()) {
-          r = solve(standing);
+        const Scenario standing = m.Standing(plan, &dropped);
+        if (dropped) {
+          r = solve(m.Reachable(standing, plan, reach));
           record.plan_bound = "standing";
         }
       }
@@ -997,7 +1005,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
         for (const Task& task : plan.tasks)
           if (!failed_tasks.count(task.id)) rest.tasks.push_back(task);
         if (!rest.tasks.empty() && !failed_tasks.empty()) {
-          Realization b = solve(m.Reachable(rest, reach, false));
+          Realization b = solve(m.Reachable(rest, rest, reach));
           if (!b) b = solve(rest);
           if (b) bounded = b.positions;
         }
