@@ -361,17 +361,16 @@ struct Controller::Impl {
     return config.controller.motion == Motion::kOrbit ? config.controller.orbit_radius : 0.0;
   }
 
-  // The range fraction of plans: range_plan_fraction, or while `relaxed`
+  // The range fraction of plans: range_plan_fraction, or with `relaxed`
   // relaxed_range_plan_fraction (the last try of a tick with no plan).
-  double RangeFraction() const {
+  double RangeFraction(bool relaxed) const {
     return relaxed ? config.controller.relaxed_range_plan_fraction
                    : config.controller.range_plan_fraction;
   }
-  bool relaxed = false;
 
   // The offer `held` is; ranges and tolerances scaled by the plan fractions
-  // when `plan`.
-  TaskOffer MakeOffer(const Held& held, bool plan) const {
+  // when `plan` (the relaxed ones with `relaxed`).
+  TaskOffer MakeOffer(const Held& held, bool plan, bool relaxed = false) const {
     const ControllerOptions& o = config.controller;
     TaskOffer offer;
     offer.id = held.id;
@@ -382,7 +381,7 @@ struct Controller::Impl {
       offer.kind = OfferKind::kMonitoring;
       offer.coalition_size = 1;
       offer.target = held.target;
-      offer.range = config.monitoring.range * (plan ? RangeFraction() : 1.0) -
+      offer.range = config.monitoring.range * (plan ? RangeFraction(relaxed) : 1.0) -
                     (plan ? OrbitMargin() : 0.0);
       offer.line_of_sight = config.monitoring.line_of_sight;
     } else if (held.type == TaskType::kCentroid) {
@@ -393,7 +392,7 @@ struct Controller::Impl {
     } else {
       offer.kind = OfferKind::kRelay;
       offer.between = held.spec->between;
-      offer.range = held.spec->range * (plan ? RangeFraction() : 1.0) -
+      offer.range = held.spec->range * (plan ? RangeFraction(relaxed) : 1.0) -
                     (plan ? OrbitMargin() : 0.0);
       offer.line_of_sight = held.spec->line_of_sight;
     }
@@ -401,14 +400,15 @@ struct Controller::Impl {
   }
 
   // The task `held` becomes with `coalition` (see MakeOffer).
-  Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan) const {
-    return mtmr::MakeTask(MakeOffer(held, plan), assigner->team(), coalition);
+  Task MakeTask(const Held& held, const std::vector<int>& coalition, bool plan,
+                bool relaxed = false) const {
+    return mtmr::MakeTask(MakeOffer(held, plan, relaxed), assigner->team(), coalition);
   }
 
   // The scenario of the assigned tasks (plus `extra`) at the observed
-  // positions.
+  // positions; with `relaxed`, planned with the relaxed margins.
   Scenario MakeScenario(const WorldState& observed, bool plan, const Held* extra,
-                        const std::vector<int>* extra_coalition) const {
+                        const std::vector<int>* extra_coalition, bool relaxed = false) const {
     Scenario s = relaxed ? base_relaxed : base;
     for (const VehicleSpec& v : config.vehicles) {
       const EntityState* e = observed.Find(v.id);
@@ -439,8 +439,8 @@ struct Controller::Impl {
       }
     }
     for (const Held& h : tasks)
-      if (!h.coalition.empty()) s.tasks.push_back(MakeTask(h, h.coalition, plan));
-    if (extra != nullptr) s.tasks.push_back(MakeTask(*extra, *extra_coalition, plan));
+      if (!h.coalition.empty()) s.tasks.push_back(MakeTask(h, h.coalition, plan, relaxed));
+    if (extra != nullptr) s.tasks.push_back(MakeTask(*extra, *extra_coalition, plan, relaxed));
     return s;
   }
 
@@ -955,10 +955,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     if (!r && m.config.controller.relaxed_range_plan_fraction > 0.0) {
       // The last try: the relay and monitoring ranges planned with the
       // relaxed fraction (still less the orbit radius).
-      m.relaxed = true;
-      const Scenario relaxed = m.MakeScenario(observed, true, nullptr, nullptr);
-      m.relaxed = false;
-      Realization attempt = solve(relaxed);
+      Realization attempt = solve(m.MakeScenario(observed, true, nullptr, nullptr, true));
       if (attempt) {
         r = std::move(attempt);
         record.plan_bound += record.plan_bound.empty() ? "relaxed" : "+relaxed";
