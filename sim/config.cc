@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -99,6 +100,14 @@ class ConfigParser {
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
                               "avoidance_intruder_margin", "avoidance_reciprocal"},
                        "controller");
+    // An optional non-negative number, at most `max` (named `max_text`).
+    auto non_negative = [&](const char* key, double* value,
+                            double max = std::numeric_limits<double>::infinity(),
+                            const char* max_text = "") {
+      if (!node[key].IsDefined()) return;
+      *value = reader_.NonNegative(node[key], key);
+      if (*value > max) reader_.Fail(node[key], std::string(key) + " must be at most " + max_text);
+    };
     if (node["motion"].IsDefined()) {
       const std::string motion = reader_.String(node["motion"], "motion");
       if (motion == "goals") {
@@ -122,42 +131,20 @@ class ConfigParser {
     };
     fraction("range_plan_fraction", &options->range_plan_fraction);
     fraction("tolerance_plan_fraction", &options->tolerance_plan_fraction);
-    if (node["relaxed_range_plan_fraction"].IsDefined()) {
-      options->relaxed_range_plan_fraction =
-          reader_.NonNegative(node["relaxed_range_plan_fraction"], "relaxed_range_plan_fraction");
-      if (options->relaxed_range_plan_fraction > 1.0)
-        reader_.Fail(node["relaxed_range_plan_fraction"],
-                     "relaxed_range_plan_fraction must be at most 1");
-    }
+    non_negative("relaxed_range_plan_fraction", &options->relaxed_range_plan_fraction, 1.0, "1");
     if (node["reoffer_period"].IsDefined())
       options->reoffer_period = reader_.Positive(node["reoffer_period"], "reoffer_period");
-    if (node["free_orbit_radius"].IsDefined())
-      options->free_orbit_radius = reader_.NonNegative(node["free_orbit_radius"], "free_orbit_radius");
-    if (node["free_orbit_speed"].IsDefined())
-      options->free_orbit_speed = reader_.NonNegative(node["free_orbit_speed"], "free_orbit_speed");
+    non_negative("free_orbit_radius", &options->free_orbit_radius);
+    non_negative("free_orbit_speed", &options->free_orbit_speed);
     if ((options->free_orbit_radius > 0.0) != (options->free_orbit_speed > 0.0)) {
       const char* key = node["free_orbit_radius"].IsDefined() ? "free_orbit_radius" : "free_orbit_speed";
       reader_.Fail(node[key], "free_orbit_radius and free_orbit_speed must be set together");
     }
-    if (node["slow_turn_angle"].IsDefined()) {
-      options->slow_turn_angle = reader_.NonNegative(node["slow_turn_angle"], "slow_turn_angle");
-      if (options->slow_turn_angle > 3.1415927)
-        reader_.Fail(node["slow_turn_angle"], "slow_turn_angle must be at most pi");
-    }
-    if (node["relaxed_obstacle_plan_margin"].IsDefined())
-      options->relaxed_obstacle_plan_margin =
-          reader_.NonNegative(node["relaxed_obstacle_plan_margin"], "relaxed_obstacle_plan_margin");
-    if (node["obstacle_plan_margin"].IsDefined())
-      options->obstacle_plan_margin =
-          reader_.NonNegative(node["obstacle_plan_margin"], "obstacle_plan_margin");
-    if (node["goal_rate"].IsDefined())
-      options->goal_rate = reader_.NonNegative(node["goal_rate"], "goal_rate");
-    if (node["goal_speed_fraction"].IsDefined()) {
-      options->goal_speed_fraction =
-          reader_.NonNegative(node["goal_speed_fraction"], "goal_speed_fraction");
-      if (options->goal_speed_fraction > 1.0)
-        reader_.Fail(node["goal_speed_fraction"], "goal_speed_fraction must be at most 1");
-    }
+    non_negative("slow_turn_angle", &options->slow_turn_angle, 3.1415927, "pi");
+    non_negative("relaxed_obstacle_plan_margin", &options->relaxed_obstacle_plan_margin);
+    non_negative("obstacle_plan_margin", &options->obstacle_plan_margin);
+    non_negative("goal_rate", &options->goal_rate);
+    non_negative("goal_speed_fraction", &options->goal_speed_fraction, 1.0, "1");
     if (node["numeric_offer_test"].IsDefined())
       options->numeric_offer_test = reader_.Bool(node["numeric_offer_test"], "numeric_offer_test");
     if (node["single_tasking"].IsDefined())
@@ -167,14 +154,9 @@ class ConfigParser {
       if (options->offer_max_starts < 0)
         reader_.Fail(node["offer_max_starts"], "offer_max_starts must not be negative");
     }
-    if (node["plan_centre_speed"].IsDefined())
-      options->plan_centre_speed =
-          reader_.NonNegative(node["plan_centre_speed"], "plan_centre_speed");
-    if (node["goal_jump_speed"].IsDefined())
-      options->goal_jump_speed = reader_.NonNegative(node["goal_jump_speed"], "goal_jump_speed");
-    if (node["monitor_offer_range"].IsDefined())
-      options->monitor_offer_range =
-          reader_.NonNegative(node["monitor_offer_range"], "monitor_offer_range");
+    non_negative("plan_centre_speed", &options->plan_centre_speed);
+    non_negative("goal_jump_speed", &options->goal_jump_speed);
+    non_negative("monitor_offer_range", &options->monitor_offer_range);
     if (node["monitor_release_range"].IsDefined()) {
       options->monitor_release_range =
           reader_.NonNegative(node["monitor_release_range"], "monitor_release_range");
@@ -185,9 +167,7 @@ class ConfigParser {
           node["monitor_release_range"].IsDefined() ? "monitor_release_range" : "monitor_offer_range";
       reader_.Fail(node[key], "monitor_release_range must not be below monitor_offer_range");
     }
-    if (node["prediction_horizon"].IsDefined())
-      options->prediction_horizon =
-          reader_.NonNegative(node["prediction_horizon"], "prediction_horizon");
+    non_negative("prediction_horizon", &options->prediction_horizon);
     if (node["prediction_step"].IsDefined())
       options->prediction_step = reader_.Positive(node["prediction_step"], "prediction_step");
     if (node["prediction_centre_speed"].IsDefined())
@@ -195,17 +175,12 @@ class ConfigParser {
           reader_.Positive(node["prediction_centre_speed"], "prediction_centre_speed");
     if (node["avoidance"].IsDefined())
       options->avoidance = reader_.Bool(node["avoidance"], "avoidance");
-    if (node["separation_distance"].IsDefined())
-      options->separation_distance =
-          reader_.NonNegative(node["separation_distance"], "separation_distance");
-    if (node["avoidance_margin"].IsDefined())
-      options->avoidance_margin = reader_.NonNegative(node["avoidance_margin"], "avoidance_margin");
+    non_negative("separation_distance", &options->separation_distance);
+    non_negative("avoidance_margin", &options->avoidance_margin);
     if (node["avoidance_reciprocal"].IsDefined())
       options->avoidance_reciprocal =
           reader_.Bool(node["avoidance_reciprocal"], "avoidance_reciprocal");
-    if (node["avoidance_intruder_margin"].IsDefined())
-      options->avoidance_intruder_margin =
-          reader_.NonNegative(node["avoidance_intruder_margin"], "avoidance_intruder_margin");
+    non_negative("avoidance_intruder_margin", &options->avoidance_intruder_margin);
     if (node["avoidance_horizon"].IsDefined()) {
       options->avoidance_horizon = reader_.Positive(node["avoidance_horizon"], "avoidance_horizon");
       if (options->avoidance_horizon > 30.0)
