@@ -95,7 +95,7 @@ class ConfigParser {
                               "monitor_offer_range", "monitor_release_range", "goal_jump_speed",
                               "plan_centre_speed", "offer_max_starts",
                               "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin",
-                              "slow_turn_angle", "free_orbit_radius", "free_orbit_speed",
+                              "slow_turn_angle", "free_orbit_radius", "free_orbit_speed", "transit_speed",
                               "avoidance",
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
                               "avoidance_intruder_margin", "avoidance_reciprocal"},
@@ -140,6 +140,7 @@ class ConfigParser {
       const char* key = node["free_orbit_radius"].IsDefined() ? "free_orbit_radius" : "free_orbit_speed";
       reader_.Fail(node[key], "free_orbit_radius and free_orbit_speed must be set together");
     }
+    non_negative("transit_speed", &options->transit_speed);
     non_negative("slow_turn_angle", &options->slow_turn_angle, 3.1415927, "pi");
     non_negative("relaxed_obstacle_plan_margin", &options->relaxed_obstacle_plan_margin);
     non_negative("obstacle_plan_margin", &options->obstacle_plan_margin);

@@ -247,6 +247,8 @@ bool ControllerOptions::IsValid(std::string* error) const {
       !(free_orbit_speed >= 0.0) || !std::isfinite(free_orbit_speed) ||
       (free_orbit_radius > 0.0) != (free_orbit_speed > 0.0))
     return fail("free_orbit_radius and free_orbit_speed must both be positive or both 0");
+  if (!(transit_speed >= 0.0) || !std::isfinite(transit_speed))
+    return fail("transit_speed must not be negative");
   if (!(slow_turn_angle >= 0.0 && slow_turn_angle <= 3.1415927))
     return fail("slow_turn_angle must lie in [0, pi]");
   if (!(relaxed_range_plan_fraction >= 0.0 && relaxed_range_plan_fraction <= 1.0))

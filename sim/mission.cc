@@ -213,6 +213,7 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  slow_turn_angle: " << G(c.slow_turn_angle) << "\n"
      << "  free_orbit_radius: " << G(c.free_orbit_radius) << "\n"
      << "  free_orbit_speed: " << G(c.free_orbit_speed) << "\n"
+     << "  transit_speed: " << G(c.transit_speed) << "\n"
      << "  range_plan_fraction: " << G(c.range_plan_fraction) << "\n"
      << "  tolerance_plan_fraction: " << G(c.tolerance_plan_fraction) << "\n"
      << "  reoffer_period: " << G(c.reoffer_period) << "\n"
@@ -558,6 +559,7 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.slow_turn_angle = 0.2618;  // 15 degrees
   c.free_orbit_radius = 50;
   c.free_orbit_speed = 18;
+  c.transit_speed = 40;  // the model's max_speed
   c.range_plan_fraction = 0.9;
   c.tolerance_plan_fraction = 0.3;
   c.reoffer_period = 5;

@@ -313,6 +313,15 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     const std::string& key = group_of.at(id);
     const Orbit& orbit = *a.orbit;
     const EntityState& state = *a.state;
+    // Transits: beyond two radii of its orbit from the centre the tracking
+    // correction's cap grows from orbit_speed to transit_speed (reached at
+    // three radii), so that a far goal is reached at up to transit_speed.
+    double correction = o.orbit_speed;
+    if (o.transit_speed > o.orbit_speed && a.radius > 0.0) {
+      const double away = Norm(state.position - orbit.centre);
+      const double f = std::clamp((away - 2.0 * a.radius) / a.radius, 0.0, 1.0);
+      correction += f * (o.transit_speed - o.orbit_speed);
+    }
     // Far from its orbit (more than two radii from the centre) an aircraft
     // whose straight way to the centre crosses an obstacle (grown by
     // obstacle_plan_margin) flies round it, at the first corner of the
@@ -328,9 +337,9 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         // At orbit_speed towards the corner (gain 1/s: full speed until
         // within orbit_speed metres of it).
         commands[id] =
-            TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, o.orbit_speed,
+            TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, correction,
                        o.slow_turn_angle);
-        guidance_[id] = {transit, 1.0, o.orbit_speed, o.slow_turn_angle};
+        guidance_[id] = {transit, 1.0, correction, o.slow_turn_angle};
         continue;
       }
     }
@@ -342,8 +351,8 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
     reference.omega = omegas.at(key);
     reference.theta = clocks_.at(key).phase + a.slot - reference.omega * t;
     commands[id] = TrackOrbit(state, a.spec->model, reference, t, config_.time_step,
-                              o.orbit_gain, o.orbit_speed, o.slow_turn_angle);
-    guidance_[id] = {reference, o.orbit_gain, o.orbit_speed, o.slow_turn_angle};
+                              o.orbit_gain, correction, o.slow_turn_angle);
+    guidance_[id] = {reference, o.orbit_gain, correction, o.slow_turn_angle};
   }
   return commands;
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -34,6 +35,7 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->slow_turn_angle = 0.0;
   o->free_orbit_radius = 0.0;
   o->free_orbit_speed = 0.0;
+  o->transit_speed = 0.0;
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -343,6 +345,45 @@ TEST(FreeOrbits, TheRelayAircraftCirclesOnTheFreeRadius) {
   config->controller.free_orbit_speed = 0;
   const double locked_radius = median_distance();
   EXPECT_NEAR(locked_radius, 100.0, 15.0);
+}
+
+// transit_speed: an OpenAMASE aircraft 1500 m from its orbit centre (a
+// relay aircraft whose link was cut) closes at up to transit_speed, not
+// orbit_speed: in 20 s it covers more than 650 m with 40 m/s and less than
+// 560 m without (the tracking correction capped at orbit_speed, 25 m/s).
+TEST(Transits, AFarGoalIsReachedAtTransitSpeed) {
+  SimulationConfig config;
+  config.file = "transit.yaml";
+  config.area = {{-2000, -2000}, {3000, 2000}};
+  config.duration = 60.0;
+  VehicleSpec v;
+  v.id = "v7";
+  v.start = {0, 0};
+  v.heading = 0.0;
+  v.speed = 25.0;
+  v.radius = 3.0;
+  v.model = MissionGeneratorOptions::ConvoyAircraft();
+  config.vehicles = {v};
+  config.controller = MissionGeneratorOptions::ConvoyController();
+  ASSERT_EQ(config.controller.transit_speed, 40.0);
+  const Vec2 centre{1500, 0};
+  auto closed_in_20_s = [&]() {
+    KinematicWorld world(config);
+    OrbitPlanner orbits(config);
+    for (double t = 0.0; t < 20.0 - 1e-9; t += config.time_step) {
+      const std::map<std::string, Vec2> goals = {{"v7", centre}};
+      world.Advance(goals, orbits.Commands(world.State(), {}, goals), config.time_step);
+    }
+    const EntityState* e = world.State().Find("v7");
+    EXPECT_NE(e, nullptr);
+    return e ? 1500.0 - Norm(e->position - centre) : 0.0;
+  };
+  const double fast = closed_in_20_s();
+  config.controller.transit_speed = 0.0;
+  const double slow = closed_in_20_s();
+  EXPECT_GT(fast, 650.0);
+  EXPECT_LT(slow, 560.0);
+  std::printf("closed in 20 s: %.1f m with transit_speed 40, %.1f m without\n", fast, slow);
 }
 
 // Slow turns: an aircraft at 40 m/s whose reference is behind it is

@@ -20,6 +20,7 @@ controller:
   slow_turn_angle: 0.2618        # 15 deg: turning round, slow down (to 15 m/s at 75 deg)
   free_orbit_radius: 50          # the relay aircraft (no centroid task) circles on 50 m
   free_orbit_speed: 18           # ... at 18 m/s relative to its centre
+  transit_speed: 40              # far (> 2 radii) from its orbit, an aircraft closes at up to 40 m/s
   range_plan_fraction: 0.9       # plan with 90 % of each range, less orbit_radius
   tolerance_plan_fraction: 0.3   # and 30 % of each centroid tolerance
   reoffer_period: 5

@@ -234,6 +234,14 @@ struct ControllerOptions {
   // margin).  Default 0 = orbit_radius and orbit_speed.  Both > 0 or both 0.
   double free_orbit_radius = 0.0;
   double free_orbit_speed = 0.0;
+  // kOrbit: transits (docs/simulation.md, "Transits"): an aircraft more
+  // than two radii of its orbit from its centre tracks it with a correction
+  // capped at up to transit_speed instead of orbit_speed (the cap grows
+  // linearly from two radii to three), so that a far goal, such as the
+  // relay aircraft's after its link was cut, is reached at up to
+  // transit_speed (the airspeed still within the model's band).  Default 0
+  // = off; a value at or below orbit_speed changes nothing.  Must be >= 0.
+  double transit_speed = 0.0;
   // Realize() plans with ranges times this fraction, so that the vehicles,
   // which lag their goals, still hold the real range.  Default 0.85.  In (0, 1].
   double range_plan_fraction = 0.85;
