@@ -506,12 +506,28 @@ struct Controller::Impl {
     assert(offering.observed != nullptr && !setting.tasks.empty());
     std::vector<int> coalition;
     for (const std::string& id : setting.tasks.back().robots) coalition.push_back(RobotIndex(id));
-    const Scenario candidate = MakeScenario(*offering.observed, true, offering.held, &coalition);
+    Scenario candidate = MakeScenario(*offering.observed, true, offering.held, &coalition);
     RealizeSummary summary;
     RealizeOptions options = config.controller.realize;
     if (config.controller.offer_max_starts > 0) options.max_starts = config.controller.offer_max_starts;
-    const Realization r = Realize(candidate, options, &summary);
+    Realization r = Realize(candidate, options, &summary);
     offering.record->realize_solves += summary.solves;
+    if (!r && offering.held->spec != nullptr &&
+        config.controller.relaxed_range_plan_fraction > 0.0) {
+      // A standing task (the relay) is also accepted when it is realizable
+      // with the relaxed margins (full ranges, obstacles grown by
+      // relaxed_obstacle_plan_margin), which the tick's last plan uses: a
+      // relay the 90 m growth of the plans cuts everywhere (generated
+      // evaluation mission 1003) is then held on the relaxed plans rather
+      // than never accepted.
+      Scenario relaxed = MakeScenario(*offering.observed, true, offering.held, &coalition, true);
+      Realization rr = Realize(relaxed, options, &summary);
+      offering.record->realize_solves += summary.solves;
+      if (rr) {
+        candidate = std::move(relaxed);
+        r = std::move(rr);
+      }
+    }
     std::string who;
     for (int i : coalition) who += (who.empty() ? "" : "+") + robots[i];
     if (!r) {

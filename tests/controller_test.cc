@@ -292,6 +292,28 @@ TEST(RelaxedPlans, PlanTheTicksTheMarginsLeaveWithout) {
   EXPECT_GT(held_on, held_off);
 }
 
+// The relaxed margins in the offer test: on generated mission 43 the relay
+// is proven infeasible with the plan margins (obstacles grown by 90 m) for
+// its first 40 s, so it was declined every 5 s; with the relaxed margins
+// (obstacles grown by 30 m, full ranges) the offer test accepts it on the
+// first tick, for the free aircraft v7.  Without the relaxed plans both
+// stay off: the relay is declined.
+TEST(RelaxedPlans, AcceptARelayOnlyTheRelaxedMarginsReach) {
+  SimulationConfig config = Generated(43);
+  ASSERT_EQ(config.controller.relaxed_range_plan_fraction, 1.0);
+  SimulationOptions options;
+  options.seconds = 0.5;
+  auto relay_robots = [&]() {
+    const SimulationResult result = RunSimulation(config, options);
+    for (const TaskStatus& task : result.ticks.front().tasks)
+      if (task.id == "relay") return task.robots;
+    return std::vector<std::string>{};
+  };
+  EXPECT_EQ(relay_robots(), std::vector<std::string>{"v7"});
+  config.controller.relaxed_range_plan_fraction = 0.0;
+  EXPECT_EQ(relay_robots(), std::vector<std::string>{});
+}
+
 // Per-tick speeds follow the observed clock, not time_step: live, AMASE's
 // ticks come 0.50-0.53 s apart.  Driven at 1 s ticks (the file says 0.5 s),
 // the convoy moves 12 m per tick, more than plan_centre_speed x time_step

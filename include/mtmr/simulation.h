@@ -247,8 +247,11 @@ struct ControllerOptions {
   double range_plan_fraction = 0.85;
   // When no plan is found with it, a last plan of the tick with ranges times
   // this fraction (still less orbit_radius): a formation that holds on part
-  // of its orbits rather than the last feasible goals.  Default 0 = off.
-  // In [0, 1].
+  // of its orbits rather than the last feasible goals.  With it on, the
+  // numeric offer test of a standing task (the relay, the escort) that is
+  // not realizable with the plan margins also tries the relaxed ones, so a
+  // relay that only the relaxed plans reach is held there rather than never
+  // accepted.  Default 0 = off.  In [0, 1].
   double relaxed_range_plan_fraction = 0.0;
   // ... and with obstacles grown by this many metres instead of
   // obstacle_plan_margin.  Default 0.  Must be >= 0.
