@@ -512,7 +512,10 @@ struct Controller::Impl {
     if (config.controller.offer_max_starts > 0) options.max_starts = config.controller.offer_max_starts;
     Realization r = Realize(candidate, options, &summary);
     offering.record->realize_solves += summary.solves;
-    if (!r && offering.held->spec != nullptr &&
+    // ... and so is any task while the held ones are planned with them
+    // (the last tick's plan was relaxed): the candidate is tested against
+    // the margins the tasks it joins are planned with.
+    if (!r && (offering.held->spec != nullptr || last_plan_relaxed) &&
         config.controller.relaxed_range_plan_fraction > 0.0) {
       // A standing task (the relay) is also accepted when it is realizable
       // with the relaxed margins (full ranges, obstacles grown by
@@ -869,6 +872,7 @@ struct Controller::Impl {
   CollisionAvoidance avoidance;  // filters `commands` (ControllerOptions::avoidance)
   std::map<std::string, FlightCommand> commands;
   bool last_failed = false;
+  bool last_plan_relaxed = false;  // the last tick's plan had the relaxed margins
   const SimulationConfig& config;
   geometry::ObstacleMap map;
   std::vector<std::string> robots;   // controlled, config order
@@ -944,6 +948,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
     for (const Robot& r : plan.robots) m.goals[r.id] = *r.start;
     m.feasible_goals = m.goals;
     m.last.reset();
+    m.last_plan_relaxed = false;
   } else {
     RealizeSummary summary;
     auto solve = [&](const Scenario& s) {
@@ -980,6 +985,8 @@ const TickRecord& Controller::Step(const WorldState& observed) {
       }
     }
     record.realize_status = RealizeStatusName(r.status);
+    m.last_plan_relaxed = r && record.plan_bound.size() >= 7 &&
+                          record.plan_bound.compare(record.plan_bound.size() - 7, 7, "relaxed") == 0;
     if (r) {
       // Pacing restarts when the plan's tasks changed; a decline (one event
       // and one entry in `declined`, Offer) changes nothing.

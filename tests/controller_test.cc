@@ -314,6 +314,30 @@ TEST(RelaxedPlans, AcceptARelayOnlyTheRelaxedMarginsReach) {
   EXPECT_EQ(relay_robots(), std::vector<std::string>{});
 }
 
+// ... and while the held tasks are planned with the relaxed margins, a
+// monitoring task is offer-tested with them too: on mission 43 the relay
+// then holds only on relaxed plans, and monitor-v6 is accepted at 29 s
+// (against the plan margins every coalition is proven infeasible, so it
+// was declined until 94 s).
+TEST(RelaxedPlans, OfferMonitoringWithTheMarginsTheHeldTasksArePlannedWith) {
+  SimulationConfig config = Generated(43);
+  SimulationOptions options;
+  options.seconds = 40.0;
+  const SimulationResult result = RunSimulation(config, options);
+  std::string previous_bound;
+  double accepted_at = -1.0;
+  for (const TickRecord& tick : result.ticks) {
+    for (const std::string& e : tick.events)
+      if (e.rfind("assigned monitor-v6", 0) == 0 && accepted_at < 0.0) {
+        accepted_at = tick.time;
+        EXPECT_EQ(previous_bound, "unbounded+relaxed");
+      }
+    previous_bound = tick.plan_bound;
+  }
+  EXPECT_GE(accepted_at, 0.0);
+  EXPECT_LT(accepted_at, 40.0);
+}
+
 // Per-tick speeds follow the observed clock, not time_step: live, AMASE's
 // ticks come 0.50-0.53 s apart.  Driven at 1 s ticks (the file says 0.5 s),
 // the convoy moves 12 m per tick, more than plan_centre_speed x time_step
