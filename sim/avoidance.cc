@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <utility>
 
@@ -41,6 +42,16 @@ constexpr double kLeftBias = 0.01;
 // Cost, in metres, of avoiding to the other side than on the last tick: an
 // avoidance does not swing from one side to the other.
 constexpr double kSwitchCost = 3.0;
+// An uncontrolled aircraft's track restarts after a gap of this many
+// seconds, or a step faster than kTrackJump m/s (a new track).
+constexpr double kTrackGap = 5.0;
+constexpr double kTrackJump = 200.0;
+// Below this speed (m/s) a step's heading means nothing: no turn rate.
+constexpr double kTurnMinSpeed = 1.0;
+// The largest observed turn rate predicted on, rad/s.
+constexpr double kMaxObservedTurnRate = 1.0;
+// A smaller observed turn rate (rad/s) is straight on.
+constexpr double kMinObservedTurnRate = 1e-3;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -70,11 +81,32 @@ double SegmentMinimum(Vec2 a, Vec2 b) {
 
 using Path = std::vector<Vec2>;  // positions at 0, kStep, 2 kStep, ...
 
+// The path from `p` at constant speed |v|, the heading of `v` changing at
+// `rate` rad/s (0: straight on), at 0, kStep, ..., steps kStep.
+Path Extrapolate(Vec2 p, Vec2 v, double rate, int steps) {
+  Path path;
+  path.reserve(steps + 1);
+  const double u = Norm(v);
+  const double h = std::atan2(v.y, v.x);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * kStep;
+    if (std::abs(rate) < 1e-9 || u <= 0.0) {
+      path.push_back(p + t * v);
+    } else {
+      const double r = u / rate;
+      path.push_back({p.x + r * (std::sin(h + rate * t) - std::sin(h)),
+                      p.y - r * (std::cos(h + rate * t) - std::cos(h))});
+    }
+  }
+  return path;
+}
+
 // The smallest distance between two paths from kStep on (the present is
 // what it is), the positions between samples interpolated linearly.
 double PathDistance(const Path& a, const Path& b) {
   double best = kInfinity;
-  for (size_t k = 1; k + 1 < a.size(); ++k)
+  const size_t size = std::min(a.size(), b.size());
+  for (size_t k = 1; k + 1 < size; ++k)
     best = std::min(best, SegmentMinimum(a[k] - b[k], a[k + 1] - b[k + 1]));
   return best;
 }
@@ -204,6 +236,10 @@ struct Body {
   double reach = 0.0;      // the farthest it can fly over the horizon, m
   Path nominal_path;       // the guidance's command (others: extrapolated)
   Path path;               // the chosen one
+  // Uncontrolled: the other paths it may fly (CollisionAvoidance::Futures):
+  // straight on (kept as `path` is) and turning (kept when possible).
+  std::vector<Path> sure;
+  std::vector<Path> turning;
   std::vector<Manoeuvre> candidates;  // steerable, [0] = the guidance's
   std::vector<Path> paths;            // their paths, computed on demand
   double guidance_error = 0.0;        // heading error of the guidance's command
@@ -245,6 +281,42 @@ double CollisionAvoidance::EstimateBank(const VehicleSpec& spec, const EntitySta
   return flight.bank;
 }
 
+void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_rate,
+                                 std::vector<std::vector<Vec2>>* sure,
+                                 std::vector<std::vector<Vec2>>* turning, double* speed) const {
+  *speed = 0.0;
+  const auto it = tracks_.find(id);
+  if (it == tracks_.end() || it->second.size() < 2) return;
+  const auto& track = it->second;
+  const size_t n = track.size();
+  const double dt1 = track[n - 1].first - track[n - 2].first;
+  const Vec2 v1 = (1.0 / dt1) * (track[n - 1].second - track[n - 2].second);
+  *speed = Norm(v1);
+  const Vec2 now = track[n - 1].second;
+  // Straight on at its last step's velocity: a turn is seen one tick after
+  // it began, not when the fitted velocity has caught up with it.
+  sure->push_back(Extrapolate(now, v1, 0.0, steps));
+  if (*speed <= kTurnMinSpeed) return;
+  // Turning right and left at turn_rate from its last step's heading.
+  if (turn_rate > 0.0) {
+    turning->push_back(Extrapolate(now, v1, -turn_rate, steps));
+    turning->push_back(Extrapolate(now, v1, turn_rate, steps));
+  }
+  if (n < 3) return;
+  const double dt0 = track[n - 2].first - track[n - 3].first;
+  const Vec2 v0 = (1.0 / dt0) * (track[n - 2].second - track[n - 3].second);
+  if (Norm(v0) <= kTurnMinSpeed) return;
+  // On at its observed turn rate (the heading change between its last two
+  // steps, at most kMaxObservedTurnRate), from its heading now.
+  const double rate = std::clamp(
+      WrapAngle(std::atan2(v1.y, v1.x) - std::atan2(v0.y, v0.x)) / (0.5 * (dt0 + dt1)),
+      -kMaxObservedTurnRate, kMaxObservedTurnRate);
+  if (std::abs(rate) <= kMinObservedTurnRate) return;
+  const double a = 0.5 * rate * dt1;  // from the middle of the last step to now
+  const Vec2 v{v1.x * std::cos(a) - v1.y * std::sin(a), v1.x * std::sin(a) + v1.y * std::cos(a)};
+  turning->push_back(Extrapolate(now, v, rate, steps));
+}
+
 std::vector<std::string> CollisionAvoidance::Filter(
     const WorldState& observed, const VelocityEstimator& velocities,
     const std::map<std::string, OrbitGuidance>& guidance,
@@ -255,6 +327,25 @@ std::vector<std::string> CollisionAvoidance::Filter(
   const int steps = std::max(2, static_cast<int>(std::ceil(horizon / kStep - 1e-9)));
   const int horizon_ticks = static_cast<int>(std::ceil(horizon / config_.time_step));
   const double required = o.separation_distance + o.avoidance_margin;
+
+  // The last positions of the uncontrolled aircraft.
+  for (const VehicleSpec& spec : config_.vehicles) {
+    if (spec.controlled || spec.ground) continue;
+    const EntityState* state = observed.Find(spec.id);
+    if (state == nullptr) {
+      tracks_.erase(spec.id);
+      continue;
+    }
+    std::deque<std::pair<double, Vec2>>& track = tracks_[spec.id];
+    if (!track.empty()) {
+      const double dt = observed.time - track.back().first;
+      if (!(dt > 0.0)) continue;
+      if (dt > kTrackGap || Norm(state->position - track.back().second) > kTrackJump * dt)
+        track.clear();
+    }
+    track.emplace_back(observed.time, state->position);
+    while (track.size() > 3) track.pop_front();
+  }
 
   // The aircraft present (ground entities are flown over).
   std::vector<Body> bodies;
@@ -318,15 +409,18 @@ std::vector<std::string> CollisionAvoidance::Filter(
       b.nominal_path = Predict(start, b.candidates[0], steps);
     } else {
       // Controlled but not commanded: on as it flies; uncontrolled: at the
-      // velocity of its observed positions.
+      // velocity of its observed positions, and its other futures.
       b.velocity = spec.controlled ? Vec2{state->speed * std::cos(state->heading),
                                           state->speed * std::sin(state->heading)}
                                    : velocities.Velocity(spec.id);
-      if (!spec.controlled) b.extra = o.avoidance_intruder_margin;
       b.reach = Norm(b.velocity) * horizon;
-      b.nominal_path.reserve(steps + 1);
-      for (int k = 0; k <= steps; ++k)
-        b.nominal_path.push_back(state->position + (k * kStep) * b.velocity);
+      b.nominal_path = Extrapolate(state->position, b.velocity, 0.0, steps);
+      if (!spec.controlled) {
+        b.extra = o.avoidance_intruder_margin;
+        double speed = 0.0;
+        Futures(spec.id, steps, o.avoidance_intruder_turn_rate, &b.sure, &b.turning, &speed);
+        b.reach = std::max(b.reach, speed * horizon);
+      }
     }
     b.path = b.nominal_path;
     bodies.push_back(std::move(b));
@@ -344,13 +438,24 @@ std::vector<std::string> CollisionAvoidance::Filter(
     return bodies[i].spec->radius + bodies[j].spec->radius + required + bodies[i].extra +
            bodies[j].extra;
   };
+  // The closest path `p` comes to body j's path `q` and its other straight
+  // futures (.first), and to its turning ones (.second; infinity: none).
+  auto apart = [&](const Path& p, size_t j, const Path& q) {
+    std::pair<double, double> d{PathDistance(p, q), kInfinity};
+    for (const Path& f : bodies[j].sure) d.first = std::min(d.first, PathDistance(p, f));
+    for (const Path& f : bodies[j].turning) d.second = std::min(d.second, PathDistance(p, f));
+    return d;
+  };
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
       if (!bodies[i].steerable && !bodies[j].steerable) continue;
       const double gap = Norm(bodies[i].state->position - bodies[j].state->position);
       if (gap > bodies[i].reach + bodies[j].reach + clearance(i, j)) continue;
       near[i][j] = near[j][i] = true;
-      if (PathDistance(bodies[i].nominal_path, bodies[j].nominal_path) < clearance(i, j)) {
+      const std::pair<double, double> d =
+          bodies[i].steerable ? apart(bodies[i].nominal_path, j, bodies[j].nominal_path)
+                              : apart(bodies[j].nominal_path, i, bodies[i].nominal_path);
+      if (std::min(d.first, d.second) < clearance(i, j)) {
         conflict[i][j] = conflict[j][i] = true;
         any = true;
       }
@@ -367,44 +472,57 @@ std::vector<std::string> CollisionAvoidance::Filter(
   // The shortfall of aircraft i's path `p` against the others (negative:
   // closer than required somewhere), reciprocal against the controlled
   // aircraft of a predicted conflict: its deviation from the guidance's path
-  // doubled against their guidance paths.
+  // doubled against their guidance paths.  .first against the paths the
+  // others fly straight on, .second against the uncontrolled ones' turns.
   auto shortfall = [&](size_t i, const Path& p, bool reciprocal) {
-    double worst = kInfinity;
+    std::pair<double, double> worst{kInfinity, kInfinity};
     Path doubled;
     for (size_t j = 0; j < n; ++j) {
       if (!near[i][j]) continue;
-      double d;
+      std::pair<double, double> d{kInfinity, kInfinity};
       if (reciprocal && bodies[j].steerable && conflict[i][j]) {
         if (doubled.empty()) {
           doubled.resize(p.size());
           for (size_t k = 0; k < p.size(); ++k)
             doubled[k] = p[k] + (p[k] - bodies[i].nominal_path[k]);
         }
-        d = PathDistance(doubled, bodies[j].nominal_path);
+        d.first = PathDistance(doubled, bodies[j].nominal_path);
       } else {
-        d = PathDistance(p, reciprocal ? bodies[j].nominal_path : bodies[j].path);
+        d = apart(p, j, reciprocal ? bodies[j].nominal_path : bodies[j].path);
       }
-      worst = std::min(worst, d - clearance(i, j));
+      worst.first = std::min(worst.first, d.first - clearance(i, j));
+      worst.second = std::min(worst.second, d.second - clearance(i, j));
     }
     return worst;
   };
   // The candidate nearest the guidance's among those that keep the
-  // separation, or the one that comes least close.
+  // separation from the others' straight paths and from the turns of the
+  // uncontrolled; or, when none does, the one that comes least close to the
+  // straight paths, and among those least close to the turns.
   auto choose = [&](size_t i, bool reciprocal, double* chosen_cost = nullptr) {
     Body& b = bodies[i];
     int best = 0;
-    double best_short = -kInfinity, best_cost = kInfinity;
+    std::pair<double, double> best_short{-kInfinity, -kInfinity};
+    double best_cost = kInfinity;
     for (int c = 0; c < static_cast<int>(b.candidates.size()); ++c) {
       const Path& p = path_of(b, c);
-      const double s = std::min(0.0, shortfall(i, p, reciprocal));
-      if (s < best_short - 1e-9) continue;
+      std::pair<double, double> s = shortfall(i, p, reciprocal);
+      s.first = std::min(0.0, s.first);
+      s.second = std::min(0.0, s.second);
+      // Lexicographic, each within 1e-9.
+      const int order = s.first < best_short.first - 1e-9    ? -1
+                        : s.first > best_short.first + 1e-9  ? 1
+                        : s.second < best_short.second - 1e-9 ? -1
+                        : s.second > best_short.second + 1e-9 ? 1
+                                                               : 0;
+      if (order < 0) continue;
       double cost = 0.0;
       for (size_t k = 1; k < p.size(); ++k) cost += Norm(p[k] - b.nominal_path[k]);
       cost /= static_cast<double>(p.size() - 1);
       const int side = Side(b.candidates[c], b.guidance_error);
       if (side > 0) cost += kLeftBias;
       if (side != 0 && side == -b.last_side) cost += kSwitchCost;
-      if (s > best_short + 1e-9 || cost < best_cost) {
+      if (order > 0 || cost < best_cost) {
         best = c;
         best_short = s;
         best_cost = cost;
@@ -449,7 +567,9 @@ std::vector<std::string> CollisionAvoidance::Filter(
       bool changed = false;
       for (size_t i : order) {
         Body& b = bodies[i];
-        if (!b.steerable || shortfall(i, b.path, false) >= 0.0) continue;
+        if (!b.steerable) continue;
+        const std::pair<double, double> s = shortfall(i, b.path, false);
+        if (s.first >= 0.0 && s.second >= 0.0) continue;
         const int c = choose(i, false);
         if (c == b.chosen) continue;
         b.chosen = c;

@@ -53,6 +53,7 @@
 #ifndef MTMR_SIM_AVOIDANCE_H_
 #define MTMR_SIM_AVOIDANCE_H_
 
+#include <deque>
 #include <map>
 #include <string>
 #include <utility>
@@ -102,8 +103,21 @@ class CollisionAvoidance {
   double EstimateBank(const VehicleSpec& spec, const EntityState& now, double time,
                       FlightCommand* acting) const;
 
+  // The futures of uncontrolled aircraft `id` besides straight on at its
+  // fitted velocity, from its last observed positions (tracks_): appends
+  // to *sure straight on at its last step's velocity, and to *turning the
+  // turns right and left at `turn_rate` (rad/s, 0: none) and on at the turn
+  // rate of its last two steps; nothing before it was seen twice.  Sets
+  // *speed to its last step's speed (0: not seen twice).
+  void Futures(const std::string& id, int steps, double turn_rate,
+               std::vector<std::vector<Vec2>>* sure, std::vector<std::vector<Vec2>>* turning,
+               double* speed) const;
+
   const SimulationConfig& config_;
   std::map<std::string, Memory> memory_;
+  // The last three observations (time, position) of each uncontrolled
+  // aircraft present.
+  std::map<std::string, std::deque<std::pair<double, Vec2>>> tracks_;
 };
 
 }  // namespace sim

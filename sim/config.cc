@@ -98,7 +98,8 @@ class ConfigParser {
                               "slow_turn_angle", "free_orbit_radius", "free_orbit_speed",
                               "avoidance",
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
-                              "avoidance_intruder_margin", "avoidance_reciprocal"},
+                              "avoidance_intruder_margin", "avoidance_intruder_turn_rate",
+                              "avoidance_reciprocal"},
                        "controller");
     // An optional non-negative number, at most `max` (named `max_text`).
     auto non_negative = [&](const char* key, double* value,
@@ -181,6 +182,7 @@ class ConfigParser {
       options->avoidance_reciprocal =
           reader_.Bool(node["avoidance_reciprocal"], "avoidance_reciprocal");
     non_negative("avoidance_intruder_margin", &options->avoidance_intruder_margin);
+    non_negative("avoidance_intruder_turn_rate", &options->avoidance_intruder_turn_rate);
     if (node["avoidance_horizon"].IsDefined()) {
       options->avoidance_horizon = reader_.Positive(node["avoidance_horizon"], "avoidance_horizon");
       if (options->avoidance_horizon > 30.0)

@@ -346,6 +346,12 @@ struct ControllerOptions {
   // may turn where its straight extrapolation does not, metres.  Default 0.
   // >= 0.
   double avoidance_intruder_margin = 0.0;
+  // The turn rate, rad/s, an uncontrolled aircraft is also predicted to
+  // turn at, right and left, from its last observed step (as well as
+  // straight on and on at its observed turn rate); the avoidance keeps the
+  // separation from these turns too when it can, after the straight
+  // predictions.  0 = no such turns.  Default 0.2.  >= 0.
+  double avoidance_intruder_turn_rate = 0.2;
   // How two controlled aircraft share an avoidance.  false: the one that
   // can keep the separation at the smaller deviation from its guidance
   // gives way, the other only when that is not enough.  true: both first
