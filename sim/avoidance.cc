@@ -50,6 +50,8 @@ constexpr double kTrackJump = 200.0;
 constexpr double kTurnMinSpeed = 1.0;
 // The largest observed turn rate predicted on, rad/s.
 constexpr double kMaxObservedTurnRate = 1.0;
+// Seconds over which an uncontrolled aircraft's turns are predicted.
+constexpr double kTurnHorizon = 4.0;
 // A smaller observed turn rate (rad/s) is straight on.
 constexpr double kMinObservedTurnRate = 1e-3;
 
@@ -298,9 +300,13 @@ void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_r
   sure->push_back(Extrapolate(now, v1, 0.0, steps));
   if (*speed <= kTurnMinSpeed) return;
   // Turning right and left at turn_rate from its last step's heading.
+  // The turns are predicted over kTurnHorizon at most: farther out they
+  // sweep wide (61 m abeam after 6 s at 0.2 rad/s and 17 m/s), where the
+  // next ticks see the turn in time.
+  const int turn_steps = std::min(steps, static_cast<int>(std::lround(kTurnHorizon / kStep)));
   if (turn_rate > 0.0) {
-    turning->push_back(Extrapolate(now, v1, -turn_rate, steps));
-    turning->push_back(Extrapolate(now, v1, turn_rate, steps));
+    turning->push_back(Extrapolate(now, v1, -turn_rate, turn_steps));
+    turning->push_back(Extrapolate(now, v1, turn_rate, turn_steps));
   }
   if (n < 3) return;
   const double dt0 = track[n - 2].first - track[n - 3].first;
@@ -314,7 +320,7 @@ void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_r
   if (std::abs(rate) <= kMinObservedTurnRate) return;
   const double a = 0.5 * rate * dt1;  // from the middle of the last step to now
   const Vec2 v{v1.x * std::cos(a) - v1.y * std::sin(a), v1.x * std::sin(a) + v1.y * std::cos(a)};
-  turning->push_back(Extrapolate(now, v, rate, steps));
+  turning->push_back(Extrapolate(now, v, rate, turn_steps));
 }
 
 std::vector<std::string> CollisionAvoidance::Filter(
