@@ -127,6 +127,33 @@ TEST(CollisionAvoidance, AvoidsAnUncontrolledIntruderCrossingAlone) {
   EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2"}));
 }
 
+// An intruder flying north at 15 m/s that turns west at (60, 0), onto the
+// reciprocal of v2's course (east along y = 0 at 25 m/s), when v2 is `gap`
+// metres short of the corner.
+SimulationConfig TurnIntoEncounter(double gap) {
+  VehicleSpec intruder;
+  intruder.id = "v5";
+  intruder.controlled = false;
+  intruder.radius = 3.0;
+  // v2 is at x = 60 - gap when the intruder, 300 m south of the corner at
+  // t = 0, reaches it (t = 20 s): v2 starts at 60 - gap - 500.
+  intruder.route = Route{15.0, {{60.0, -300.0}, {60.0, 0.0}, {-1500.0, 0.0}}};
+  return Encounter({Controlled("v2", {60.0 - gap - 500.0, 0.0}, 0.0), intruder});
+}
+
+TEST(CollisionAvoidance, KeepsTheSeparationFromAnIntruderThatTurnsIntoItsPath) {
+  // The turn is seen only once flown; the velocity fitted over 2 s lags it
+  // by a second or more (the filter of main predicted it straight on at that
+  // velocity and came within 3.3 m of clearance at gap 120 m).
+  for (const double gap : {110.0, 120.0, 130.0, 140.0}) {
+    const SimulationConfig config = TurnIntoEncounter(gap);
+    EXPECT_LT(Fly(config, false, 40.0).closest, config.controller.separation_distance) << gap;
+    const Flown filtered = Fly(config, true, 40.0);
+    EXPECT_GE(filtered.closest, config.controller.separation_distance) << gap;
+    EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2"})) << gap;
+  }
+}
+
 TEST(CollisionAvoidance, ChangesNothingWhenNothingIsNear) {
   // Two aircraft on parallel courses 400 m apart, and a ground entity (the
   // convoy) right under one of them, which is flown over.
@@ -195,7 +222,7 @@ TEST(CollisionAvoidance, OptionsAreReadFromTheControllerBlockAndChecked) {
   std::optional<SimulationConfig> c = ParseSimulationConfig(
       head + "controller: {avoidance: false, separation_distance: 20, avoidance_margin: 2,\n"
              "             avoidance_horizon: 8, avoidance_intruder_margin: 5,\n"
-             "             avoidance_reciprocal: true}\n",
+             "             avoidance_intruder_turn_rate: 0.3, avoidance_reciprocal: true}\n",
       "ok.yaml", &error);
   ASSERT_TRUE(c.has_value()) << error;
   EXPECT_FALSE(c->controller.avoidance);
@@ -203,6 +230,8 @@ TEST(CollisionAvoidance, OptionsAreReadFromTheControllerBlockAndChecked) {
   EXPECT_EQ(c->controller.avoidance_margin, 2.0);
   EXPECT_EQ(c->controller.avoidance_horizon, 8.0);
   EXPECT_EQ(c->controller.avoidance_intruder_margin, 5.0);
+  EXPECT_EQ(c->controller.avoidance_intruder_turn_rate, 0.3);
+  EXPECT_EQ(ControllerOptions{}.avoidance_intruder_turn_rate, 0.2);  // the default
   EXPECT_TRUE(c->controller.avoidance_reciprocal);
   auto expect_error = [&](const std::string& controller, const std::string& expected) {
     Error e;
@@ -212,6 +241,7 @@ TEST(CollisionAvoidance, OptionsAreReadFromTheControllerBlockAndChecked) {
   expect_error("controller: {avoidance_horizon: 40}\n",
                "bad.yaml:4:33: avoidance_horizon must be at most 30 seconds");
   expect_error("controller: {separation_distance: -1}\n", "bad.yaml:4:35:");
+  expect_error("controller: {avoidance_intruder_turn_rate: -0.1}\n", "bad.yaml:4:44:");
   expect_error("controller: {avoidance: maybe}\n", "bad.yaml:4:25: avoidance must be true or false");
   ControllerOptions options;
   options.avoidance_margin = -1.0;
