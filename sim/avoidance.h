@@ -8,10 +8,15 @@
 // speed lag, command_delay; the present bank estimated by flying the last
 // tick again with the commands it was sent) flying the tracking law on its
 // orbit reference tick after tick (OrbitGuidance).  Every other aircraft: a
-// controlled one on its own guidance, an uncontrolled one (an intruder)
-// straight on at the velocity VelocityEstimator fitted to its observed
-// positions (never its route, never its reported speed).  Vehicles marked
-// `ground` are flown over and ignored.  When a predicted pair comes closer
+// controlled one on its own guidance; an uncontrolled one (an intruder),
+// known only by its observed positions (never its route, never its reported
+// speed or heading), on several futures: straight on at the velocity
+// VelocityEstimator fitted to them and at the velocity of its last step
+// (the fit lags a turn by a second or more), and, over the first 4 s,
+// turning at the rate its last two steps turned and at
+// avoidance_intruder_turn_rate right and left (the turns it may be
+// starting).  Vehicles marked `ground` are flown over and ignored.  When a
+// predicted pair comes closer (against an intruder: on any of its futures)
 // than their radii + separation_distance + avoidance_margin (+
 // avoidance_intruder_margin against an uncontrolled one), the aircraft
 // involved choose among sampled manoeuvres (a sampled velocity obstacle):
@@ -22,9 +27,11 @@
 // flown for 1, 3 or 6 ticks before the guidance takes over again, each
 // rolled forward the same way.  The one chosen is the nearest the
 // guidance's (the smallest mean distance between its predicted path and the
-// guidance's) among those that keep the predicted separation; when none
-// does, the one that comes least close.  Only the first tick of it is sent;
-// the next tick chooses again.
+// guidance's) among those that keep the predicted separation from every
+// future; when none does, the one that comes least close to the straight
+// futures and, among those, to the turning ones (a turn that cannot be
+// escaped does not decide against the paths flown straight on).  Only the
+// first tick of it is sent; the next tick chooses again.
 //
 // Responsibility: the aircraft of a conflict are taken in the order of the
 // deviation their best candidate needs (against the others' guidance
@@ -69,15 +76,18 @@ namespace sim {
 class CollisionAvoidance {
  public:
   // Reads the vehicles, the tick (time_step) and ControllerOptions'
-  // separation_distance, avoidance_margin and avoidance_horizon from
-  // `config`, which must outlive the filter.
+  // separation_distance, avoidance_margin, avoidance_horizon,
+  // avoidance_intruder_margin, avoidance_intruder_turn_rate and
+  // avoidance_reciprocal from `config`, which must outlive the filter.
   explicit CollisionAvoidance(const SimulationConfig& config);
 
   // Filters the guidance's commands of the tick observed in `observed`
   // (times must increase from call to call): replaces the command of each
   // aircraft that must give way and returns their ids in configuration
   // order.  Remembers the commands it leaves, to estimate each aircraft's
-  // bank on the next call.
+  // bank on the next call, and the last three positions of each
+  // uncontrolled aircraft (call it every tick, so that they are the last
+  // ticks').
   // `guidance` (OrbitPlanner::guidance(), may be empty) is what the
   // tracking law of each aircraft follows: with it, a manoeuvre's prediction
   // hands back to the guidance after the manoeuvre, and the guidance's own
