@@ -269,11 +269,12 @@ bool ControllerOptions::IsValid(std::string* error) const {
     return fail("monitor_release_range must not be below monitor_offer_range");
   if (!(prediction_horizon >= 0.0) || !std::isfinite(prediction_horizon))
     return fail("prediction_horizon must not be negative");
-  for (double v : {separation_distance, avoidance_margin, avoidance_intruder_margin})
+  for (double v : {separation_distance, avoidance_margin, avoidance_intruder_margin,
+                   avoidance_intruder_turn_rate})
     if (!(v >= 0.0) || !std::isfinite(v))
       return fail(
-          "separation_distance, avoidance_margin and avoidance_intruder_margin must not be "
-          "negative");
+          "separation_distance, avoidance_margin, avoidance_intruder_margin and "
+          "avoidance_intruder_turn_rate must not be negative");
   if (!(avoidance_horizon > 0.0 && avoidance_horizon <= 30.0))
     return fail("avoidance_horizon must lie in (0, 30] seconds");
   if (!(prediction_step > 0.0) || !std::isfinite(prediction_step) ||
