@@ -96,6 +96,7 @@ class ConfigParser {
                               "plan_centre_speed", "offer_max_starts",
                               "relaxed_range_plan_fraction", "relaxed_obstacle_plan_margin",
                               "slow_turn_angle", "free_orbit_radius", "free_orbit_speed", "transit_speed",
+                              "offer_reach",
                               "avoidance",
                               "separation_distance", "avoidance_margin", "avoidance_horizon",
                               "avoidance_intruder_margin", "avoidance_intruder_turn_rate",
@@ -142,6 +143,7 @@ class ConfigParser {
       reader_.Fail(node[key], "free_orbit_radius and free_orbit_speed must be set together");
     }
     non_negative("transit_speed", &options->transit_speed);
+    non_negative("offer_reach", &options->offer_reach);
     non_negative("slow_turn_angle", &options->slow_turn_angle, 3.1415927, "pi");
     non_negative("relaxed_obstacle_plan_margin", &options->relaxed_obstacle_plan_margin);
     non_negative("obstacle_plan_margin", &options->obstacle_plan_margin);

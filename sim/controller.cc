@@ -247,8 +247,9 @@ bool ControllerOptions::IsValid(std::string* error) const {
       !(free_orbit_speed >= 0.0) || !std::isfinite(free_orbit_speed) ||
       (free_orbit_radius > 0.0) != (free_orbit_speed > 0.0))
     return fail("free_orbit_radius and free_orbit_speed must both be positive or both 0");
-  if (!(transit_speed >= 0.0) || !std::isfinite(transit_speed))
-    return fail("transit_speed must not be negative");
+  if (!(transit_speed >= 0.0) || !std::isfinite(transit_speed) || !(offer_reach >= 0.0) ||
+      !std::isfinite(offer_reach))
+    return fail("transit_speed and offer_reach must not be negative");
   if (!(slow_turn_angle >= 0.0 && slow_turn_angle <= 3.1415927))
     return fail("slow_turn_angle must lie in [0, pi]");
   if (!(relaxed_range_plan_fraction >= 0.0 && relaxed_range_plan_fraction <= 1.0))
@@ -513,17 +514,16 @@ struct Controller::Impl {
     if (config.controller.offer_max_starts > 0) options.max_starts = config.controller.offer_max_starts;
     Realization r = Realize(candidate, options, &summary);
     offering.record->realize_solves += summary.solves;
-    // ... and so is any task while the held ones are planned with them
-    // (the last tick's plan was relaxed): the candidate is tested against
-    // the margins the tasks it joins are planned with.
+    // A standing task (the relay) is also accepted when it is realizable
+    // with the relaxed margins (full ranges, obstacles grown by
+    // relaxed_obstacle_plan_margin), which the tick's last plan uses: a
+    // relay the 90 m growth of the plans cuts everywhere (generated
+    // evaluation mission 1003) is then held on the relaxed plans rather
+    // than never accepted.  So is any task while the held ones are planned
+    // with them (the last tick's plan was relaxed): the candidate is tested
+    // against the margins the tasks it joins are planned with.
     if (!r && (offering.held->spec != nullptr || last_plan_relaxed) &&
         config.controller.relaxed_range_plan_fraction > 0.0) {
-      // A standing task (the relay) is also accepted when it is realizable
-      // with the relaxed margins (full ranges, obstacles grown by
-      // relaxed_obstacle_plan_margin), which the tick's last plan uses: a
-      // relay the 90 m growth of the plans cuts everywhere (generated
-      // evaluation mission 1003) is then held on the relaxed plans rather
-      // than never accepted.
       Scenario relaxed = MakeScenario(*offering.observed, true, offering.held, &coalition, true);
       Realization rr = Realize(relaxed, options, &summary);
       offering.record->realize_solves += summary.solves;
@@ -537,6 +537,21 @@ struct Controller::Impl {
     if (!r) {
       offering.reasons.push_back(who + ": not realizable now (" + RealizeStatusName(r.status) + ")");
       return false;
+    }
+    const double reach = config.controller.offer_reach;
+    if (reach > 0.0 && offering.held->spec == nullptr && !goals.empty()) {
+      // A monitoring task is accepted only when its formation is near: the
+      // orbit centres of phase-locked robots within offer_reach of their
+      // goals (the reachable plans would otherwise drop it tick after tick).
+      Realization near = Realize(Reachable(candidate, candidate, reach), options, &summary);
+      offering.record->realize_solves += summary.solves;
+      if (!near) {
+        char text[96];
+        std::snprintf(text, sizeof text, "not reachable within %.0f m (%s)", reach,
+                      RealizeStatusName(near.status));
+        offering.reasons.push_back(who + ": " + text);
+        return false;
+      }
     }
     const std::string why = PredictHold(candidate, r, *offering.held);
     if (!why.empty()) {

@@ -224,6 +224,7 @@ std::string MissionYaml(uint64_t seed, const Draw& d, const MissionGeneratorOpti
      << "  goal_jump_speed: " << G(c.goal_jump_speed) << "\n"
      << "  plan_centre_speed: " << G(c.plan_centre_speed) << "\n"
      << "  offer_max_starts: " << c.offer_max_starts << "\n"
+     << "  offer_reach: " << G(c.offer_reach) << "\n"
      << "  monitor_offer_range: " << G(c.monitor_offer_range) << "\n"
      << "  monitor_release_range: " << G(c.monitor_release_range) << "\n"
      << "  relaxed_range_plan_fraction: " << G(c.relaxed_range_plan_fraction) << "\n"
@@ -570,6 +571,7 @@ ControllerOptions MissionGeneratorOptions::ConvoyController() {
   c.goal_jump_speed = 10;
   c.plan_centre_speed = 16;
   c.offer_max_starts = 16;
+  c.offer_reach = 350;
   c.monitor_offer_range = 600;
   c.monitor_release_range = 650;
   c.relaxed_range_plan_fraction = 1;

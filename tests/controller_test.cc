@@ -36,6 +36,7 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->free_orbit_radius = 0.0;
   o->free_orbit_speed = 0.0;
   o->transit_speed = 0.0;
+  o->offer_reach = 0.0;
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -238,9 +239,12 @@ TEST(Pacing, AbsorbsReplanJumpsWithinACoalition) {
 // Generated mission 5: at the first tick the relay aircraft v7's candidate
 // setting is found realizable only with more starts; with the controller's
 // 4 the relay goes to escort v3, 750 m from the convoy, and the escort is
-// lost for most of the mission.
+// lost for most of the mission.  (With the relaxed margins on, the offer
+// test's relaxed retry finds v7's setting even with 4 starts; they are off
+// here so that the starts alone decide.)
 TEST(OfferTest, MoreStartsGiveTheRelayToTheFreeAircraft) {
   SimulationConfig config = Generated(5);
+  config.controller.relaxed_range_plan_fraction = 0.0;
   SimulationOptions options;
   options.seconds = 0.5;
   config.controller.offer_max_starts = 16;
@@ -336,6 +340,36 @@ TEST(RelaxedPlans, OfferMonitoringWithTheMarginsTheHeldTasksArePlannedWith) {
   }
   EXPECT_GE(accepted_at, 0.0);
   EXPECT_LT(accepted_at, 40.0);
+}
+
+// offer_reach: on generated mission 1 intruder v5's monitoring task first
+// comes up at 71.5 s, when every coalition's formation lies more than 350 m
+// from the escorts' goals: it is declined with that reason and accepted on
+// a later offer, when v5 is nearer.  Without offer_reach it is accepted at
+// once.
+TEST(OfferTest, DeclinesAMonitoringFormationOutOfReach) {
+  SimulationConfig config = Generated(1);
+  ASSERT_EQ(config.controller.offer_reach, 350.0);
+  SimulationOptions options;
+  options.seconds = 110.0;
+  auto first = [&](std::string* reason) {
+    const SimulationResult result = RunSimulation(config, options);
+    for (const TickRecord& tick : result.ticks) {
+      for (const DeclinedTask& d : tick.declined)
+        if (d.task == "monitor-v5" && reason->empty()) *reason = d.reason;
+      for (const std::string& e : tick.events)
+        if (e.rfind("assigned monitor-v5", 0) == 0) return tick.time;
+    }
+    return -1.0;
+  };
+  std::string reason;
+  const double with_reach = first(&reason);
+  EXPECT_NE(reason.find("not reachable within 350 m"), std::string::npos) << reason;
+  EXPECT_GT(with_reach, 71.5);
+  config.controller.offer_reach = 0.0;
+  reason.clear();
+  EXPECT_DOUBLE_EQ(first(&reason), 71.5);
+  EXPECT_EQ(reason, "");
 }
 
 // Per-tick speeds follow the observed clock, not time_step: live, AMASE's

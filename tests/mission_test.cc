@@ -92,6 +92,7 @@ TEST(MissionGenerator, WritesTheControllerAndAircraftOfTheConvoy) {
   EXPECT_EQ(a.free_orbit_radius, b.free_orbit_radius);
   EXPECT_EQ(a.free_orbit_speed, b.free_orbit_speed);
   EXPECT_EQ(a.transit_speed, b.transit_speed);
+  EXPECT_EQ(a.offer_reach, b.offer_reach);
   EXPECT_EQ(a.range_plan_fraction, b.range_plan_fraction);
   EXPECT_EQ(a.tolerance_plan_fraction, b.tolerance_plan_fraction);
   EXPECT_EQ(a.reoffer_period, b.reoffer_period);

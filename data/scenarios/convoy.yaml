@@ -31,6 +31,7 @@ controller:
   goal_jump_speed: 10            # a re-plan jump within a coalition is paced too
   plan_centre_speed: 16          # plan centres that move at most 16 m/s (the orbits follow)
   offer_max_starts: 16           # the offer test tries 16 starts
+  offer_reach: 350               # ... and declines a monitoring formation farther than 350 m away
   monitor_offer_range: 600       # an intruder gets its monitoring task within 600 m of the convoy
   monitor_release_range: 650     # ... and loses it beyond 650 m
   relaxed_range_plan_fraction: 1 # a tick with no plan tries the full ranges (less the orbit)

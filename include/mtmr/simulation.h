@@ -303,6 +303,14 @@ struct ControllerOptions {
   // a busier robot, or waits reoffer_period).  Default 0 = realize's.
   // Must be >= 0.
   int offer_max_starts = 0;
+  // The numeric offer test of a monitoring task also asks for its
+  // formation within reach: realizable with the orbit centre of every robot
+  // of a centroid task within offer_reach metres of its last goal (as the
+  // reachable plans bind them, plan_centre_speed).  A formation farther
+  // away is declined ("not reachable within R m") and offered again
+  // reoffer_period later, when the intruder may be nearer.  Default 0 =
+  // off.  Must be >= 0.
+  double offer_reach = 0.0;
   // Single tasking, the baseline of the multitasking benefit
   // (docs/missions.md): every robot holds at most one task, so no escort
   // may monitor.  Default false.
