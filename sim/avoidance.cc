@@ -55,7 +55,28 @@ constexpr double kTurnHorizon = 4.0;
 // A smaller observed turn rate (rad/s) is straight on.
 constexpr double kMinObservedTurnRate = 1e-3;
 
+// An uncontrolled aircraft flies its route at constant speed, turning
+// at its corners at once (up to 1.75 rad in generated missions).  A last
+// step this much shorter than the one before (a fraction) is the chord of a
+// corner; two steps this close in length and heading (rad) are a straight
+// leg.
+constexpr double kCornerDeficit = 0.01;
+constexpr double kSteadyAngle = 0.01;
+// Its sharp turns: at once, this far (rad) right and left of its last
+// step's heading, then straight on, over kSharpHorizon seconds.  Coming
+// closer to them than required costs kSharpWeight metres of deviation per
+// metre; they do not make a conflict of their own (kSharpConflict).
+constexpr double kSharpTurn = 0.5 * kPi;
+constexpr double kSharpHorizon = 3.0;
+constexpr double kSharpWeight = 1.0;
+constexpr bool kSharpConflict = false;
+
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+// `v` turned by `a` rad (counter-clockwise).
+Vec2 Rotate(Vec2 v, double a) {
+  return {v.x * std::cos(a) - v.y * std::sin(a), v.x * std::sin(a) + v.y * std::cos(a)};
+}
 
 // The heading error (command - heading) at which AMASE banks `fraction` of
 // max_bank (bank = max_bank (1 - exp(-8 |error|))); a right angle for a
@@ -81,7 +102,14 @@ double SegmentMinimum(Vec2 a, Vec2 b) {
   return Norm(a + s * d);
 }
 
-using Path = std::vector<Vec2>;  // positions at 0, kStep, 2 kStep, ...
+using Path = std::vector<Vec2>;
+// Distances (or shortfalls) against the straight futures, the turning ones
+// and the sharp turns of an uncontrolled aircraft.
+struct Gaps {
+  double sure = 0.0;
+  double turning = 0.0;
+  double sharp = 0.0;
+};  // positions at 0, kStep, 2 kStep, ...
 
 // The path from `p` at constant speed |v|, the heading of `v` changing at
 // `rate` rad/s (0: straight on), at 0, kStep, ..., steps kStep.
@@ -242,6 +270,7 @@ struct Body {
   // straight on (kept as `path` is) and turning (kept when possible).
   std::vector<Path> sure;
   std::vector<Path> turning;
+  std::vector<Path> sharp;
   std::vector<Manoeuvre> candidates;  // steerable, [0] = the guidance's
   std::vector<Path> paths;            // their paths, computed on demand
   double guidance_error = 0.0;        // heading error of the guidance's command
@@ -285,7 +314,9 @@ double CollisionAvoidance::EstimateBank(const VehicleSpec& spec, const EntitySta
 
 void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_rate,
                                  std::vector<std::vector<Vec2>>* sure,
-                                 std::vector<std::vector<Vec2>>* turning, double* speed) const {
+                                 std::vector<std::vector<Vec2>>* turning,
+                                 std::vector<std::vector<Vec2>>* sharp, double* speed,
+                                 Vec2* velocity, bool* known) const {
   *speed = 0.0;
   const auto it = tracks_.find(id);
   if (it == tracks_.end() || it->second.size() < 2) return;
@@ -295,9 +326,50 @@ void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_r
   const Vec2 v1 = (1.0 / dt1) * (track[n - 1].second - track[n - 2].second);
   *speed = Norm(v1);
   const Vec2 now = track[n - 1].second;
-  // Straight on at its last step's velocity: a turn is seen one tick after
-  // it began, not when the fitted velocity has caught up with it.
-  sure->push_back(Extrapolate(now, v1, 0.0, steps));
+  *known = false;
+  // Its velocity from now, when the last two steps tell it: a corner in the
+  // last step, a corner in the step before (the last one is on the new
+  // leg), or two equal steps.  Then the velocity fitted over 2 s, which lags
+  // a corner, and the last step, a chord of the corner, are only possible.
+  if (n >= 3) {
+    const double dt0 = track[n - 2].first - track[n - 3].first;
+    const Vec2 v0 = (1.0 / dt0) * (track[n - 2].second - track[n - 3].second);
+    const double s0 = Norm(v0), s1 = Norm(v1);
+    if (s0 > kTurnMinSpeed && s1 > kTurnMinSpeed) {
+      if (s1 < s0 * (1.0 - kCornerDeficit)) {
+        // A corner within the last step at constant speed s0: the step is
+        // s0 dt1 (tau u + (1 - tau) w), u the heading before, w after.
+        const Vec2 c = (1.0 / s0) * v1;
+        const Vec2 u = (1.0 / s0) * v0;
+        const double cc = Dot(c, c), cu = Dot(c, u);
+        if (1.0 - cu > 1e-9) {
+          const double tau = (1.0 - cc) / (2.0 * (1.0 - cu));
+          if (tau > 0.0 && tau < 1.0) {
+            const Vec2 w = (1.0 / (1.0 - tau)) * (c - tau * u);
+            *velocity = (s0 / Norm(w)) * w;
+            *known = true;
+            *speed = s0;
+          }
+        }
+      } else if (s0 < s1 * (1.0 - kCornerDeficit)) {
+        *velocity = v1;  // the corner was in the step before: on as now
+        *known = true;
+      } else if (std::abs(s1 - s0) <= kCornerDeficit * s1 &&
+                 std::abs(WrapAngle(std::atan2(v1.y, v1.x) - std::atan2(v0.y, v0.x))) <
+                     kSteadyAngle) {
+        *velocity = v1;  // two equal steps: straight on
+        *known = true;
+      }
+    }
+  }
+  // Straight on at its last step's velocity (a turn is seen one tick after
+  // it began, not when the fitted velocity has caught up with it), unless
+  // the velocity is known.
+  if (*known) {
+    if (Norm(*velocity - v1) > 1e-6) turning->push_back(Extrapolate(now, v1, 0.0, steps));
+  } else {
+    sure->push_back(Extrapolate(now, v1, 0.0, steps));
+  }
   if (*speed <= kTurnMinSpeed) return;
   // Turning right and left at turn_rate from its last step's heading.
   // The turns are predicted over kTurnHorizon at most: farther out they
@@ -307,6 +379,13 @@ void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_r
   if (turn_rate > 0.0) {
     turning->push_back(Extrapolate(now, v1, -turn_rate, turn_steps));
     turning->push_back(Extrapolate(now, v1, turn_rate, turn_steps));
+  }
+  // Turning sharply at once, as at a corner of its route.
+  if (kSharpWeight > 0.0) {
+    const int sharp_steps = std::min(steps, static_cast<int>(std::lround(kSharpHorizon / kStep)));
+    for (const double a : {-kSharpTurn, kSharpTurn}) {
+      sharp->push_back(Extrapolate(now, Rotate(v1, a), 0.0, sharp_steps));
+    }
   }
   if (n < 3) return;
   const double dt0 = track[n - 2].first - track[n - 3].first;
@@ -319,8 +398,7 @@ void CollisionAvoidance::Futures(const std::string& id, int steps, double turn_r
       -kMaxObservedTurnRate, kMaxObservedTurnRate);
   if (std::abs(rate) <= kMinObservedTurnRate) return;
   const double a = 0.5 * rate * dt1;  // from the middle of the last step to now
-  const Vec2 v{v1.x * std::cos(a) - v1.y * std::sin(a), v1.x * std::sin(a) + v1.y * std::cos(a)};
-  turning->push_back(Extrapolate(now, v, rate, turn_steps));
+  turning->push_back(Extrapolate(now, Rotate(v1, a), rate, turn_steps));
 }
 
 std::vector<std::string> CollisionAvoidance::Filter(
@@ -424,7 +502,14 @@ std::vector<std::string> CollisionAvoidance::Filter(
       if (!spec.controlled) {
         b.extra = o.avoidance_intruder_margin;
         double speed = 0.0;
-        Futures(spec.id, steps, o.avoidance_intruder_turn_rate, &b.sure, &b.turning, &speed);
+        Vec2 velocity;
+        bool known = false;
+        Futures(spec.id, steps, o.avoidance_intruder_turn_rate, &b.sure, &b.turning, &b.sharp,
+                &speed, &velocity, &known);
+        if (known) {
+          b.turning.push_back(b.nominal_path);
+          b.nominal_path = Extrapolate(state->position, velocity, 0.0, steps);
+        }
         b.reach = std::max(b.reach, speed * horizon);
       }
     }
@@ -447,9 +532,10 @@ std::vector<std::string> CollisionAvoidance::Filter(
   // The closest path `p` comes to body j's path `q` and its other straight
   // futures (.first), and to its turning ones (.second; infinity: none).
   auto apart = [&](const Path& p, size_t j, const Path& q) {
-    std::pair<double, double> d{PathDistance(p, q), kInfinity};
-    for (const Path& f : bodies[j].sure) d.first = std::min(d.first, PathDistance(p, f));
-    for (const Path& f : bodies[j].turning) d.second = std::min(d.second, PathDistance(p, f));
+    Gaps d{PathDistance(p, q), kInfinity, kInfinity};
+    for (const Path& f : bodies[j].sure) d.sure = std::min(d.sure, PathDistance(p, f));
+    for (const Path& f : bodies[j].turning) d.turning = std::min(d.turning, PathDistance(p, f));
+    for (const Path& f : bodies[j].sharp) d.sharp = std::min(d.sharp, PathDistance(p, f));
     return d;
   };
   for (size_t i = 0; i < n; ++i) {
@@ -458,10 +544,11 @@ std::vector<std::string> CollisionAvoidance::Filter(
       const double gap = Norm(bodies[i].state->position - bodies[j].state->position);
       if (gap > bodies[i].reach + bodies[j].reach + clearance(i, j)) continue;
       near[i][j] = near[j][i] = true;
-      const std::pair<double, double> d =
-          bodies[i].steerable ? apart(bodies[i].nominal_path, j, bodies[j].nominal_path)
-                              : apart(bodies[j].nominal_path, i, bodies[i].nominal_path);
-      if (std::min(d.first, d.second) < clearance(i, j)) {
+      const Gaps d = bodies[i].steerable
+                         ? apart(bodies[i].nominal_path, j, bodies[j].nominal_path)
+                         : apart(bodies[j].nominal_path, i, bodies[i].nominal_path);
+      if (std::min({d.sure, d.turning, kSharpConflict ? d.sharp : kInfinity}) <
+          clearance(i, j)) {
         conflict[i][j] = conflict[j][i] = true;
         any = true;
       }
@@ -481,23 +568,24 @@ std::vector<std::string> CollisionAvoidance::Filter(
   // doubled against their guidance paths.  .first against the paths the
   // others fly straight on, .second against the uncontrolled ones' turns.
   auto shortfall = [&](size_t i, const Path& p, bool reciprocal) {
-    std::pair<double, double> worst{kInfinity, kInfinity};
+    Gaps worst{kInfinity, kInfinity, kInfinity};
     Path doubled;
     for (size_t j = 0; j < n; ++j) {
       if (!near[i][j]) continue;
-      std::pair<double, double> d{kInfinity, kInfinity};
+      Gaps d{kInfinity, kInfinity, kInfinity};
       if (reciprocal && bodies[j].steerable && conflict[i][j]) {
         if (doubled.empty()) {
           doubled.resize(p.size());
           for (size_t k = 0; k < p.size(); ++k)
             doubled[k] = p[k] + (p[k] - bodies[i].nominal_path[k]);
         }
-        d.first = PathDistance(doubled, bodies[j].nominal_path);
+        d.sure = PathDistance(doubled, bodies[j].nominal_path);
       } else {
         d = apart(p, j, reciprocal ? bodies[j].nominal_path : bodies[j].path);
       }
-      worst.first = std::min(worst.first, d.first - clearance(i, j));
-      worst.second = std::min(worst.second, d.second - clearance(i, j));
+      worst.sure = std::min(worst.sure, d.sure - clearance(i, j));
+      worst.turning = std::min(worst.turning, d.turning - clearance(i, j));
+      worst.sharp = std::min(worst.sharp, d.sharp - clearance(i, j));
     }
     return worst;
   };
@@ -512,9 +600,8 @@ std::vector<std::string> CollisionAvoidance::Filter(
     double best_cost = kInfinity;
     for (int c = 0; c < static_cast<int>(b.candidates.size()); ++c) {
       const Path& p = path_of(b, c);
-      std::pair<double, double> s = shortfall(i, p, reciprocal);
-      s.first = std::min(0.0, s.first);
-      s.second = std::min(0.0, s.second);
+      const Gaps g = shortfall(i, p, reciprocal);
+      const std::pair<double, double> s{std::min(0.0, g.sure), std::min(0.0, g.turning)};
       // Lexicographic, each within 1e-9.
       const int order = s.first < best_short.first - 1e-9    ? -1
                         : s.first > best_short.first + 1e-9  ? 1
@@ -528,6 +615,7 @@ std::vector<std::string> CollisionAvoidance::Filter(
       const int side = Side(b.candidates[c], b.guidance_error);
       if (side > 0) cost += kLeftBias;
       if (side != 0 && side == -b.last_side) cost += kSwitchCost;
+      cost += kSharpWeight * std::max(0.0, -g.sharp);
       if (order > 0 || cost < best_cost) {
         best = c;
         best_short = s;
@@ -574,8 +662,8 @@ std::vector<std::string> CollisionAvoidance::Filter(
       for (size_t i : order) {
         Body& b = bodies[i];
         if (!b.steerable) continue;
-        const std::pair<double, double> s = shortfall(i, b.path, false);
-        if (s.first >= 0.0 && s.second >= 0.0) continue;
+        const Gaps s = shortfall(i, b.path, false);
+        if (s.sure >= 0.0 && s.turning >= 0.0 && (!kSharpConflict || s.sharp >= 0.0)) continue;
         const int c = choose(i, false);
         if (c == b.chosen) continue;
         b.chosen = c;

@@ -115,13 +115,19 @@ class CollisionAvoidance {
 
   // The futures of uncontrolled aircraft `id` besides straight on at its
   // fitted velocity, from its last observed positions (tracks_): appends
-  // to *sure straight on at its last step's velocity, and to *turning the
+  // to *sure straight on at its last step's velocity, to *turning the
   // turns right and left at `turn_rate` (rad/s, 0: none) and on at the turn
-  // rate of its last two steps; nothing before it was seen twice.  Sets
-  // *speed to its last step's speed (0: not seen twice).
+  // rate of its last two steps, and to *sharp the turns of pi/2 right and
+  // left at once; nothing before it was seen twice.  Sets *speed to its
+  // last step's speed (0: not seen twice; after a corner, the speed before
+  // it).  When the last two steps tell its velocity from now (a corner
+  // solved from the last step's chord at constant speed, or a straight
+  // leg), sets *known and *velocity, and the last step goes to *turning
+  // instead (the caller moves the fitted velocity's path there too).
   void Futures(const std::string& id, int steps, double turn_rate,
                std::vector<std::vector<Vec2>>* sure, std::vector<std::vector<Vec2>>* turning,
-               double* speed) const;
+               std::vector<std::vector<Vec2>>* sharp, double* speed, Vec2* velocity,
+               bool* known) const;
 
   const SimulationConfig& config_;
   std::map<std::string, Memory> memory_;

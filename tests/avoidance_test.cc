@@ -54,7 +54,7 @@ struct Flown {
 // commands filtered by the avoidance when `avoid`.  The observation the
 // filter gets has the uncontrolled entities' heading and speed zeroed (as
 // the AMASE bridge reports them): only their positions tell.
-Flown Fly(const SimulationConfig& config, bool avoid, double seconds) {
+Flown Fly(const SimulationConfig& config, bool avoid, double seconds, double speed = 25.0) {
   KinematicWorld world(config);
   CollisionAvoidance avoidance(config);
   VelocityEstimator velocities;
@@ -77,7 +77,7 @@ Flown Fly(const SimulationConfig& config, bool avoid, double seconds) {
     velocities.Observe(observed);
     std::map<std::string, FlightCommand> commands;
     for (const VehicleSpec& v : config.vehicles)
-      if (v.controlled) commands[v.id] = {v.heading, 25.0};
+      if (v.controlled) commands[v.id] = {v.heading, speed};
     const std::map<std::string, FlightCommand> guidance = commands;
     if (avoid) {
       const std::vector<std::string> changed =
@@ -151,6 +151,37 @@ TEST(CollisionAvoidance, KeepsTheSeparationFromAnIntruderThatTurnsIntoItsPath) {
     const Flown filtered = Fly(config, true, 40.0);
     EXPECT_GE(filtered.closest, config.controller.separation_distance) << gap;
     EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2"})) << gap;
+  }
+}
+
+// An intruder flying east at 16 m/s along y = -30 that turns 1.75 rad
+// left (across v2's course) at the corner (0, -30), between two ticks (at
+// t = 20.25 s); v2 overtakes it, flying east along y = 0 at `speed`, and is
+// `gap` metres short of x = 0 at t = 20 s.
+SimulationConfig CornerAcrossEncounter(double speed, double gap) {
+  VehicleSpec intruder;
+  intruder.id = "v5";
+  intruder.controlled = false;
+  intruder.radius = 3.0;
+  const double turn = 1.75;
+  intruder.route = Route{16.0, {{-20.25 * 16.0, -30.0}, {0.0, -30.0},
+                                {1500.0 * std::cos(turn), -30.0 + 1500.0 * std::sin(turn)}}};
+  VehicleSpec v2 = Controlled("v2", {-gap - 20.0 * speed, 0.0}, 0.0);
+  v2.speed = speed;
+  return Encounter({v2, intruder});
+}
+
+TEST(CollisionAvoidance, KeepsTheSeparationFromAnIntruderTurningAcrossAtACornerBetweenTicks) {
+  // The tick after the corner, its last step is a chord of the two legs
+  // (shorter than its speed makes it), and the fitted velocity lags for 2
+  // s: predicted on them, v2 came within 2.4 m (25 m/s) and 4.1 m (38 m/s)
+  // of clearance.  The corner solved from the chord gives the new leg.
+  for (const auto& [speed, gap] : {std::pair{25.0, 70.0}, std::pair{38.0, 100.0}}) {
+    const SimulationConfig config = CornerAcrossEncounter(speed, gap);
+    EXPECT_LT(Fly(config, false, 40.0, speed).closest, 0.0) << speed;
+    const Flown filtered = Fly(config, true, 40.0, speed);
+    EXPECT_GE(filtered.closest, config.controller.separation_distance) << speed;
+    EXPECT_EQ(filtered.avoiders, (std::set<std::string>{"v2"})) << speed;
   }
 }
 
