@@ -15,7 +15,11 @@
 // (the fit lags a turn by a second or more), and, over the first 4 s,
 // turning at the rate its last two steps turned and at
 // avoidance_intruder_turn_rate right and left (the turns it may be
-// starting).  Vehicles marked `ground` are flown over and ignored.  When a
+// starting).  When its last two steps tell its velocity from now (a corner
+// of its route solved from the last step's chord at constant speed, or a
+// straight leg), it flies straight on at that one, and the other straight
+// futures are only possible, as the turns are; and it may turn pi/2 right
+// or left at once (a corner now), which only costs in the choice.  Vehicles marked `ground` are flown over and ignored.  When a
 // predicted pair comes closer (against an intruder: on any of its futures)
 // than their radii + separation_distance + avoidance_margin (+
 // avoidance_intruder_margin against an uncontrolled one), the aircraft
@@ -30,7 +34,9 @@
 // guidance's) among those that keep the predicted separation from every
 // future; when none does, the one that comes least close to the straight
 // futures and, among those, to the turning ones (a turn that cannot be
-// escaped does not decide against the paths flown straight on).  Only the
+// escaped does not decide against the paths flown straight on).  Coming
+// closer than required to an intruder's sharp turns adds the shortfall to
+// the deviation.  Only the
 // first tick of it is sent; the next tick chooses again.
 //
 // Responsibility: the aircraft of a conflict are taken in the order of the
