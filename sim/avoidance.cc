@@ -68,7 +68,7 @@ constexpr double kSteadyAngle = 0.01;
 // metre; they do not make a conflict of their own (kSharpConflict).
 constexpr double kSharpTurn = 0.5 * kPi;
 constexpr double kSharpHorizon = 3.0;
-constexpr double kSharpWeight = 1.0;
+constexpr double kSharpWeight = 0.25;
 constexpr bool kSharpConflict = false;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
