@@ -15,7 +15,11 @@
 // (the fit lags a turn by a second or more), and, over the first 4 s,
 // turning at the rate its last two steps turned and at
 // avoidance_intruder_turn_rate right and left (the turns it may be
-// starting).  Vehicles marked `ground` are flown over and ignored.  When a
+// starting).  When its last two steps tell its velocity from now (a corner
+// of its route solved from the last step's chord at constant speed, or a
+// straight leg), it flies straight on at that one, and the other straight
+// futures are only possible, as the turns are; and it may turn pi/2 right
+// or left at once (a corner now), which only costs in the choice.  Vehicles marked `ground` are flown over and ignored.  When a
 // predicted pair comes closer (against an intruder: on any of its futures)
 // than their radii + separation_distance + avoidance_margin (+
 // avoidance_intruder_margin against an uncontrolled one), the aircraft
@@ -30,7 +34,9 @@
 // guidance's) among those that keep the predicted separation from every
 // future; when none does, the one that comes least close to the straight
 // futures and, among those, to the turning ones (a turn that cannot be
-// escaped does not decide against the paths flown straight on).  Only the
+// escaped does not decide against the paths flown straight on).  Coming
+// closer than required to an intruder's sharp turns adds the shortfall to
+// the deviation.  Only the
 // first tick of it is sent; the next tick chooses again.
 //
 // Responsibility: the aircraft of a conflict are taken in the order of the
@@ -115,13 +121,19 @@ class CollisionAvoidance {
 
   // The futures of uncontrolled aircraft `id` besides straight on at its
   // fitted velocity, from its last observed positions (tracks_): appends
-  // to *sure straight on at its last step's velocity, and to *turning the
+  // to *sure straight on at its last step's velocity, to *turning the
   // turns right and left at `turn_rate` (rad/s, 0: none) and on at the turn
-  // rate of its last two steps; nothing before it was seen twice.  Sets
-  // *speed to its last step's speed (0: not seen twice).
+  // rate of its last two steps, and to *sharp the turns of pi/2 right and
+  // left at once; nothing before it was seen twice.  Sets *speed to its
+  // last step's speed (0: not seen twice; after a corner, the speed before
+  // it).  When the last two steps tell its velocity from now (a corner
+  // solved from the last step's chord at constant speed, or a straight
+  // leg), sets *known and *velocity, and the last step goes to *turning
+  // instead (the caller moves the fitted velocity's path there too).
   void Futures(const std::string& id, int steps, double turn_rate,
                std::vector<std::vector<Vec2>>* sure, std::vector<std::vector<Vec2>>* turning,
-               double* speed) const;
+               std::vector<std::vector<Vec2>>* sharp, double* speed, Vec2* velocity,
+               bool* known) const;
 
   const SimulationConfig& config_;
   std::map<std::string, Memory> memory_;
