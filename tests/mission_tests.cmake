@@ -10,9 +10,9 @@ set(MTMR_MISSION_GATE_SEED 1)
 set(MTMR_MISSION_GATE_COUNT 10)
 set(MTMR_MISSION_GATE_ESCORT_HELD 9)        # missions with the escort held >= 0.90
 set(MTMR_MISSION_GATE_RELAY_HELD 8)         # missions with the relay held >= 0.90
-set(MTMR_MISSION_GATE_MONITORS_HELD 21)     # accepted monitoring tasks held >= 0.85
-set(MTMR_MISSION_GATE_COVERAGE 0.70)        # pooled monitoring coverage
-set(MTMR_MISSION_GATE_CLOSE_MISSIONS 1)     # at most this many missions closer than radii + 10 m
+set(MTMR_MISSION_GATE_MONITORS_HELD 22)     # accepted monitoring tasks held >= 0.85
+set(MTMR_MISSION_GATE_COVERAGE 0.74)        # pooled monitoring coverage
+set(MTMR_MISSION_GATE_CLOSE_MISSIONS 0)     # at most this many missions closer than radii + 10 m
 if(TARGET mtmr_sim)
   add_executable(mission_test mission_test.cc)
   target_link_libraries(mission_test PRIVATE mtmr_sim GTest::gtest_main)
