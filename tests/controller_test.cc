@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "mtmr/mission.h"
 #include "generated_mission.h"
@@ -37,6 +38,16 @@ void MotionOptionsOff(ControllerOptions* o) {
   o->free_orbit_speed = 0.0;
   o->transit_speed = 0.0;
   o->offer_reach = 0.0;
+}
+
+// The robots the relay is assigned to after the first tick of `config`.
+std::vector<std::string> RelayRobotsAtFirstTick(const SimulationConfig& config) {
+  SimulationOptions options;
+  options.seconds = 0.5;
+  const SimulationResult result = RunSimulation(config, options);
+  for (const TaskStatus& task : result.ticks.front().tasks)
+    if (task.id == "relay") return task.robots;
+  return {};
 }
 
 const EntityState& Observed(const TickRecord& tick, const std::string& id) {
@@ -245,15 +256,8 @@ TEST(Pacing, AbsorbsReplanJumpsWithinACoalition) {
 TEST(OfferTest, MoreStartsGiveTheRelayToTheFreeAircraft) {
   SimulationConfig config = Generated(5);
   config.controller.relaxed_range_plan_fraction = 0.0;
-  SimulationOptions options;
-  options.seconds = 0.5;
   config.controller.offer_max_starts = 16;
-  auto relay_robots = [&]() {
-    const SimulationResult result = RunSimulation(config, options);
-    for (const TaskStatus& task : result.ticks.front().tasks)
-      if (task.id == "relay") return task.robots;
-    return std::vector<std::string>{};
-  };
+  auto relay_robots = [&]() { return RelayRobotsAtFirstTick(config); };
   EXPECT_EQ(relay_robots(), std::vector<std::string>{"v7"});
   config.controller.offer_max_starts = 0;
   ASSERT_EQ(config.controller.realize.max_starts, 4);
@@ -305,14 +309,7 @@ TEST(RelaxedPlans, PlanTheTicksTheMarginsLeaveWithout) {
 TEST(RelaxedPlans, AcceptARelayOnlyTheRelaxedMarginsReach) {
   SimulationConfig config = Generated(43);
   ASSERT_EQ(config.controller.relaxed_range_plan_fraction, 1.0);
-  SimulationOptions options;
-  options.seconds = 0.5;
-  auto relay_robots = [&]() {
-    const SimulationResult result = RunSimulation(config, options);
-    for (const TaskStatus& task : result.ticks.front().tasks)
-      if (task.id == "relay") return task.robots;
-    return std::vector<std::string>{};
-  };
+  auto relay_robots = [&]() { return RelayRobotsAtFirstTick(config); };
   EXPECT_EQ(relay_robots(), std::vector<std::string>{"v7"});
   config.controller.relaxed_range_plan_fraction = 0.0;
   EXPECT_EQ(relay_robots(), std::vector<std::string>{});
