@@ -991,6 +991,7 @@ const TickRecord& Controller::Step(const WorldState& observed) {
       if (!solved) record.plan_bound = "unbounded";
     }
     if (!solved) r = solve(plan);
+    m.last_plan_relaxed = false;
     if (!r && m.config.controller.relaxed_range_plan_fraction > 0.0) {
       // The last try: the relay and monitoring ranges planned with the
       // relaxed fraction (still less the orbit radius).
@@ -998,11 +999,10 @@ const TickRecord& Controller::Step(const WorldState& observed) {
       if (attempt) {
         r = std::move(attempt);
         record.plan_bound += record.plan_bound.empty() ? "relaxed" : "+relaxed";
+        m.last_plan_relaxed = true;
       }
     }
     record.realize_status = RealizeStatusName(r.status);
-    m.last_plan_relaxed = r && record.plan_bound.size() >= 7 &&
-                          record.plan_bound.compare(record.plan_bound.size() - 7, 7, "relaxed") == 0;
     if (r) {
       // Pacing restarts when the plan's tasks changed; a decline (one event
       // and one entry in `declined`, Offer) changes nothing.

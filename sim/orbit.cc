@@ -334,8 +334,8 @@ std::map<std::string, FlightCommand> OrbitPlanner::Commands(
         transit.time = t;
         transit.radius = 0.0;
         transit.omega = base_omega;
-        // At orbit_speed towards the corner (gain 1/s: full speed until
-        // within orbit_speed metres of it).
+        // At `correction` (orbit_speed, or up to transit_speed) towards the
+        // corner (gain 1/s: full speed until within that many metres of it).
         commands[id] =
             TrackOrbit(state, a.spec->model, transit, t, config_.time_step, 1.0, correction,
                        o.slow_turn_angle);
